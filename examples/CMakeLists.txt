@@ -1,0 +1,1 @@
+# examples: added with the command-line tool

@@ -1,0 +1,23 @@
+# The planner library: scenario model, time-augmented OMPL space, FCL validity checking,
+# safe intervals, AAt-SIPP. Knows nothing of file formats (see io/).
+add_library(ompl_aatsipp
+  src/Scenario.cpp
+  src/Geometry.cpp
+  src/SafeIntervals.cpp
+  src/AATSIPP.cpp
+)
+add_library(ompl_aatsipp::ompl_aatsipp ALIAS ompl_aatsipp)
+target_compile_features(ompl_aatsipp PUBLIC cxx_std_17)
+target_include_directories(ompl_aatsipp PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ompl_aatsipp PUBLIC ompl::ompl fcl Eigen3::Eigen Boost::boost)
+set_target_properties(ompl_aatsipp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+install(TARGETS ompl_aatsipp EXPORT ompl_aatsippTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ompl_aatsipp
+  FILES_MATCHING PATTERN "*.h" PATTERN "src" EXCLUDE PATTERN "io" EXCLUDE)
+
+add_subdirectory(io)

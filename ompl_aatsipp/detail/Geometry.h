@@ -1,0 +1,84 @@
+#ifndef OMPL_AATSIPP_DETAIL_GEOMETRY_H
+#define OMPL_AATSIPP_DETAIL_GEOMETRY_H
+
+#include <algorithm>
+#include <cmath>
+
+#include "ompl_aatsipp/Scenario.h"
+
+namespace ompl_aatsipp::detail
+{
+    inline double dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
+    inline Point2 sub(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
+    inline double norm(Point2 a) { return std::hypot(a.x, a.y); }
+
+    /** Distance from point p to the closed axis-aligned box [lo, hi]. */
+    inline double pointBoxDistance(Point2 p, Point2 lo, Point2 hi)
+    {
+        const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
+        const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
+        return std::hypot(dx, dy);
+    }
+
+    /** Distance from point p to the closed segment [a, b]. */
+    inline double pointSegmentDistance(Point2 p, Point2 a, Point2 b)
+    {
+        const Point2 ab = sub(b, a);
+        const double len2 = dot(ab, ab);
+        double u = len2 > 0.0 ? dot(sub(p, a), ab) / len2 : 0.0;
+        u = std::clamp(u, 0.0, 1.0);
+        return norm(sub(p, {a.x + u * ab.x, a.y + u * ab.y}));
+    }
+
+    /** True if the closed segment [a, b] meets the closed box [lo, hi] (Liang-Barsky clipping). */
+    inline bool segmentHitsBox(Point2 a, Point2 b, Point2 lo, Point2 hi)
+    {
+        double t0 = 0.0, t1 = 1.0;
+        const double d[2] = {b.x - a.x, b.y - a.y};
+        const double s[2] = {a.x, a.y};
+        const double l[2] = {lo.x, lo.y};
+        const double h[2] = {hi.x, hi.y};
+        for (int k = 0; k < 2; ++k)
+        {
+            if (d[k] == 0.0)
+            {
+                if (s[k] < l[k] || s[k] > h[k])
+                    return false;
+                continue;
+            }
+            double ta = (l[k] - s[k]) / d[k], tb = (h[k] - s[k]) / d[k];
+            if (ta > tb)
+                std::swap(ta, tb);
+            t0 = std::max(t0, ta);
+            t1 = std::min(t1, tb);
+            if (t0 > t1)
+                return false;
+        }
+        return true;
+    }
+
+    /** Distance between the closed segment [a, b] and the closed box [lo, hi]. */
+    inline double segmentBoxDistance(Point2 a, Point2 b, Point2 lo, Point2 hi)
+    {
+        if (segmentHitsBox(a, b, lo, hi))
+            return 0.0;
+        // Disjoint convex sets in 2D: the closest pair has a vertex of one of them.
+        double d = std::min(pointBoxDistance(a, lo, hi), pointBoxDistance(b, lo, hi));
+        d = std::min(d, pointSegmentDistance(lo, a, b));
+        d = std::min(d, pointSegmentDistance(hi, a, b));
+        d = std::min(d, pointSegmentDistance({lo.x, hi.y}, a, b));
+        d = std::min(d, pointSegmentDistance({hi.x, lo.y}, a, b));
+        return d;
+    }
+
+    /**
+     * True if an open disk of the given radius swept along [a, b] overlaps the interior of a
+     * blocked cell (cells outside the grid count as blocked). Touching a cell's border is allowed.
+     */
+    bool sweptDiskHitsBlocked(const Grid &grid, Point2 a, Point2 b, double radius);
+
+    /** Smallest distance from the segment [a, b] to a blocked cell, searched within `range` metres. */
+    double clearanceToBlocked(const Grid &grid, Point2 a, Point2 b, double range);
+}
+
+#endif
