@@ -1,0 +1,112 @@
+#ifndef OMPL_AATSIPP_AATSIPP_H
+#define OMPL_AATSIPP_AATSIPP_H
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+#include "ompl_aatsipp/SafeIntervals.h"
+#include "ompl_aatsipp/Scenario.h"
+
+namespace ompl_aatsipp::detail
+{
+    class SippSearch;
+}
+
+namespace ompl_aatsipp
+{
+    /**
+     * @brief AAt-SIPP: any-angle Safe Interval Path Planning with rotate-in-place actions.
+     *
+     * Algorithm 1 of K. Yakovlev, A. Andreychuk, J. Belinskaya, D. Makarov, "Combining Safe
+     * Interval Path Planning and Constrained Path Following Control: Preliminary Results",
+     * ICR 2019. A search state is (cell, heading, safe interval); successors are the grid's
+     * 2^k neighbourhood plus, with any-angle on, the same cells reached straight from the
+     * parent when the robot's disk has line of sight (Theta*-style shortcut, lines 8-10).
+     * Turning costs |delta heading| / rotation speed, and a state is pruned only when another
+     * state of the same cell and interval reaches it earlier *after turning to its heading*
+     * (lines 14 and 16). Waits are implicit: a move departs at the earliest safe time.
+     *
+     * With `any_angle` off the planner is SIPP, with `plan_for_turns` off it is AA-SIPP (turns
+     * take no time and are not counted). The environment comes from the SpaceInformation's
+     * FclValidityChecker, which owns the Scenario.
+     *
+     * solve() answers EXACT_SOLUTION with a PathGeometric of (x, y, yaw, t) waypoints, one at
+     * every wait/turn/translate boundary; INVALID_START / INVALID_GOAL when the start or goal is
+     * not a free cell centre (or the start is in collision at its time); TIMEOUT when the
+     * termination condition fired; ABORT when the search space is exhausted, i.e. no path
+     * exists (searchExhausted() then returns true).
+     */
+    class AATSIPP : public ompl::base::Planner
+    {
+    public:
+        explicit AATSIPP(const ompl::base::SpaceInformationPtr &si);
+        ~AATSIPP() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /** @brief Any-angle shortcuts through the parent (off = SIPP). */
+        void setAnyAngle(bool on);
+        bool getAnyAngle() const { return anyAngle_; }
+        /** @brief Count turn durations (off = AA-SIPP: turns are instantaneous). */
+        void setPlanForTurns(bool on);
+        bool getPlanForTurns() const { return planForTurns_; }
+        /** @brief Neighbourhood 2^k, k in 2..5 (4, 8, 16, 32 moves), as AA-SIPP-m's connectedness. */
+        void setConnectedness(unsigned int k);
+        unsigned int getConnectedness() const { return connectedness_; }
+        /** @brief Extra clearance from dynamic obstacles, metres (the paper's delta), >= 0. */
+        void setInflate(double metres);
+        double getInflate() const { return inflate_; }
+        /** @brief Translation speed override, m/s (> 0); 0 means the scenario's. */
+        void setMoveSpeed(double v);
+        double getMoveSpeed() const;
+        /** @brief Rotation speed override, rad/s (> 0); 0 means the scenario's. */
+        void setRotationSpeed(double w);
+        double getRotationSpeed() const;
+        /** @brief Robot radius override, m (> 0); 0 means the scenario's. */
+        void setRobotRadius(double r);
+        double getRobotRadius() const;
+
+        /** @brief Applies a scenario file's suggested settings (any-angle, turns, connectedness, inflate). */
+        void applySettings(const PlannerSettings &settings);
+
+        /** @brief Counters of the last solve(). */
+        unsigned long long getExpansions() const { return expansions_; }
+        unsigned long long getGeneratedStates() const { return generated_; }
+        bool searchExhausted() const { return exhausted_; }
+        /** @brief Arrival time of the last solution, s (+inf without one). */
+        double getSolutionCost() const { return solutionCost_; }
+
+    private:
+
+        void ensureTable();
+        void freeDataStates();
+
+        bool anyAngle_ = true;
+        bool planForTurns_ = true;
+        unsigned int connectedness_ = 2;
+        double inflate_ = 0.0;
+        double moveSpeed_ = 0.0;
+        double rotationSpeed_ = 0.0;
+        double robotRadius_ = 0.0;
+
+        std::shared_ptr<const Scenario> scenario_;
+        std::unique_ptr<SafeIntervalTable> table_;
+        bool tableStale_ = true;
+        std::unique_ptr<detail::SippSearch> search_;
+        std::vector<ompl::base::State *> dataStates_;  // states handed to PlannerData
+
+        unsigned long long expansions_ = 0;
+        unsigned long long generated_ = 0;
+        bool exhausted_ = false;
+        double solutionCost_ = std::numeric_limits<double>::infinity();
+    };
+}
+
+#endif

@@ -1,0 +1,90 @@
+#ifndef OMPL_AATSIPP_SAFE_INTERVALS_H
+#define OMPL_AATSIPP_SAFE_INTERVALS_H
+
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+#include "ompl_aatsipp/Scenario.h"
+
+namespace ompl_aatsipp
+{
+    /** @brief A time interval [begin, end] in seconds; end may be +infinity. */
+    struct Interval
+    {
+        double begin = 0.0;
+        double end = std::numeric_limits<double>::infinity();
+    };
+
+    /**
+     * @brief Exact safe intervals of a disk robot among the scenario's dynamic obstacles.
+     *
+     * The robot and obstacle i collide when their centres are closer than
+     * robotRadius + radius_i + inflate (open disks: touching is safe). Obstacles move linearly
+     * between waypoints, so every unsafe set is found in closed form from quadratic roots:
+     * - at rest in a cell, the unsafe times are open intervals, their complement is the list of
+     *   closed safe intervals of the cell (SIPP's states);
+     * - for a translation from cell a to cell b at constant speed, the unsafe *departure* times
+     *   are open intervals: the projection on the departure axis of the intersection of two
+     *   convex sets (the obstacle section's time window and the collision ellipse) in
+     *   (departure, elapsed) coordinates, whose extremes are among a few closed-form candidates.
+     * Obstacle sections are bucketed by the cells they come near, so a query only looks at
+     * sections that can matter. Results are cached; the table is not thread-safe.
+     */
+    class SafeIntervalTable
+    {
+    public:
+        /**
+         * @param robotRadius m; @param moveSpeed translation speed, m/s;
+         * @param inflate extra clearance (m) demanded from dynamic obstacles, the paper's delta
+         */
+        SafeIntervalTable(const Scenario &scenario, double robotRadius, double moveSpeed, double inflate);
+
+        /** @brief Safe intervals of a cell for a robot at rest at its centre, sorted, disjoint. */
+        const std::vector<Interval> &cellIntervals(Cell c);
+
+        /**
+         * @brief Unsafe departure times (sorted, disjoint, open) for a translation from the
+         * centre of `from` to the centre of `to` at the move speed.
+         */
+        const std::vector<Interval> &edgeUnsafeDepartures(Cell from, Cell to);
+
+        /** @brief Earliest departure in [lo, hi] that is not inside an unsafe interval; +inf if none. */
+        static double earliestSafeDeparture(const std::vector<Interval> &unsafe, double lo, double hi);
+
+        /** @brief Unsafe times (open intervals) of a robot resting at point p; uncached, used by tests. */
+        std::vector<Interval> unsafeAtRest(Point2 p) const;
+        /** @brief Unsafe departure times from a to b (arbitrary points); uncached, used by tests. */
+        std::vector<Interval> unsafeDepartures(Point2 a, Point2 b) const;
+
+        std::size_t numSections() const { return sections_.size(); }
+        std::size_t numCachedEdges() const { return edges_.size(); }
+
+    private:
+        /** One linear piece of an obstacle's motion: position a + v (t - t0) for t in [t0, t1]. */
+        struct Section
+        {
+            Point2 a, v;
+            double t0, t1;  // t1 may be +inf (resting after the last waypoint)
+            double R;       // collision distance: robotRadius + obstacle radius + inflate
+        };
+
+        void sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const;
+        static void restUnsafe(const Section &s, Point2 p, std::vector<Interval> &out);
+        static void moveUnsafe(const Section &s, Point2 p, Point2 u, double duration, std::vector<Interval> &out);
+        static void mergeIntervals(std::vector<Interval> &v);
+
+        const Grid &grid_;
+        double speed_;
+        std::vector<Section> sections_;
+        std::vector<std::vector<std::uint32_t>> buckets_;  // per cell: sections whose swept disk reaches it
+        mutable std::vector<std::uint32_t> stamp_;
+        mutable std::uint32_t stampValue_ = 0;
+        std::vector<std::vector<Interval>> cellCache_;
+        std::vector<std::uint8_t> cellCached_;
+        std::unordered_map<std::uint64_t, std::vector<Interval>> edges_;
+    };
+}
+
+#endif

@@ -1,0 +1,250 @@
+#include "ompl_aatsipp/AATSIPP.h"
+
+#include <cmath>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/TimeAugmentedStateSpace.h"
+#include "ompl_aatsipp/detail/SippSearch.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_aatsipp
+{
+    namespace
+    {
+        void requireOverride(double v, const char *name)
+        {
+            if (!std::isfinite(v) || v < 0.0)
+                throw ompl::Exception("AATSIPP: " + std::string(name) + " must be positive (or 0 for the scenario's value), got " +
+                                      std::to_string(v));
+        }
+    }
+
+    AATSIPP::AATSIPP(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AATSIPP")
+    {
+        specs_.approximateSolutions = false;
+        specs_.optimizingPaths = true;
+        specs_.directed = true;
+        specs_.multithreaded = false;
+
+        declareParam<bool>("any_angle", this, &AATSIPP::setAnyAngle, &AATSIPP::getAnyAngle, "0,1");
+        declareParam<bool>("plan_for_turns", this, &AATSIPP::setPlanForTurns, &AATSIPP::getPlanForTurns, "0,1");
+        declareParam<unsigned int>("connectedness", this, &AATSIPP::setConnectedness, &AATSIPP::getConnectedness, "2:1:5");
+        declareParam<double>("inflate", this, &AATSIPP::setInflate, &AATSIPP::getInflate, "0.:0.05:2.");
+        declareParam<double>("move_speed", this, &AATSIPP::setMoveSpeed, &AATSIPP::getMoveSpeed, "0.:0.1:10.");
+        declareParam<double>("rotation_speed", this, &AATSIPP::setRotationSpeed, &AATSIPP::getRotationSpeed, "0.:0.1:20.");
+        declareParam<double>("robot_radius", this, &AATSIPP::setRobotRadius, &AATSIPP::getRobotRadius, "0.:0.05:5.");
+
+        addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
+        addPlannerProgressProperty("generated states INTEGER", [this] { return std::to_string(generated_); });
+        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(solutionCost_); });
+    }
+
+    AATSIPP::~AATSIPP() { freeDataStates(); }
+
+    void AATSIPP::freeDataStates()
+    {
+        for (ob::State *s : dataStates_)
+            si_->freeState(s);
+        dataStates_.clear();
+    }
+
+    void AATSIPP::setAnyAngle(bool on) { anyAngle_ = on; }
+    void AATSIPP::setPlanForTurns(bool on) { planForTurns_ = on; }
+
+    void AATSIPP::setConnectedness(unsigned int k)
+    {
+        if (k < 2 || k > 5)
+            throw ompl::Exception("AATSIPP: connectedness must be 2..5 (2^k neighbourhood), got " + std::to_string(k));
+        connectedness_ = k;
+    }
+
+    void AATSIPP::setInflate(double metres)
+    {
+        if (!std::isfinite(metres) || metres < 0.0)
+            throw ompl::Exception("AATSIPP: inflate must be a non-negative number of metres, got " + std::to_string(metres));
+        inflate_ = metres;
+        tableStale_ = true;
+    }
+
+    void AATSIPP::setMoveSpeed(double v)
+    {
+        requireOverride(v, "move_speed");
+        moveSpeed_ = v;
+        tableStale_ = true;
+    }
+
+    void AATSIPP::setRotationSpeed(double w)
+    {
+        requireOverride(w, "rotation_speed");
+        rotationSpeed_ = w;
+    }
+
+    void AATSIPP::setRobotRadius(double r)
+    {
+        requireOverride(r, "robot_radius");
+        robotRadius_ = r;
+        tableStale_ = true;
+    }
+
+    double AATSIPP::getMoveSpeed() const { return moveSpeed_ > 0.0 || !scenario_ ? moveSpeed_ : scenario_->robot.moveSpeed; }
+    double AATSIPP::getRotationSpeed() const
+    {
+        return rotationSpeed_ > 0.0 || !scenario_ ? rotationSpeed_ : scenario_->robot.rotationSpeed;
+    }
+    double AATSIPP::getRobotRadius() const { return robotRadius_ > 0.0 || !scenario_ ? robotRadius_ : scenario_->robot.radius; }
+
+    void AATSIPP::applySettings(const PlannerSettings &settings)
+    {
+        setAnyAngle(settings.anyAngle);
+        setPlanForTurns(settings.planForTurns);
+        setConnectedness(static_cast<unsigned int>(settings.connectedness));
+        setInflate(settings.inflate);
+    }
+
+    void AATSIPP::setup()
+    {
+        ob::Planner::setup();
+        auto scenario = scenarioOf(*si_);
+        if (scenario != scenario_)
+        {
+            scenario_ = std::move(scenario);
+            tableStale_ = true;
+        }
+    }
+
+    void AATSIPP::clear()
+    {
+        ob::Planner::clear();
+        search_.reset();
+        freeDataStates();
+        expansions_ = generated_ = 0;
+        exhausted_ = false;
+        solutionCost_ = std::numeric_limits<double>::infinity();
+    }
+
+    void AATSIPP::ensureTable()
+    {
+        if (table_ && !tableStale_)
+            return;
+        table_ = std::make_unique<SafeIntervalTable>(*scenario_, getRobotRadius(), getMoveSpeed(), inflate_);
+        tableStale_ = false;
+    }
+
+    ob::PlannerStatus AATSIPP::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        expansions_ = generated_ = 0;
+        exhausted_ = false;
+        solutionCost_ = std::numeric_limits<double>::infinity();
+
+        const ob::State *start = pis_.nextStart();
+        if (start == nullptr)
+        {
+            OMPL_ERROR("%s: no start state", getName().c_str());
+            return ob::PlannerStatus::INVALID_START;
+        }
+        const auto *s = start->as<TimeAugmentedStateSpace::StateType>();
+        const Grid &grid = scenario_->grid;
+        const auto startCell = grid.cellCenteredAt({s->getX(), s->getY()});
+        if (!startCell)
+        {
+            OMPL_ERROR("%s: start (%g, %g) is not at a cell centre", getName().c_str(), s->getX(), s->getY());
+            return ob::PlannerStatus::INVALID_START;
+        }
+
+        const auto *goal = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
+        if (goal == nullptr)
+        {
+            OMPL_ERROR("%s: the goal must be a GoalState or SpaceTimeGoal", getName().c_str());
+            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+        const auto *g = goal->getState()->as<TimeAugmentedStateSpace::StateType>();
+        const auto goalCell = grid.cellCenteredAt({g->getX(), g->getY()});
+        if (!goalCell)
+        {
+            OMPL_ERROR("%s: goal (%g, %g) is not at a cell centre", getName().c_str(), g->getX(), g->getY());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+        std::optional<double> goalHeading = g->getYaw();
+        if (const auto *stg = dynamic_cast<const SpaceTimeGoal *>(goal))
+            goalHeading = stg->getHeading();
+
+        ensureTable();
+        detail::SearchOptions options;
+        options.anyAngle = anyAngle_;
+        options.planForTurns = planForTurns_;
+        options.connectedness = connectedness_;
+        options.moveSpeed = getMoveSpeed();
+        options.rotationSpeed = getRotationSpeed();
+        options.radius = getRobotRadius();
+        search_ = std::make_unique<detail::SippSearch>(grid, *table_, options);
+
+        detail::SearchQuery query{*startCell, s->getTime(), s->getYaw(), *goalCell, goalHeading};
+        const detail::SearchResult r = search_->run(query, [&ptc] { return ptc.eval(); });
+        expansions_ = r.expansions;
+        generated_ = r.generated;
+
+        switch (r.outcome)
+        {
+            case detail::SearchOutcome::InvalidStart:
+                OMPL_ERROR("%s: %s", getName().c_str(), r.message.c_str());
+                return ob::PlannerStatus::INVALID_START;
+            case detail::SearchOutcome::InvalidGoal:
+                OMPL_ERROR("%s: %s", getName().c_str(), r.message.c_str());
+                return ob::PlannerStatus::INVALID_GOAL;
+            case detail::SearchOutcome::Timeout:
+                OMPL_INFORM("%s: %s", getName().c_str(), r.message.c_str());
+                return ob::PlannerStatus::TIMEOUT;
+            case detail::SearchOutcome::NoPath:
+                exhausted_ = true;
+                OMPL_INFORM("%s: %s", getName().c_str(), r.message.c_str());
+                return ob::PlannerStatus::ABORT;
+            case detail::SearchOutcome::Solved:
+                break;
+        }
+
+        auto path = std::make_shared<og::PathGeometric>(toPath(si_, r.plan));
+        solutionCost_ = r.plan.cost();
+        ob::PlannerSolution solution(path);
+        solution.setPlannerName(getName());
+        solution.cost_ = ob::Cost(solutionCost_);
+        pdef_->addSolutionPath(solution);
+        OMPL_INFORM("%s: arrival at t = %.6f s, %llu expansions, %llu generated states", getName().c_str(), solutionCost_,
+                    static_cast<unsigned long long>(expansions_), static_cast<unsigned long long>(generated_));
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
+    void AATSIPP::getPlannerData(ob::PlannerData &data) const
+    {
+        ob::Planner::getPlannerData(data);
+        data.properties["expansions INTEGER"] = std::to_string(expansions_);
+        data.properties["generated states INTEGER"] = std::to_string(generated_);
+        data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
+        if (!search_)
+            return;
+        const auto visited = search_->visited();
+        auto &states = const_cast<std::vector<ob::State *> &>(dataStates_);
+        const std::size_t first = states.size();
+        for (const auto &v : visited)
+        {
+            ob::State *st = si_->allocState();
+            st->as<TimeAugmentedStateSpace::StateType>()->set(v.pose.x, v.pose.y, v.pose.yaw, v.pose.t);
+            states.push_back(st);
+        }
+        for (std::size_t i = 0; i < visited.size(); ++i)
+        {
+            const ob::PlannerDataVertex vertex(states[first + i]);
+            if (visited[i].parent < 0)
+                data.addStartVertex(vertex);
+            else
+                data.addEdge(ob::PlannerDataVertex(states[first + visited[i].parent]), vertex);
+        }
+    }
+}

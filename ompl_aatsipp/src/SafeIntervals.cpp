@@ -1,0 +1,279 @@
+#include "ompl_aatsipp/SafeIntervals.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ompl_aatsipp/detail/Geometry.h"
+
+namespace ompl_aatsipp
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        constexpr double kMinLength = 1e-12;  // shorter unsafe or safe intervals are touches, not overlaps
+
+        using detail::dot;
+
+        inline Point2 add(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
+        inline Point2 scale(Point2 a, double k) { return {a.x * k, a.y * k}; }
+
+        // Parameters x where |d0 + x e| = sqrt(R2), the line entering and leaving the open disk:
+        // false when it misses or only grazes it (a touch, allowed for open disks). Computed from
+        // the perpendicular offset, which does not suffer the cancellation of b^2 - ac.
+        bool crossing(Point2 d0, Point2 e, double R2, double &x1, double &x2)
+        {
+            const double ee = dot(e, e);
+            if (ee == 0.0)
+                return false;
+            const double x0 = -dot(d0, e) / ee;
+            const Point2 perp = add(d0, scale(e, x0));
+            const double h2 = R2 - dot(perp, perp);
+            if (h2 <= 1e-12)
+                return false;
+            const double w = std::sqrt(h2 / ee);
+            x1 = x0 - w;
+            x2 = x0 + w;
+            return true;
+        }
+    }
+
+    SafeIntervalTable::SafeIntervalTable(const Scenario &scenario, double robotRadius, double moveSpeed, double inflate)
+      : grid_(scenario.grid), speed_(moveSpeed)
+    {
+        if (!(robotRadius > 0.0) || !std::isfinite(robotRadius))
+            throw ScenarioError("SafeIntervalTable: robot radius must be positive and finite, got " + std::to_string(robotRadius));
+        if (!(moveSpeed > 0.0) || !std::isfinite(moveSpeed))
+            throw ScenarioError("SafeIntervalTable: move speed must be positive and finite, got " + std::to_string(moveSpeed));
+        if (!(inflate >= 0.0) || !std::isfinite(inflate))
+            throw ScenarioError("SafeIntervalTable: inflate must be non-negative and finite, got " + std::to_string(inflate));
+
+        for (const DynamicObstacle &o : scenario.obstacles)
+        {
+            const double R = robotRadius + o.radius + inflate;
+            if (o.waypoints.empty())
+                continue;
+            // Resting at the first waypoint before it: an obstacle already in contact at t = 0
+            // must make t = 0 itself unsafe, not the open end of an interval.
+            const TimedPose &first = o.waypoints.front();
+            sections_.push_back({{first.x, first.y}, {0.0, 0.0}, -kInf, first.t, R});
+            for (std::size_t k = 0; k < o.waypoints.size(); ++k)
+            {
+                const TimedPose &w = o.waypoints[k];
+                if (k + 1 == o.waypoints.size())
+                {
+                    sections_.push_back({{w.x, w.y}, {0.0, 0.0}, w.t, kInf, R});
+                    break;
+                }
+                const TimedPose &n = o.waypoints[k + 1];
+                const double dt = n.t - w.t;
+                if (dt <= 0.0)
+                    continue;  // an instantaneous change of heading
+                sections_.push_back({{w.x, w.y}, {(n.x - w.x) / dt, (n.y - w.y) / dt}, w.t, n.t, R});
+            }
+        }
+
+        buckets_.resize(grid_.numCells());
+        for (std::uint32_t i = 0; i < sections_.size(); ++i)
+        {
+            const Section &s = sections_[i];
+            const bool rests = s.v.x == 0.0 && s.v.y == 0.0;
+            const Point2 b = rests ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
+            detail::forEachCellNear(grid_, s.a, b, s.R, [&](Cell c) {
+                if (grid_.contains(c) &&
+                    detail::segmentBoxDistance(s.a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) < s.R + 1e-9)
+                    buckets_[grid_.index(c)].push_back(i);
+                return false;
+            });
+        }
+        stamp_.assign(sections_.size(), 0);
+        cellCache_.resize(grid_.numCells());
+        cellCached_.assign(grid_.numCells(), 0);
+    }
+
+    void SafeIntervalTable::sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const
+    {
+        out.clear();
+        if (++stampValue_ == 0)
+        {
+            std::fill(stamp_.begin(), stamp_.end(), 0);
+            stampValue_ = 1;
+        }
+        // Any point of the robot's path lies in a cell the segment touches; a section that comes
+        // within R of that point is registered in that cell.
+        detail::forEachCellNear(grid_, a, b, 0.0, [&](Cell c) {
+            if (!grid_.contains(c) ||
+                detail::segmentBoxDistance(a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) > 1e-9)
+                return false;
+            for (std::uint32_t i : buckets_[grid_.index(c)])
+                if (stamp_[i] != stampValue_)
+                {
+                    stamp_[i] = stampValue_;
+                    out.push_back(i);
+                }
+            return false;
+        });
+    }
+
+    void SafeIntervalTable::restUnsafe(const Section &s, Point2 p, std::vector<Interval> &out)
+    {
+        const Point2 w = detail::sub(s.a, p);
+        if (s.v.x == 0.0 && s.v.y == 0.0)
+        {
+            if (dot(w, w) < s.R * s.R - 1e-12)
+                out.push_back({s.t0, s.t1});
+            return;
+        }
+        double x1, x2;
+        if (!crossing(w, s.v, s.R * s.R, x1, x2))
+            return;
+        const double b = s.t0 + std::max(x1, 0.0), e = std::min(s.t0 + x2, s.t1);
+        if (e - b > kMinLength)
+            out.push_back({b, e});
+    }
+
+    void SafeIntervalTable::moveUnsafe(const Section &s, Point2 p, Point2 u, double D, std::vector<Interval> &out)
+    {
+        // Departure sigma (relative to s.t0) and elapsed time e in [0, D]: the centre offset is
+        // d = c + v sigma + B e with B = v - u, over the window 0 <= sigma + e <= T.
+        const Point2 c = detail::sub(s.a, p);
+        const Point2 B = detail::sub(s.v, u);
+        const double R2 = s.R * s.R;
+        const double T = s.t1 - s.t0;
+
+        if (s.v.x == 0.0 && s.v.y == 0.0)
+        {
+            // Resting obstacle: elapsed times in contact form one open interval (e1, e2).
+            double e1, e2;
+            if (!crossing(c, B, R2, e1, e2))
+                return;
+            const double lo = std::max(e1, 0.0), hi = std::min(e2, D);
+            if (hi - lo <= kMinLength)
+                return;
+            out.push_back({std::isfinite(s.t0) ? s.t0 - hi : -kInf, std::isfinite(s.t1) ? s.t1 - lo : kInf});
+            return;
+        }
+
+        auto offset = [&](double sigma, double e) { return add(add(c, scale(s.v, sigma)), scale(B, e)); };
+        double lo = kInf, hi = -kInf;
+        auto take = [&](double sigma) {
+            lo = std::min(lo, sigma);
+            hi = std::max(hi, sigma);
+        };
+
+        const double vs[4][2] = {{0.0, 0.0}, {T, 0.0}, {T - D, D}, {-D, D}};
+        for (int k = 0; k < 4; ++k)
+        {
+            const double *P = vs[k], *Q = vs[(k + 1) % 4];
+            const Point2 dP = offset(P[0], P[1]);
+            if (dot(dP, dP) < R2 - 1e-12)
+                take(P[0]);
+            double l1, l2;
+            if (!crossing(dP, detail::sub(offset(Q[0], Q[1]), dP), R2, l1, l2))
+                continue;
+            for (double l : {l1, l2})
+                if (l >= 0.0 && l <= 1.0)
+                    take(P[0] + l * (Q[0] - P[0]));
+        }
+
+        // Extremes of the collision ellipse along sigma, where it is bounded (v and B independent).
+        const double BB = dot(B, B);
+        const double cross = s.v.x * B.y - s.v.y * B.x;
+        if (BB > 0.0 && std::abs(cross) > 1e-12 * std::sqrt(dot(s.v, s.v) * BB))
+        {
+            const Point2 cp = detail::sub(c, scale(B, dot(B, c) / BB));
+            const Point2 vp = detail::sub(s.v, scale(B, dot(B, s.v) / BB));
+            double x1, x2;
+            if (crossing(cp, vp, R2, x1, x2))
+                for (double sigma : {x1, x2})
+                {
+                    const double e = -dot(B, add(c, scale(s.v, sigma))) / BB;
+                    if (e >= 0.0 && e <= D && sigma + e >= 0.0 && sigma + e <= T)
+                        take(sigma);
+                }
+        }
+
+        if (hi - lo > kMinLength)
+            out.push_back({s.t0 + lo, s.t0 + hi});
+    }
+
+    void SafeIntervalTable::mergeIntervals(std::vector<Interval> &v)
+    {
+        std::sort(v.begin(), v.end(), [](const Interval &a, const Interval &b) { return a.begin < b.begin; });
+        std::size_t n = 0;
+        for (const Interval &i : v)
+        {
+            if (i.end <= i.begin)
+                continue;
+            if (n > 0 && i.begin <= v[n - 1].end)
+                v[n - 1].end = std::max(v[n - 1].end, i.end);
+            else
+                v[n++] = i;
+        }
+        v.resize(n);
+    }
+
+    std::vector<Interval> SafeIntervalTable::unsafeAtRest(Point2 p) const
+    {
+        std::vector<std::uint32_t> near;
+        sectionsNear(p, p, near);
+        std::vector<Interval> out;
+        for (std::uint32_t i : near)
+            restUnsafe(sections_[i], p, out);
+        mergeIntervals(out);
+        return out;
+    }
+
+    std::vector<Interval> SafeIntervalTable::unsafeDepartures(Point2 a, Point2 b) const
+    {
+        const double len = detail::norm(detail::sub(b, a));
+        std::vector<Interval> out;
+        if (len == 0.0)
+            return unsafeAtRest(a);
+        const Point2 u = scale(detail::sub(b, a), speed_ / len);
+        std::vector<std::uint32_t> near;
+        sectionsNear(a, b, near);
+        for (std::uint32_t i : near)
+            moveUnsafe(sections_[i], a, u, len / speed_, out);
+        mergeIntervals(out);
+        return out;
+    }
+
+    const std::vector<Interval> &SafeIntervalTable::cellIntervals(Cell c)
+    {
+        const std::size_t idx = grid_.index(c);
+        if (cellCached_[idx])
+            return cellCache_[idx];
+        std::vector<Interval> &safe = cellCache_[idx];
+        double cur = 0.0;
+        for (const Interval &u : unsafeAtRest(grid_.center(c)))
+        {
+            if (u.begin - cur > kMinLength)
+                safe.push_back({cur, u.begin});
+            cur = std::max(cur, u.end);
+        }
+        if (std::isfinite(cur))
+            safe.push_back({cur, kInf});
+        cellCached_[idx] = 1;
+        return safe;
+    }
+
+    const std::vector<Interval> &SafeIntervalTable::edgeUnsafeDepartures(Cell from, Cell to)
+    {
+        const std::uint64_t key = static_cast<std::uint64_t>(grid_.index(from)) * grid_.numCells() + grid_.index(to);
+        auto it = edges_.find(key);
+        if (it != edges_.end())
+            return it->second;
+        return edges_.emplace(key, unsafeDepartures(grid_.center(from), grid_.center(to))).first->second;
+    }
+
+    double SafeIntervalTable::earliestSafeDeparture(const std::vector<Interval> &unsafe, double lo, double hi)
+    {
+        double t = lo;
+        // Unsafe intervals are sorted and disjoint; their ends are safe (touching).
+        auto it = std::upper_bound(unsafe.begin(), unsafe.end(), t,
+                                   [](double x, const Interval &i) { return x < i.end; });
+        for (; it != unsafe.end() && it->begin < t; ++it)
+            t = it->end;
+        return t <= hi ? t : kInf;
+    }
+}
