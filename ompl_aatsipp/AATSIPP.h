@@ -46,6 +46,7 @@ namespace ompl_aatsipp
         explicit AATSIPP(const ompl::base::SpaceInformationPtr &si);
         ~AATSIPP() override;
 
+        using ompl::base::Planner::solve;
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
         void setup() override;

@@ -15,6 +15,7 @@ namespace ompl_aatsipp
         bool instantaneousTurns = false; ///< true: turns may take no time (AA-SIPP plans)
         double timeTolerance = 1e-6;     ///< s, slack on durations versus speeds
         double distanceTolerance = 1e-6; ///< m, slack on positions and clearances
+        double headingTolerance = 1e-6;  ///< rad, slack on headings (start, goal, along a translation)
     };
 
     /** @brief Verdict on a plan, with every violation found and the tightest clearance. */
@@ -33,7 +34,11 @@ namespace ompl_aatsipp
      * planner's interval code): starts at the start pose at t = 0 and ends at the goal (heading
      * included when one is required), each motion is a wait, a turn in place or a translation
      * along the heading within the speed limits, no static collision, and no dynamic collision
-     * at any time (exact minimum of the distance between linear motions).
+     * at any time (exact minimum of the distance between linear motions), including while the
+     * robot rests at its last waypoint forever after the plan ends.
+     *
+     * Throws ScenarioError when the scenario fails Scenario::validate() or an option is negative
+     * or not finite. A clearance stays +infinity when there is nothing to measure it against.
      */
     VerificationReport verifyPlan(const Scenario &scenario, const Plan &plan, const VerifierOptions &options = {});
 }

@@ -41,6 +41,11 @@ namespace ompl_aatsipp
          */
         SafeIntervalTable(const Scenario &scenario, double robotRadius, double moveSpeed, double inflate);
 
+        /** @brief Adds an obstacle (its collision distance uses this table's robot radius and inflate); clears caches it affects. */
+        void addObstacle(const DynamicObstacle &obstacle);
+        /** @brief Adds a disk resting at p during [t0, t1] only (a reservation, e.g. a robot's start before it is planned). */
+        void addReservation(Point2 p, double radius, double t0, double t1);
+
         /** @brief Safe intervals of a cell for a robot at rest at its centre, sorted, disjoint. */
         const std::vector<Interval> &cellIntervals(Cell c);
 
@@ -70,13 +75,16 @@ namespace ompl_aatsipp
             double R;       // collision distance: robotRadius + obstacle radius + inflate
         };
 
+        void addSection(const Section &s);
         void sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const;
         static void restUnsafe(const Section &s, Point2 p, std::vector<Interval> &out);
         static void moveUnsafe(const Section &s, Point2 p, Point2 u, double duration, std::vector<Interval> &out);
         static void mergeIntervals(std::vector<Interval> &v);
 
         const Grid &grid_;
+        double radius_;
         double speed_;
+        double inflate_;
         std::vector<Section> sections_;
         std::vector<std::vector<std::uint32_t>> buckets_;  // per cell: sections whose swept disk reaches it
         mutable std::vector<std::uint32_t> stamp_;

@@ -150,7 +150,7 @@ namespace ompl_aatsipp
 
     /** @brief Heading difference in [0, pi]. */
     double angularDistance(double a, double b);
-    /** @brief Angle wrapped into (-pi, pi]. */
+    /** @brief Angle wrapped into [-pi, pi), the range of OMPL's SO2StateSpace. */
     double wrapAngle(double a);
 }
 

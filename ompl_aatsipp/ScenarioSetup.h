@@ -31,7 +31,8 @@ namespace ompl_aatsipp
     /**
      * @brief SpaceInformation for a scenario: TimeAugmentedStateSpace bounded by the grid, an
      * FclValidityChecker owning the scenario, and a TimeAugmentedMotionValidator. Calls setup().
-     * Validates the scenario first (throws ScenarioError).
+     * Validates the scenario first (throws ScenarioError). The validator's turns are instantaneous
+     * when scenario->settings.planForTurns is false; the clearance used is `inflate`, not settings.inflate.
      */
     ompl::base::SpaceInformationPtr createSpaceInformation(std::shared_ptr<const Scenario> scenario, double inflate = 0.0);
 

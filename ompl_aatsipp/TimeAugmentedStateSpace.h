@@ -11,9 +11,11 @@ namespace ompl_aatsipp
     /**
      * @brief (x, y, yaw, t): a compound of SE2 and time, the role OMPL 1.6's SpaceTimeStateSpace plays.
      *
-     * Time is unbounded by default (setTimeBounds() bounds it). distance() is infinite when the
-     * second state cannot be reached from the first at speed vMax (or lies in its past), so
-     * nearest-neighbour queries of OMPL planners never connect states backwards in time.
+     * Time is unbounded by default (setTimeBounds() bounds it). As in OMPL 1.6, distance() is
+     * infinite when the spatial distance cannot be covered at speed vMax within |t_b - t_a|, so
+     * nearest-neighbour queries never pair states that no motion can join. It stays symmetric,
+     * as OMPL's nearest-neighbour structures expect; the direction of time is enforced by
+     * TimeAugmentedMotionValidator, which refuses motions backwards in time.
      */
     class TimeAugmentedStateSpace : public ompl::base::CompoundStateSpace
     {
@@ -36,7 +38,11 @@ namespace ompl_aatsipp
             }
         };
 
-        /** @param vMax largest speed (m/s) that distance() treats as reachable; @param timeWeight weight of time in distance() */
+        /**
+         * @param vMax largest speed (m/s) that distance() treats as reachable
+         * @param timeWeight weight of time in distance(), in [0, 1]; space gets 1 - timeWeight
+         * Throws ompl::Exception on a bad vMax or timeWeight.
+         */
         explicit TimeAugmentedStateSpace(double vMax = 1.0, double timeWeight = 0.5);
 
         /** @brief Bounds of the (x, y) part, metres. */
@@ -58,7 +64,10 @@ namespace ompl_aatsipp
         /** @brief Time to cover the spatial distance at vMax. */
         double timeToCoverDistance(const ompl::base::State *a, const ompl::base::State *b) const;
 
-        /** @brief Weighted space + time distance; +infinity when b is unreachable from a (or a from b). */
+        /**
+         * @brief (1 - timeWeight) * SE2 distance + timeWeight * |t_b - t_a|; +infinity when the
+         * (x, y) distance exceeds vMax * |t_b - t_a| (relative tolerance 1e-9 plus 1e-9 m).
+         */
         double distance(const ompl::base::State *a, const ompl::base::State *b) const override;
         bool isMetricSpace() const override { return false; }
         double getMaximumExtent() const override;

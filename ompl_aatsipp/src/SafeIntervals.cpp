@@ -38,7 +38,7 @@ namespace ompl_aatsipp
     }
 
     SafeIntervalTable::SafeIntervalTable(const Scenario &scenario, double robotRadius, double moveSpeed, double inflate)
-      : grid_(scenario.grid), speed_(moveSpeed)
+      : grid_(scenario.grid), radius_(robotRadius), speed_(moveSpeed), inflate_(inflate)
     {
         if (!(robotRadius > 0.0) || !std::isfinite(robotRadius))
             throw ScenarioError("SafeIntervalTable: robot radius must be positive and finite, got " + std::to_string(robotRadius));
@@ -47,47 +47,66 @@ namespace ompl_aatsipp
         if (!(inflate >= 0.0) || !std::isfinite(inflate))
             throw ScenarioError("SafeIntervalTable: inflate must be non-negative and finite, got " + std::to_string(inflate));
 
-        for (const DynamicObstacle &o : scenario.obstacles)
-        {
-            const double R = robotRadius + o.radius + inflate;
-            if (o.waypoints.empty())
-                continue;
-            // Resting at the first waypoint before it: an obstacle already in contact at t = 0
-            // must make t = 0 itself unsafe, not the open end of an interval.
-            const TimedPose &first = o.waypoints.front();
-            sections_.push_back({{first.x, first.y}, {0.0, 0.0}, -kInf, first.t, R});
-            for (std::size_t k = 0; k < o.waypoints.size(); ++k)
-            {
-                const TimedPose &w = o.waypoints[k];
-                if (k + 1 == o.waypoints.size())
-                {
-                    sections_.push_back({{w.x, w.y}, {0.0, 0.0}, w.t, kInf, R});
-                    break;
-                }
-                const TimedPose &n = o.waypoints[k + 1];
-                const double dt = n.t - w.t;
-                if (dt <= 0.0)
-                    continue;  // an instantaneous change of heading
-                sections_.push_back({{w.x, w.y}, {(n.x - w.x) / dt, (n.y - w.y) / dt}, w.t, n.t, R});
-            }
-        }
-
         buckets_.resize(grid_.numCells());
-        for (std::uint32_t i = 0; i < sections_.size(); ++i)
-        {
-            const Section &s = sections_[i];
-            const bool rests = s.v.x == 0.0 && s.v.y == 0.0;
-            const Point2 b = rests ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
-            detail::forEachCellNear(grid_, s.a, b, s.R, [&](Cell c) {
-                if (grid_.contains(c) &&
-                    detail::segmentBoxDistance(s.a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) < s.R + 1e-9)
-                    buckets_[grid_.index(c)].push_back(i);
-                return false;
-            });
-        }
-        stamp_.assign(sections_.size(), 0);
         cellCache_.resize(grid_.numCells());
         cellCached_.assign(grid_.numCells(), 0);
+        for (const DynamicObstacle &o : scenario.obstacles)
+            addObstacle(o);
+    }
+
+    void SafeIntervalTable::addObstacle(const DynamicObstacle &o)
+    {
+        if (o.waypoints.empty())
+            return;
+        const double R = radius_ + o.radius + inflate_;
+        // Resting at the first waypoint before it: an obstacle already in contact at t = 0
+        // must make t = 0 itself unsafe, not the open end of an interval.
+        const TimedPose &first = o.waypoints.front();
+        addSection({{first.x, first.y}, {0.0, 0.0}, -kInf, first.t, R});
+        for (std::size_t k = 0; k < o.waypoints.size(); ++k)
+        {
+            const TimedPose &w = o.waypoints[k];
+            if (k + 1 == o.waypoints.size())
+            {
+                addSection({{w.x, w.y}, {0.0, 0.0}, w.t, kInf, R});
+                break;
+            }
+            const TimedPose &n = o.waypoints[k + 1];
+            const double dt = n.t - w.t;
+            if (dt <= 0.0)
+                continue;  // an instantaneous change of heading
+            addSection({{w.x, w.y}, {(n.x - w.x) / dt, (n.y - w.y) / dt}, w.t, n.t, R});
+        }
+        edges_.clear();
+    }
+
+    void SafeIntervalTable::addReservation(Point2 p, double radius, double t0, double t1)
+    {
+        addSection({p, {0.0, 0.0}, t0, t1, radius_ + radius + inflate_});
+        edges_.clear();
+    }
+
+    void SafeIntervalTable::addSection(const Section &s)
+    {
+        const auto id = static_cast<std::uint32_t>(sections_.size());
+        sections_.push_back(s);
+        stamp_.push_back(0);
+        const bool rests = s.v.x == 0.0 && s.v.y == 0.0;
+        const Point2 b = rests ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
+        detail::forEachCellNear(grid_, s.a, b, s.R, [&](Cell c) {
+            if (grid_.contains(c) &&
+                detail::segmentBoxDistance(s.a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) < s.R + 1e-9)
+            {
+                const std::size_t idx = grid_.index(c);
+                buckets_[idx].push_back(id);
+                if (cellCached_[idx])
+                {
+                    cellCached_[idx] = 0;
+                    cellCache_[idx].clear();
+                }
+            }
+            return false;
+        });
     }
 
     void SafeIntervalTable::sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const
@@ -170,9 +189,10 @@ namespace ompl_aatsipp
             double l1, l2;
             if (!crossing(dP, detail::sub(offset(Q[0], Q[1]), dP), R2, l1, l2))
                 continue;
+            // A root at a vertex may land a rounding error outside the edge; the vertex is then an extreme.
             for (double l : {l1, l2})
-                if (l >= 0.0 && l <= 1.0)
-                    take(P[0] + l * (Q[0] - P[0]));
+                if (l >= -1e-9 && l <= 1.0 + 1e-9)
+                    take(P[0] + std::clamp(l, 0.0, 1.0) * (Q[0] - P[0]));
         }
 
         // Extremes of the collision ellipse along sigma, where it is bounded (v and B independent).
@@ -187,7 +207,7 @@ namespace ompl_aatsipp
                 for (double sigma : {x1, x2})
                 {
                     const double e = -dot(B, add(c, scale(s.v, sigma))) / BB;
-                    if (e >= 0.0 && e <= D && sigma + e >= 0.0 && sigma + e <= T)
+                    if (e >= -1e-9 && e <= D + 1e-9 && sigma + e >= -1e-9 && sigma + e <= T + 1e-9)
                         take(sigma);
                 }
         }

@@ -151,10 +151,11 @@ namespace ompl_aatsipp
 
     double wrapAngle(double a)
     {
+        // [-pi, pi), the range of OMPL's SO2StateSpace.
         a = std::fmod(a, 2.0 * M_PI);
-        if (a <= -M_PI)
+        if (a < -M_PI)
             a += 2.0 * M_PI;
-        else if (a > M_PI)
+        else if (a >= M_PI)
             a -= 2.0 * M_PI;
         return a;
     }

@@ -208,8 +208,28 @@ TEST(SafeIntervals, RestIntervalsAgreeWithSampling)
         for (const Interval &i : table.cellIntervals(c))
             safe = safe || (t >= i.begin && t <= i.end);
         if (gap > 1e-9)
+        {
             EXPECT_TRUE(safe) << "cell " << c.col << "," << c.row << " t " << t;
+        }
         if (gap < -1e-9)
+        {
             EXPECT_FALSE(safe) << "cell " << c.col << "," << c.row << " t " << t;
+        }
     }
+}
+
+// Regression: the latest unsafe departure sits at a vertex of the (departure, elapsed) window
+// where the obstacle arrives exactly touching the robot's start; a root at 1 + rounding error
+// must still count. Found by the prioritized planner's pairwise verification.
+TEST(SafeIntervals, UnsafeDepartureEndingAtAWindowVertex)
+{
+    Scenario s = emptyScenario(4, 8);
+    const double T = std::sqrt(37.0);  // from (0.5, 6.5) to (1.5, 0.5) at 1 m/s
+    s.obstacles.push_back(mover("0", 0.5, {{0.0, 0.5, 6.5, 0.0}, {T, 1.5, 0.5, 0.0}, {T + 5.0, 3.5, 0.5, 0.0}}));
+    SafeIntervalTable table(s, 0.5, 1.0, 0.0);
+    const auto unsafe = table.unsafeDepartures({0.5, 0.5}, {0.5, 1.5});
+    ASSERT_FALSE(unsafe.empty());
+    EXPECT_NEAR(unsafe.back().end, T, 1e-6);
+    EXPECT_TRUE(inside(unsafe, T - 0.3));
+    EXPECT_LT(exactGap(s, 0.5, 0.0, {0.5, 0.5}, {0.5, 1.5}, 1.0, T - 0.3), 0.0);
 }

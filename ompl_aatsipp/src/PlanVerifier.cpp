@@ -1,0 +1,262 @@
+#include "ompl_aatsipp/PlanVerifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "ompl_aatsipp/detail/ContinuousCollision.h"
+#include "ompl_aatsipp/detail/Geometry.h"
+
+namespace ompl_aatsipp
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+
+        std::string str(double v)
+        {
+            std::ostringstream s;
+            s.precision(6);
+            s << v;
+            return s.str();
+        }
+
+        std::string str(Point2 p) { return "(" + str(p.x) + ", " + str(p.y) + ") m"; }
+        std::string str(Cell c) { return "(col " + std::to_string(c.col) + ", row " + std::to_string(c.row) + ")"; }
+
+        std::string obstacleName(const DynamicObstacle &o, std::size_t index)
+        {
+            return o.id.empty() ? "#" + std::to_string(index) : "'" + o.id + "'";
+        }
+
+        void requireNonNegative(double v, const char *field)
+        {
+            if (!std::isfinite(v) || v < 0.0)
+                throw ScenarioError(std::string("verifier option ") + field + " must be a non-negative finite number, got " +
+                                    str(v));
+        }
+
+        Point2 cellMax(const Grid &grid, Cell c)
+        {
+            const Point2 lo = grid.cellMin(c);
+            return {lo.x + grid.cellSize(), lo.y + grid.cellSize()};
+        }
+
+        // The verifier's own static test, by brute force over the cells near the segment (the
+        // ring outside the grid included), so that it names the cell it hits.
+        std::optional<Cell> blockedCellHit(const Grid &grid, Point2 a, Point2 b, double radius)
+        {
+            const double cs = grid.cellSize();
+            const int c0 = std::max(-1, static_cast<int>(std::floor((std::min(a.x, b.x) - radius) / cs)));
+            const int c1 = std::min(grid.width(), static_cast<int>(std::floor((std::max(a.x, b.x) + radius) / cs)));
+            const int r0 = std::max(-1, grid.height() - 1 - static_cast<int>(std::floor((std::max(a.y, b.y) + radius) / cs)));
+            const int r1 = std::min(grid.height(), grid.height() - 1 - static_cast<int>(std::floor((std::min(a.y, b.y) - radius) / cs)));
+            for (int row = r0; row <= r1; ++row)
+                for (int col = c0; col <= c1; ++col)
+                {
+                    const Cell c{col, row};
+                    if (grid.isBlocked(c) && detail::segmentBoxDistance(a, b, grid.cellMin(c), cellMax(grid, c)) < radius)
+                        return c;
+                }
+            return std::nullopt;
+        }
+
+        // Distance from the segment to the nearest blocked cell, widening the search until one is found.
+        double staticDistance(const Grid &grid, Point2 a, Point2 b)
+        {
+            const double extent = std::hypot(grid.width() + 2.0, grid.height() + 2.0) * grid.cellSize();
+            for (double range = 2.0 * grid.cellSize();; range *= 2.0)
+            {
+                const double d = detail::clearanceToBlocked(grid, a, b, range);
+                if (d < range || range > extent)
+                    return d;
+            }
+        }
+
+        class Verifier
+        {
+        public:
+            Verifier(const Scenario &scenario, const Plan &plan, const VerifierOptions &options)
+              : sc_(scenario), w_(plan.waypoints), opt_(options)
+            {
+                report_.minStaticClearance = kInf;
+                report_.minDynamicClearance = kInf;
+            }
+
+            VerificationReport run()
+            {
+                if (w_.empty())
+                {
+                    fail("the plan is empty");
+                    return finish();
+                }
+                if (!checkFinite())
+                    return finish();
+                checkEnds();
+                for (std::size_t k = 0; k < w_.size(); ++k)
+                    checkInsideGrid(k);
+                if (w_.size() == 1)
+                    checkStatic("waypoint 0 (t " + str(w_[0].t) + " s)", pos(0), pos(0));
+                for (std::size_t i = 0; i + 1 < w_.size(); ++i)
+                    checkSegment(i);
+                checkAfterEnd();
+                return finish();
+            }
+
+        private:
+            Point2 pos(std::size_t k) const { return {w_[k].x, w_[k].y}; }
+            void fail(std::string message) { report_.violations.push_back(std::move(message)); }
+
+            VerificationReport finish()
+            {
+                report_.valid = report_.violations.empty();
+                return report_;
+            }
+
+            bool checkFinite()
+            {
+                bool ok = true;
+                for (std::size_t k = 0; k < w_.size(); ++k)
+                {
+                    const TimedPose &p = w_[k];
+                    if (!std::isfinite(p.t) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw))
+                    {
+                        fail("waypoint " + std::to_string(k) + " has a non-finite value (t " + str(p.t) + " s, x " +
+                             str(p.x) + " m, y " + str(p.y) + " m, yaw " + str(p.yaw) + " rad)");
+                        ok = false;
+                    }
+                }
+                return ok;
+            }
+
+            void checkPose(std::size_t k, Cell cell, const char *what, std::optional<double> heading)
+            {
+                const Point2 want = sc_.grid.center(cell);
+                const std::string name = "waypoint " + std::to_string(k) + " (t " + str(w_[k].t) + " s)";
+                if (detail::norm(detail::sub(pos(k), want)) > opt_.distanceTolerance)
+                    fail(name + ": at " + str(pos(k)) + ", not at the " + what + " cell " + str(cell) + " centre " + str(want));
+                if (heading && angularDistance(w_[k].yaw, *heading) > opt_.headingTolerance)
+                    fail(name + ": heading " + str(w_[k].yaw) + " rad, the " + what + " heading is " + str(*heading) + " rad");
+            }
+
+            void checkEnds()
+            {
+                if (std::abs(w_[0].t) > opt_.timeTolerance)
+                    fail("waypoint 0: starts at t = " + str(w_[0].t) + " s, the plan must start at t = 0");
+                checkPose(0, sc_.robot.start, "start", sc_.robot.startHeading);
+                checkPose(w_.size() - 1, sc_.robot.goal, "goal", sc_.robot.goalHeading);
+            }
+
+            void checkInsideGrid(std::size_t k)
+            {
+                const double W = sc_.grid.width() * sc_.grid.cellSize(), H = sc_.grid.height() * sc_.grid.cellSize();
+                const Point2 p = pos(k);
+                if (p.x < 0.0 || p.y < 0.0 || p.x > W || p.y > H)
+                    fail("waypoint " + std::to_string(k) + " (t " + str(w_[k].t) + " s): centre " + str(p) +
+                         " is outside the grid [0, " + str(W) + "] x [0, " + str(H) + "] m");
+            }
+
+            void checkStatic(const std::string &name, Point2 a, Point2 b)
+            {
+                const double r = sc_.robot.radius;
+                report_.minStaticClearance = std::min(report_.minStaticClearance, staticDistance(sc_.grid, a, b) - r);
+                if (auto c = blockedCellHit(sc_.grid, a, b, r - opt_.distanceTolerance))
+                    fail(name + ": the robot overlaps " +
+                         (sc_.grid.contains(*c) ? "blocked cell " + str(*c) : "the grid border (outside cell " + str(*c) + ")"));
+            }
+
+            void checkKinematics(const std::string &name, std::size_t i)
+            {
+                const TimedPose &a = w_[i], &b = w_[i + 1];
+                const double dt = b.t - a.t;
+                const double ds = detail::norm(detail::sub(pos(i + 1), pos(i)));
+                const double dyaw = angularDistance(a.yaw, b.yaw);
+                const RobotSpec &robot = sc_.robot;
+                if (ds <= opt_.distanceTolerance)
+                {
+                    if (dyaw > opt_.headingTolerance && !opt_.instantaneousTurns &&
+                        dyaw > robot.rotationSpeed * (dt + opt_.timeTolerance))
+                        fail(name + ": turns " + str(dyaw) + " rad in " + str(dt) + " s, faster than rotationSpeed " +
+                             str(robot.rotationSpeed) + " rad/s (needs " + str(dyaw / robot.rotationSpeed) + " s)");
+                    return;
+                }
+                // Positions carry distanceTolerance of slack, so the direction of travel carries some too.
+                const double tol = opt_.headingTolerance + 2.0 * opt_.distanceTolerance / ds;
+                const double heading = std::atan2(b.y - a.y, b.x - a.x);
+                if (angularDistance(a.yaw, heading) > tol || angularDistance(b.yaw, heading) > tol)
+                    fail(name + ": not a wait, a turn in place or a translation along the heading: moves " + str(ds) +
+                         " m towards " + str(heading) + " rad with heading " + str(a.yaw) + " rad at waypoint " +
+                         std::to_string(i) + " and " + str(b.yaw) + " rad at waypoint " + std::to_string(i + 1));
+                if (ds > robot.moveSpeed * (dt + opt_.timeTolerance))
+                    fail(name + ": covers " + str(ds) + " m in " + str(dt) + " s, faster than moveSpeed " +
+                         str(robot.moveSpeed) + " m/s (needs " + str(ds / robot.moveSpeed) + " s)");
+            }
+
+            void checkDynamic(const std::string &name, const detail::LinearMotion &motion)
+            {
+                for (std::size_t j = 0; j < sc_.obstacles.size(); ++j)
+                {
+                    const DynamicObstacle &o = sc_.obstacles[j];
+                    const detail::Approach ap = detail::closestApproach(motion, o);
+                    const double needed = sc_.robot.radius + o.radius + opt_.inflate;
+                    const double clearance = ap.distance - needed;
+                    if (clearance < report_.minDynamicClearance)
+                    {
+                        report_.minDynamicClearance = clearance;
+                        report_.minDynamicClearanceTime = ap.time;
+                        report_.minDynamicClearanceObstacle = o.id;
+                    }
+                    if (clearance < -opt_.distanceTolerance)
+                        fail(name + ": collides with obstacle " + obstacleName(o, j) + " at t = " + str(ap.time) +
+                             " s (centre distance " + str(ap.distance) + " m < " + str(needed) + " m)");
+                }
+            }
+
+            void checkSegment(std::size_t i)
+            {
+                const TimedPose &a = w_[i], &b = w_[i + 1];
+                const std::string name = "segment " + std::to_string(i) + " (t " + str(a.t) + " .. " + str(b.t) + " s)";
+                checkStatic(name, pos(i), pos(i + 1));
+                if (b.t < a.t)
+                {
+                    fail(name + ": goes back in time from waypoint " + std::to_string(i) + " to waypoint " +
+                         std::to_string(i + 1));
+                    return;
+                }
+                checkKinematics(name, i);
+                checkDynamic(name, {a.t, pos(i), b.t, pos(i + 1)});
+            }
+
+            void checkAfterEnd()
+            {
+                // The robot rests at its last waypoint forever; once every obstacle rests too, the
+                // distances no longer change, so checking up to the latest obstacle end covers all time.
+                const std::size_t last = w_.size() - 1;
+                const double tEnd = w_[last].t;
+                double horizon = tEnd;
+                for (const DynamicObstacle &o : sc_.obstacles)
+                    horizon = std::max(horizon, o.endTime());
+                checkDynamic("after the plan ends (resting at waypoint " + std::to_string(last) + ", t >= " + str(tEnd) +
+                                 " s)",
+                             {tEnd, pos(last), horizon, pos(last)});
+            }
+
+            const Scenario &sc_;
+            const std::vector<TimedPose> &w_;
+            const VerifierOptions &opt_;
+            VerificationReport report_;
+        };
+    }
+
+    VerificationReport verifyPlan(const Scenario &scenario, const Plan &plan, const VerifierOptions &options)
+    {
+        scenario.validate();
+        requireNonNegative(options.inflate, "inflate");
+        requireNonNegative(options.timeTolerance, "timeTolerance");
+        requireNonNegative(options.distanceTolerance, "distanceTolerance");
+        requireNonNegative(options.headingTolerance, "headingTolerance");
+        return Verifier(scenario, plan, options).run();
+    }
+}

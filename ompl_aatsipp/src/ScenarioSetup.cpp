@@ -1,0 +1,122 @@
+#include "ompl_aatsipp/ScenarioSetup.h"
+
+#include <cmath>
+#include <string>
+
+#include <ompl/util/Exception.h>
+
+#include "ompl_aatsipp/FclValidityChecker.h"
+#include "ompl_aatsipp/TimeAugmentedMotionValidator.h"
+#include "ompl_aatsipp/TimeAugmentedStateSpace.h"
+
+namespace ompl_aatsipp
+{
+    namespace
+    {
+        // Planners land on cell centres up to rounding; a tighter threshold would reject them.
+        constexpr double kGoalThreshold = 1e-6;
+
+        using StateType = TimeAugmentedStateSpace::StateType;
+
+        void requireTimeAugmented(const ompl::base::SpaceInformation &si, const char *who)
+        {
+            if (!dynamic_cast<const TimeAugmentedStateSpace *>(si.getStateSpace().get()))
+                throw ompl::Exception(std::string(who) + ": the space information must use a TimeAugmentedStateSpace");
+        }
+    }
+
+    double SpaceTimeGoal::distanceGoal(const ompl::base::State *st) const
+    {
+        const auto *s = st->as<StateType>();
+        const auto *g = state_->as<StateType>();
+        double d = std::hypot(s->getX() - g->getX(), s->getY() - g->getY());
+        if (heading_)
+            d += angularDistance(s->getYaw(), *heading_);
+        return d;
+    }
+
+    ompl::base::SpaceInformationPtr createSpaceInformation(std::shared_ptr<const Scenario> scenario, double inflate)
+    {
+        if (!scenario)
+            throw ompl::Exception("createSpaceInformation: the scenario is null");
+        scenario->validate();
+
+        auto space = std::make_shared<TimeAugmentedStateSpace>(scenario->robot.moveSpeed);
+        ompl::base::RealVectorBounds bounds(2);
+        bounds.setLow(0.0);
+        bounds.setHigh(0, scenario->grid.width() * scenario->grid.cellSize());
+        bounds.setHigh(1, scenario->grid.height() * scenario->grid.cellSize());
+        space->setSpaceBounds(bounds);
+
+        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+        si->setStateValidityChecker(std::make_shared<FclValidityChecker>(si, scenario, inflate));
+        auto validator = std::make_shared<TimeAugmentedMotionValidator>(si);
+        // Plans of the AA-SIPP configuration turn in zero time; the validator must accept them.
+        validator->setInstantaneousTurns(!scenario->settings.planForTurns);
+        si->setMotionValidator(validator);
+        si->setup();
+        return si;
+    }
+
+    ompl::base::ProblemDefinitionPtr createProblemDefinition(const ompl::base::SpaceInformationPtr &si)
+    {
+        if (!si)
+            throw ompl::Exception("createProblemDefinition: the space information is null");
+        const std::shared_ptr<const Scenario> scenario = scenarioOf(*si);
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+
+        ompl::base::State *state = si->allocState();
+        const Point2 start = scenario->startPoint();
+        state->as<StateType>()->set(start.x, start.y, scenario->robot.startHeading, 0.0);
+        pdef->addStartState(state);
+
+        // Time is free at the goal; the goal state's t = 0 only matters to planners that sample it.
+        const Point2 goal = scenario->goalPoint();
+        state->as<StateType>()->set(goal.x, goal.y, scenario->robot.goalHeading.value_or(0.0), 0.0);
+        auto spaceTimeGoal = std::make_shared<SpaceTimeGoal>(si);
+        spaceTimeGoal->setState(state);
+        spaceTimeGoal->setHeading(scenario->robot.goalHeading);
+        spaceTimeGoal->setThreshold(kGoalThreshold);
+        pdef->setGoal(spaceTimeGoal);
+        si->freeState(state);
+        return pdef;
+    }
+
+    std::shared_ptr<const Scenario> scenarioOf(const ompl::base::SpaceInformation &si)
+    {
+        const auto *checker = dynamic_cast<const FclValidityChecker *>(si.getStateValidityChecker().get());
+        if (!checker)
+            throw ompl::Exception("scenarioOf: the space information's state validity checker is not an "
+                                  "ompl_aatsipp::FclValidityChecker, so it carries no scenario");
+        return checker->scenarioPtr();
+    }
+
+    Plan toPlan(const ompl::geometric::PathGeometric &path)
+    {
+        requireTimeAugmented(*path.getSpaceInformation(), "toPlan");
+        Plan plan;
+        plan.waypoints.reserve(path.getStateCount());
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const auto *s = path.getState(i)->as<StateType>();
+            plan.waypoints.push_back({s->getTime(), s->getX(), s->getY(), s->getYaw()});
+        }
+        return plan;
+    }
+
+    ompl::geometric::PathGeometric toPath(const ompl::base::SpaceInformationPtr &si, const Plan &plan)
+    {
+        if (!si)
+            throw ompl::Exception("toPath: the space information is null");
+        requireTimeAugmented(*si, "toPath");
+        ompl::geometric::PathGeometric path(si);
+        ompl::base::State *state = si->allocState();
+        for (const TimedPose &w : plan.waypoints)
+        {
+            state->as<StateType>()->set(w.x, w.y, w.yaw, w.t);
+            path.append(state);
+        }
+        si->freeState(state);
+        return path;
+    }
+}

@@ -1,0 +1,232 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/PlanVerifier.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/TimeAugmentedStateSpace.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace ompl_aatsipp;
+
+namespace
+{
+    struct Query
+    {
+        ob::SpaceInformationPtr si;
+        ob::ProblemDefinitionPtr pdef;
+        std::shared_ptr<AATSIPP> planner;
+        ob::PlannerStatus status;
+        Plan plan;
+    };
+
+    Query solve(const Scenario &s, const std::map<std::string, std::string> &params = {}, double seconds = 5.0)
+    {
+        Query q;
+        q.si = createSpaceInformation(std::make_shared<Scenario>(s));
+        q.pdef = createProblemDefinition(q.si);
+        q.planner = std::make_shared<AATSIPP>(q.si);
+        q.planner->setProblemDefinition(q.pdef);
+        EXPECT_TRUE(q.planner->params().setParams(params, false));
+        q.planner->setup();
+        q.status = q.planner->solve(seconds);
+        if (q.status == ob::PlannerStatus::EXACT_SOLUTION)
+            q.plan = toPlan(*q.pdef->getSolutionPath()->as<og::PathGeometric>());
+        return q;
+    }
+
+    Scenario open(int w, int h, Cell start, Cell goal)
+    {
+        Scenario s;
+        s.grid = Grid(w, h);
+        s.robot.start = start;
+        s.robot.goal = goal;
+        return s;
+    }
+}
+
+TEST(AATSIPP, ParametersAreDeclaredAndRefuseBadValues)
+{
+    const Query q = solve(open(5, 5, {0, 0}, {4, 4}));
+    const ob::ParamSet &p = q.planner->params();
+    for (const char *name : {"any_angle", "plan_for_turns", "connectedness", "inflate", "move_speed", "rotation_speed", "robot_radius"})
+        EXPECT_TRUE(p.hasParam(name)) << name;
+    EXPECT_EQ(q.planner->getMoveSpeed(), 1.0);  // the scenario's
+    EXPECT_THROW(q.planner->setConnectedness(6), ompl::Exception);
+    EXPECT_THROW(q.planner->setInflate(-0.1), ompl::Exception);
+    EXPECT_THROW(q.planner->setInflate(std::nan("")), ompl::Exception);
+    EXPECT_THROW(q.planner->setMoveSpeed(-1.0), ompl::Exception);
+    EXPECT_EQ(q.planner->getConnectedness(), 2u);
+    EXPECT_EQ(q.planner->getInflate(), 0.0);
+}
+
+TEST(AATSIPP, EmptyGridStraightLineAndPathWaypoints)
+{
+    Scenario s = open(20, 20, {0, 0}, {13, 7});
+    s.robot.startHeading = std::atan2(-7.0, 13.0);
+    const Query q = solve(s);
+    ASSERT_EQ(q.status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NEAR(q.plan.cost(), std::hypot(13.0, 7.0), 1e-9);
+    ASSERT_EQ(q.plan.waypoints.size(), 2u);
+    EXPECT_TRUE(q.pdef->getSolutionPath()->as<og::PathGeometric>()->check());
+}
+
+TEST(AATSIPP, SippAndAaSippConfigurationsByName)
+{
+    Scenario s = open(20, 20, {0, 0}, {13, 7});
+    const Query sipp = solve(s, {{"any_angle", "0"}, {"plan_for_turns", "0"}, {"connectedness", "3"}});
+    ASSERT_EQ(sipp.status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NEAR(sipp.plan.cost(), 6.0 + 7.0 * std::sqrt(2.0), 1e-9);
+    EXPECT_FALSE(sipp.planner->getAnyAngle());
+    const Query aa = solve(s, {{"plan_for_turns", "0"}});
+    EXPECT_NEAR(aa.plan.cost(), std::hypot(13.0, 7.0), 1e-9);
+}
+
+TEST(AATSIPP, StatusCodes)
+{
+    Scenario s = open(5, 5, {0, 0}, {4, 4});
+    for (int r = 0; r < 5; ++r)
+        s.grid.setBlocked({2, r}, true);
+    Query q = solve(s);
+    EXPECT_EQ(q.status, ob::PlannerStatus::ABORT);
+    EXPECT_TRUE(q.planner->searchExhausted());
+
+    // Start in collision with an obstacle at t = 0.
+    Scenario c = open(5, 5, {0, 0}, {4, 4});
+    DynamicObstacle o;
+    o.id = "x";
+    o.radius = 0.5;
+    o.waypoints = {{0.0, 1.0, 4.5, 0.0}};
+    c.obstacles.push_back(o);
+    EXPECT_EQ(solve(c).status, ob::PlannerStatus::INVALID_START);
+
+    // Goal not at a cell centre.
+    Scenario g = open(5, 5, {0, 0}, {4, 4});
+    auto si = createSpaceInformation(std::make_shared<Scenario>(g));
+    auto pdef = createProblemDefinition(si);
+    ob::ScopedState<TimeAugmentedStateSpace> off(si);
+    off->set(2.2, 2.5, 0.0, 0.0);
+    pdef->setGoalState(off);
+    AATSIPP planner(si);
+    planner.setProblemDefinition(pdef);
+    EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+}
+
+TEST(AATSIPP, HonoursTheTerminationCondition)
+{
+    Scenario s = open(200, 200, {0, 0}, {0, 198});
+    for (int r = 1; r < 200; r += 2)
+        for (int c = (r % 4 == 1 ? 0 : 1); c < (r % 4 == 1 ? 199 : 200); ++c)
+            s.grid.setBlocked({c, r}, true);  // a long serpentine
+    auto si = createSpaceInformation(std::make_shared<Scenario>(s));
+    AATSIPP planner(si);
+    planner.setProblemDefinition(createProblemDefinition(si));
+    EXPECT_EQ(planner.solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
+}
+
+TEST(AATSIPP, RepeatedSolveClearAndPlannerData)
+{
+    Scenario s = open(10, 10, {0, 0}, {9, 9});
+    s.robot.goalHeading = 0.0;
+    auto si = createSpaceInformation(std::make_shared<Scenario>(s));
+    auto pdef = createProblemDefinition(si);
+    AATSIPP planner(si);
+    planner.setProblemDefinition(pdef);
+    ASSERT_EQ(planner.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const double first = planner.getSolutionCost();
+    ob::PlannerData data(si);
+    planner.getPlannerData(data);
+    EXPECT_GT(data.numVertices(), 1u);
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_EQ(data.properties.count("expansions INTEGER"), 1u);
+    planner.clear();
+    pdef->clearSolutionPaths();
+    ASSERT_EQ(planner.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner.getSolutionCost(), first);
+    EXPECT_GT(planner.getExpansions(), 0u);
+}
+
+// Seeded sweep: plans pass the independent verifier, respect the obstacle-free lower bound,
+// and the configurations are ordered SIPP >= AA-SIPP (both without turns).
+TEST(AATSIPP, RandomScenariosPassTheVerifier)
+{
+    std::mt19937 rng(1234);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int solved = 0;
+    for (int k = 0; k < 40; ++k)
+    {
+        Scenario s = open(14, 10, {0, 0}, {13, 9});
+        for (int c = 0; c < 14; ++c)
+            for (int r = 0; r < 10; ++r)
+                if (unit(rng) < 0.15)
+                    s.grid.setBlocked({c, r}, true);
+        s.grid.setBlocked(s.robot.start, false);
+        s.grid.setBlocked(s.robot.goal, false);
+        s.robot.startHeading = unit(rng) * 6.28 - 3.14;
+        if (unit(rng) < 0.5)
+            s.robot.goalHeading = unit(rng) * 6.28 - 3.14;
+        for (int i = 0; i < 6; ++i)
+        {
+            DynamicObstacle o;
+            o.id = std::to_string(i);
+            o.radius = 0.3 + 0.2 * unit(rng);
+            double t = 0.0;
+            auto freeCell = [&] {
+                for (;;)
+                {
+                    const Cell c{static_cast<int>(unit(rng) * 14), static_cast<int>(unit(rng) * 10)};
+                    if (!s.grid.isBlocked(c) && c != s.robot.start)
+                        return c;
+                }
+            };
+            Point2 p = s.grid.center(freeCell());
+            o.waypoints.push_back({t, p.x, p.y, 0.0});
+            for (int m = 0; m < 3; ++m)
+            {
+                const Point2 q = s.grid.center(freeCell());
+                t += std::hypot(q.x - p.x, q.y - p.y) / (0.5 + unit(rng));
+                o.waypoints.push_back({t, q.x, q.y, 0.0});
+                p = q;
+            }
+            s.obstacles.push_back(o);
+        }
+        const double inflate = k % 3 == 0 ? 0.1 : 0.0;
+        const std::string inf = std::to_string(inflate);
+        Query aat;
+        try
+        {
+            aat = solve(s, {{"inflate", inf}});
+        }
+        catch (const ScenarioError &)
+        {
+            continue;  // an obstacle generated inside a wall: not a query
+        }
+        if (aat.status != ob::PlannerStatus::EXACT_SOLUTION)
+            continue;
+        ++solved;
+        VerifierOptions vo;
+        vo.inflate = inflate;
+        const VerificationReport v = verifyPlan(s, aat.plan, vo);
+        EXPECT_TRUE(v.valid) << "instance " << k << ": " << (v.violations.empty() ? "" : v.violations.front());
+        const Point2 a = s.startPoint(), b = s.goalPoint();
+        EXPECT_GE(aat.plan.cost() + 1e-9, std::hypot(a.x - b.x, a.y - b.y) / s.robot.moveSpeed);
+
+        const Query aa = solve(s, {{"inflate", inf}, {"plan_for_turns", "0"}});
+        const Query sipp = solve(s, {{"inflate", inf}, {"plan_for_turns", "0"}, {"any_angle", "0"}});
+        ASSERT_EQ(aa.status, ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(sipp.status, ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_GE(sipp.plan.cost() + 1e-9, aa.plan.cost()) << "instance " << k;
+        EXPECT_GE(aat.plan.cost() + 1e-9, aa.plan.cost()) << "instance " << k;
+        vo.instantaneousTurns = true;
+        EXPECT_TRUE(verifyPlan(s, aa.plan, vo).valid) << "instance " << k;
+        EXPECT_TRUE(verifyPlan(s, sipp.plan, vo).valid) << "instance " << k;
+    }
+    EXPECT_GE(solved, 20);
+}

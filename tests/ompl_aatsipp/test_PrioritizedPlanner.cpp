@@ -1,0 +1,123 @@
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "ompl_aatsipp/PlanVerifier.h"
+#include "ompl_aatsipp/PrioritizedPlanner.h"
+
+using namespace ompl_aatsipp;
+
+namespace
+{
+    // A warehouse-like grid: shelves of 1x6 cells with aisles between them.
+    Grid shelves(int w, int h)
+    {
+        Grid g(w, h);
+        for (int r = 2; r < h - 2; r += 3)
+            for (int c = 3; c < w - 3; ++c)
+                if ((c - 3) % 8 < 6)
+                    g.setBlocked({c, r}, true);
+        return g;
+    }
+
+    std::vector<RobotTask> randomTasks(const Grid &g, int n, std::uint32_t seed)
+    {
+        std::mt19937 rng(seed);
+        std::uniform_int_distribution<int> col(0, g.width() - 1), row(0, g.height() - 1);
+        std::set<std::pair<int, int>> starts, goals;
+        std::vector<RobotTask> tasks;
+        while (static_cast<int>(tasks.size()) < n)
+        {
+            const Cell s{col(rng), row(rng)}, e{col(rng), row(rng)};
+            if (g.isBlocked(s) || g.isBlocked(e) || s == e || starts.count({s.col, s.row}) || goals.count({e.col, e.row}))
+                continue;
+            starts.insert({s.col, s.row});
+            goals.insert({e.col, e.row});
+            RobotTask t;
+            t.id = std::to_string(tasks.size());
+            t.robot.start = s;
+            t.robot.goal = e;
+            tasks.push_back(t);
+        }
+        return tasks;
+    }
+}
+
+TEST(PrioritizedPlanner, FleetIsPairwiseCollisionFree)
+{
+    const Grid g = shelves(40, 26);
+    const auto tasks = randomTasks(g, 40, 11);
+    PrioritizedOptions opt;
+    opt.settings.connectedness = 3;
+    const PrioritizedResult r = planPrioritized(g, {}, tasks, opt);
+    ASSERT_TRUE(r.allSolved()) << r.solved << " of " << tasks.size();
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+    {
+        Scenario s;
+        s.grid = g;
+        s.robot = tasks[i].robot;
+        for (std::size_t j = 0; j < tasks.size(); ++j)
+            if (j != i)
+                s.obstacles.push_back(asObstacle(tasks[j].id, tasks[j].robot.radius, *r.plans[j]));
+        const VerificationReport v = verifyPlan(s, *r.plans[i]);
+        EXPECT_TRUE(v.valid) << "robot " << i << ": " << (v.violations.empty() ? "" : v.violations.front());
+    }
+}
+
+TEST(PrioritizedPlanner, OrdersAreDeterministicForASeed)
+{
+    const Grid g = shelves(30, 20);
+    const auto tasks = randomTasks(g, 15, 5);
+    PrioritizedOptions opt;
+    opt.order = PrioritizedOptions::Order::Random;
+    opt.seed = 42;
+    const auto a = planPrioritized(g, {}, tasks, opt), b = planPrioritized(g, {}, tasks, opt);
+    EXPECT_EQ(a.order, b.order);
+    ASSERT_EQ(a.solved, b.solved);
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+        if (a.plans[i])
+        {
+            EXPECT_EQ(a.plans[i]->cost(), b.plans[i]->cost());
+        }
+    opt.order = PrioritizedOptions::Order::ShortestFirst;
+    const auto c = planPrioritized(g, {}, tasks, opt);
+    for (std::size_t k = 1; k < c.order.size(); ++k)
+    {
+        const auto len = [&](std::size_t i) {
+            const Point2 p = g.center(tasks[i].robot.start), q = g.center(tasks[i].robot.goal);
+            return std::hypot(p.x - q.x, p.y - q.y);
+        };
+        if (c.tries == 1)
+        {
+            EXPECT_LE(len(c.order[k - 1]), len(c.order[k]));
+        }
+    }
+}
+
+TEST(PrioritizedPlanner, ReorderingRescuesABlockedRobot)
+{
+    // A 1-wide dead-end corridor: robot "deep" must get to the end before robot "near" parks in front of it.
+    Grid g(6, 3);
+    for (int c = 0; c < 6; ++c)
+    {
+        g.setBlocked({c, 0}, true);
+        g.setBlocked({c, 2}, true);
+    }
+    RobotTask near, deep;
+    near.id = "near";
+    near.robot.start = {0, 1};
+    near.robot.goal = {4, 1};
+    deep.id = "deep";
+    deep.robot.start = {1, 1};
+    deep.robot.goal = {5, 1};
+    PrioritizedOptions opt;
+    opt.reorderOnFailure = false;
+    // near first parks at (4,1) forever: deep can never reach (5,1).
+    EXPECT_EQ(planPrioritized(g, {}, {near, deep}, opt).solved, 1u);
+    opt.reorderOnFailure = true;
+    const auto r = planPrioritized(g, {}, {near, deep}, opt);
+    EXPECT_TRUE(r.allSolved());
+    EXPECT_EQ(r.tries, 2u);
+    EXPECT_EQ(r.order.front(), 1u);
+}
