@@ -1,1 +1,12 @@
-# examples: added with the command-line tool
+find_package(CLI11 REQUIRED)
+
+add_executable(aatsipp aatsipp/main.cpp)
+target_link_libraries(aatsipp PRIVATE ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io ompl_aatsipp::control CLI11::CLI11)
+install(TARGETS aatsipp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+foreach(example 01_plan 02_plan_with_turns 03_track)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE ompl_aatsipp::ompl_aatsipp ompl_aatsipp::control)
+  target_compile_definitions(example_${example} PRIVATE OMPL_AATSIPP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endforeach()
+target_link_libraries(example_03_track PRIVATE ompl_aatsipp::io)

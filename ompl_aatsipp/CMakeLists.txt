@@ -13,13 +13,14 @@ add_library(ompl_aatsipp
   src/SippSearch.cpp
   src/AATSIPP.cpp
   src/PrioritizedPlanner.cpp
+  src/ControlAdapter.cpp
 )
 add_library(ompl_aatsipp::ompl_aatsipp ALIAS ompl_aatsipp)
 target_compile_features(ompl_aatsipp PUBLIC cxx_std_17)
 target_include_directories(ompl_aatsipp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_aatsipp PUBLIC ompl::ompl fcl Eigen3::Eigen Boost::boost)
+target_link_libraries(ompl_aatsipp PUBLIC ompl_aatsipp::control ompl::ompl fcl Eigen3::Eigen Boost::boost)
 set_target_properties(ompl_aatsipp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 install(TARGETS ompl_aatsipp EXPORT ompl_aatsippTargets

@@ -67,12 +67,12 @@ namespace ompl_aatsipp
 
         ompl::base::State *state = si->allocState();
         const Point2 start = scenario->startPoint();
-        state->as<StateType>()->set(start.x, start.y, scenario->robot.startHeading, 0.0);
+        state->as<StateType>()->set(start.x, start.y, wrapAngle(scenario->robot.startHeading), 0.0);
         pdef->addStartState(state);
 
         // Time is free at the goal; the goal state's t = 0 only matters to planners that sample it.
         const Point2 goal = scenario->goalPoint();
-        state->as<StateType>()->set(goal.x, goal.y, scenario->robot.goalHeading.value_or(0.0), 0.0);
+        state->as<StateType>()->set(goal.x, goal.y, wrapAngle(scenario->robot.goalHeading.value_or(0.0)), 0.0);
         auto spaceTimeGoal = std::make_shared<SpaceTimeGoal>(si);
         spaceTimeGoal->setState(state);
         spaceTimeGoal->setHeading(scenario->robot.goalHeading);
@@ -113,7 +113,7 @@ namespace ompl_aatsipp
         ompl::base::State *state = si->allocState();
         for (const TimedPose &w : plan.waypoints)
         {
-            state->as<StateType>()->set(w.x, w.y, w.yaw, w.t);
+            state->as<StateType>()->set(w.x, w.y, wrapAngle(w.yaw), w.t);
             path.append(state);
         }
         si->freeState(state);

@@ -1,0 +1,325 @@
+// aatsipp: plan, verify and execute on a scenario from the command line, using the public API only.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "control/ReportWriter.h"
+#include "control/Tracker.h"
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/ControlAdapter.h"
+#include "ompl_aatsipp/PlanVerifier.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/LoadScenario.h"
+#include "ompl_aatsipp/io/PlanJson.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace ctl = ompl_aatsipp::control;
+using namespace ompl_aatsipp;
+
+namespace
+{
+    struct InputOptions
+    {
+        std::string scenario;  // .json or AA-SIPP-m .xml
+        io::AASippMFiles split;
+        std::size_t agent = 0;
+        bool replayLog = false;
+    };
+
+    struct PlanOptions
+    {
+        std::optional<bool> anyAngle, planForTurns;
+        std::optional<unsigned int> connectedness;
+        std::optional<double> inflate;
+        double timeLimit = 10.0;
+    };
+
+    struct TrackOptions
+    {
+        ctl::TrackerParams tracker;
+        ctl::IntegratorParams integrator;
+        bool paperVx = false;
+    };
+
+    void addInput(CLI::App *cmd, InputOptions &in)
+    {
+        cmd->add_option("scenario", in.scenario, "scenario file: .json, or AA-SIPP-m all-in-one .xml or log");
+        cmd->add_option("--map", in.split.map, "AA-SIPP-m map file (split instance)");
+        cmd->add_option("--task", in.split.task, "AA-SIPP-m task file (split instance)");
+        cmd->add_option("--config", in.split.config, "AA-SIPP-m config file (split instance)");
+        cmd->add_option("--obstacles", in.split.obstacles, "AA-SIPP-m dynamic obstacles file (split instance)");
+        cmd->add_option("--agent", in.agent, "which agent of an AA-SIPP-m task plans (default 0)");
+        cmd->add_flag("--replay-log", in.replayLog, "add the logged paths of agents 0..agent-1 as dynamic obstacles");
+    }
+
+    void addPlanning(CLI::App *cmd, PlanOptions &p)
+    {
+        cmd->add_option("--any-angle", p.anyAngle, "any-angle shortcuts (0 = SIPP); default: the scenario's");
+        cmd->add_option("--plan-for-turns", p.planForTurns, "count turn durations (0 = AA-SIPP); default: the scenario's");
+        cmd->add_option("--connectedness", p.connectedness, "2^k neighbourhood, k in 2..5; default: the scenario's");
+        cmd->add_option("--inflate", p.inflate, "extra clearance from dynamic obstacles, m; default: the scenario's");
+        cmd->add_option("--time-limit", p.timeLimit, "planning time limit, s")->capture_default_str();
+    }
+
+    void addTracking(CLI::App *cmd, TrackOptions &t)
+    {
+        cmd->add_option("--a-max", t.tracker.aMax, "acceleration limit, m/s^2")->capture_default_str();
+        cmd->add_option("--v-max", t.tracker.vMax, "speed limit, m/s")->capture_default_str();
+        cmd->add_option("--l1", t.tracker.lambda1, "first pole of the error dynamics, 1/s")->capture_default_str();
+        cmd->add_option("--l2", t.tracker.lambda2, "second pole of the error dynamics, 1/s")->capture_default_str();
+        cmd->add_flag("--feed-forward", t.tracker.feedForward, "add the reference acceleration to the paper's law");
+        cmd->add_flag("--paper-vx", t.paperVx, "on infeasible segments use the paper's v_x = v_max (exceeds the limits)");
+        cmd->add_option("--step", t.integrator.step, "RK4 step, s")->capture_default_str();
+        cmd->add_flag("--adaptive", "integrate with adaptive Dormand-Prince instead of RK4")
+            ->each([&t](const std::string &) { t.integrator.method = ctl::IntegrationMethod::DormandPrince5; });
+        cmd->add_option("--sample-step", t.integrator.sampleStep, "report time grid, s")->capture_default_str();
+    }
+
+    Scenario loadInput(const InputOptions &in)
+    {
+        if (!in.split.map.empty() || !in.split.task.empty())
+        {
+            if (!in.scenario.empty())
+                throw std::invalid_argument("give either a scenario file or --map/--task, not both");
+            if (in.split.map.empty() || in.split.task.empty())
+                throw std::invalid_argument("a split AA-SIPP-m instance needs both --map and --task");
+            Scenario s = io::scenarioForAgent(io::readAASippM(in.split), in.agent, in.replayLog);
+            s.validate();
+            return s;
+        }
+        if (in.scenario.empty())
+            throw std::invalid_argument("no scenario given (a file, or --map and --task)");
+        io::LoadOptions lo;
+        lo.agentIndex = in.agent;
+        lo.replayEarlierLoggedAgents = in.replayLog;
+        return io::loadScenario(in.scenario, lo);
+    }
+
+    struct PlanOutcome
+    {
+        ob::PlannerStatus status;
+        std::optional<Plan> plan;
+        unsigned long long expansions = 0, generated = 0;
+        double seconds = 0.0;
+        double inflate = 0.0;
+    };
+
+    PlanOutcome plan(const std::shared_ptr<const Scenario> &scenario, const PlanOptions &p)
+    {
+        auto si = createSpaceInformation(scenario);
+        auto pdef = createProblemDefinition(si);
+        auto planner = std::make_shared<AATSIPP>(si);
+        planner->applySettings(scenario->settings);
+        if (p.anyAngle)
+            planner->setAnyAngle(*p.anyAngle);
+        if (p.planForTurns)
+            planner->setPlanForTurns(*p.planForTurns);
+        if (p.connectedness)
+            planner->setConnectedness(*p.connectedness);
+        if (p.inflate)
+            planner->setInflate(*p.inflate);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+
+        PlanOutcome out;
+        const auto begin = std::chrono::steady_clock::now();
+        out.status = planner->solve(p.timeLimit);
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        out.expansions = planner->getExpansions();
+        out.generated = planner->getGeneratedStates();
+        out.inflate = planner->getInflate();
+        if (out.status == ob::PlannerStatus::EXACT_SOLUTION)
+            out.plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
+        std::printf("status:      %s\n", out.status.asString().c_str());
+        std::printf("planner:     AATSIPP any_angle=%d plan_for_turns=%d connectedness=%u inflate=%g\n", planner->getAnyAngle(),
+                    planner->getPlanForTurns(), planner->getConnectedness(), planner->getInflate());
+        if (out.plan)
+            std::printf("cost:        %.6f s (arrival time), %zu waypoints\n", out.plan->cost(), out.plan->waypoints.size());
+        else if (planner->searchExhausted())
+            std::printf("no path exists for this query\n");
+        std::printf("expansions:  %llu\ngenerated:   %llu\ntime:        %.3f ms\n", out.expansions, out.generated, out.seconds * 1e3);
+        return out;
+    }
+
+    bool verify(const Scenario &scenario, const Plan &p, double inflate, bool instantTurns)
+    {
+        VerifierOptions vo;
+        vo.inflate = inflate;
+        vo.instantaneousTurns = instantTurns;
+        const VerificationReport v = verifyPlan(scenario, p, vo);
+        std::printf("verified:    %s (static clearance %.4f m, dynamic clearance %.4f m at t = %.3f s%s%s)\n",
+                    v.valid ? "valid" : "INVALID", v.minStaticClearance, v.minDynamicClearance, v.minDynamicClearanceTime,
+                    v.minDynamicClearanceObstacle.empty() ? "" : ", obstacle ", v.minDynamicClearanceObstacle.c_str());
+        for (const std::string &msg : v.violations)
+            std::printf("  violation: %s\n", msg.c_str());
+        return v.valid;
+    }
+
+    ctl::ExecutionReport execute(const std::shared_ptr<const Scenario> &scenario, const Plan &p, TrackOptions t)
+    {
+        if (t.paperVx)
+            t.tracker.infeasiblePolicy = ctl::InfeasibleSegmentPolicy::PaperMaxVelocity;
+        const ctl::Tracker tracker(t.tracker, t.integrator);
+        const ScenarioWorkspace workspace(scenario);
+        const auto begin = std::chrono::steady_clock::now();
+        ctl::ExecutionReport r = tracker.execute(toPlannedPath(p), &workspace);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+        std::printf("execution:   a_max=%g m/s^2 v_max=%g m/s l1=%g l2=%g feed_forward=%d (%.2f ms)\n", t.tracker.aMax,
+                    t.tracker.vMax, t.tracker.lambda1, t.tracker.lambda2, t.tracker.feedForward, ms);
+        std::printf("RMSE1:       %.5f m (executed vs planned), max %.4f m at t = %.2f s\n", r.rmse1, r.maxDeviation1,
+                    r.maxDeviation1Time);
+        std::printf("RMSE2:       %.5f m (executed vs reference), max %.4f m at t = %.2f s\n", r.rmse2, r.maxDeviation2,
+                    r.maxDeviation2Time);
+        std::printf("limits:      reference |v| %.3f, |a| %.3f; executed |v| %.3f, |a| %.3f (limits %g, %g)%s\n",
+                    r.limits.referenceMaxSpeed, r.limits.referenceMaxAcceleration, r.limits.executedMaxSpeed,
+                    r.limits.executedMaxAcceleration, r.limits.vMax, r.limits.aMax,
+                    r.limits.referenceWithinLimits && r.limits.executedWithinLimits ? "" : "  EXCEEDED");
+        if (r.collision)
+        {
+            std::printf("collisions:  %zu (min dynamic clearance %.4f m, min static clearance %.4f m)\n",
+                        r.collision->collisions.size(), r.collision->minDynamicClearance, r.collision->minStaticClearance);
+            for (const ctl::CollisionRecord &c : r.collision->collisions)
+                std::printf("  %s '%s' t = %.3f .. %.3f s, depth %.4f m at t = %.3f s\n",
+                            c.kind == ctl::CollisionKind::Dynamic ? "obstacle" : "static", c.obstacleId.c_str(), c.startTime,
+                            c.endTime, c.depth, c.deepestTime);
+        }
+        std::printf("success:     %s\n", r.success ? "yes (collision-free)" : "no");
+        return r;
+    }
+
+    void writeReport(const ctl::ExecutionReport &r, const std::string &csv, const std::string &json)
+    {
+        if (!csv.empty())
+        {
+            std::ofstream out(csv);
+            if (!out)
+                throw std::runtime_error("cannot write " + csv);
+            ctl::writeCsv(r, out);
+            std::printf("wrote %s\n", csv.c_str());
+        }
+        if (!json.empty())
+        {
+            std::ofstream out(json);
+            if (!out)
+                throw std::runtime_error("cannot write " + json);
+            ctl::writeJson(r, out);
+            std::printf("wrote %s\n", json.c_str());
+        }
+    }
+
+    io::PlanMetadata metadata(const PlanOutcome &o)
+    {
+        io::PlanMetadata m;
+        m.status = o.status.asString();
+        m.planner = "AATSIPP";
+        if (o.plan)
+            m.cost = o.plan->cost();
+        m.expansions = o.expansions;
+        m.planningTime = o.seconds;
+        return m;
+    }
+}
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    CLI::App app{"aatsipp: AAt-SIPP planning and flatness-based path following on grid scenarios"};
+    app.require_subcommand(1);
+
+    InputOptions in;
+    PlanOptions po;
+    TrackOptions to;
+    std::string planOut, planIn, csvOut, jsonOut, outDir;
+
+    CLI::App *planCmd = app.add_subcommand("plan", "plan one query and write the plan as JSON");
+    addInput(planCmd, in);
+    addPlanning(planCmd, po);
+    planCmd->add_option("-o,--output", planOut, "plan file to write (.json)");
+
+    CLI::App *verifyCmd = app.add_subcommand("verify", "check a plan against a scenario in continuous time");
+    addInput(verifyCmd, in);
+    verifyCmd->add_option("--plan", planIn, "plan file (.json)")->required();
+    double verifyInflate = 0.0;
+    bool instantTurns = false;
+    verifyCmd->add_option("--inflate", verifyInflate, "clearance to demand beyond contact, m");
+    verifyCmd->add_flag("--instantaneous-turns", instantTurns, "accept turns that take no time (AA-SIPP plans)");
+
+    CLI::App *execCmd = app.add_subcommand("execute", "execute a plan with the flatness-based controller");
+    addInput(execCmd, in);
+    execCmd->add_option("--plan", planIn, "plan file (.json)")->required();
+    addTracking(execCmd, to);
+    execCmd->add_option("--csv", csvOut, "executed/reference/planned trajectory as CSV");
+    execCmd->add_option("--json", jsonOut, "execution report as JSON");
+
+    CLI::App *runCmd = app.add_subcommand("run", "plan, verify and execute; write everything to a folder");
+    addInput(runCmd, in);
+    addPlanning(runCmd, po);
+    addTracking(runCmd, to);
+    runCmd->add_option("--output", outDir, "folder for plan.json, execution.csv, execution.json");
+
+    CLI11_PARSE(app, argc, argv);
+
+    try
+    {
+        if (*planCmd)
+        {
+            auto scenario = std::make_shared<const Scenario>(loadInput(in));
+            const PlanOutcome o = plan(scenario, po);
+            if (!o.plan)
+                return 1;
+            verify(*scenario, *o.plan, o.inflate, po.planForTurns.value_or(scenario->settings.planForTurns) == false);
+            if (!planOut.empty())
+            {
+                io::writePlanJson(planOut, *o.plan, metadata(o));
+                std::printf("wrote %s\n", planOut.c_str());
+            }
+            return 0;
+        }
+        if (*verifyCmd)
+        {
+            const Scenario scenario = loadInput(in);
+            return verify(scenario, io::readPlanJson(planIn).plan, verifyInflate, instantTurns) ? 0 : 1;
+        }
+        if (*execCmd)
+        {
+            auto scenario = std::make_shared<const Scenario>(loadInput(in));
+            const ctl::ExecutionReport r = execute(scenario, io::readPlanJson(planIn).plan, to);
+            writeReport(r, csvOut, jsonOut);
+            return r.success ? 0 : 3;
+        }
+        if (*runCmd)
+        {
+            auto scenario = std::make_shared<const Scenario>(loadInput(in));
+            std::printf("scenario:    %s, %dx%d grid, %zu dynamic obstacles\n", scenario->name.c_str(), scenario->grid.width(),
+                        scenario->grid.height(), scenario->obstacles.size());
+            const PlanOutcome o = plan(scenario, po);
+            if (!o.plan)
+                return 1;
+            verify(*scenario, *o.plan, o.inflate, po.planForTurns.value_or(scenario->settings.planForTurns) == false);
+            const ctl::ExecutionReport r = execute(scenario, *o.plan, to);
+            if (!outDir.empty())
+            {
+                std::filesystem::create_directories(outDir);
+                io::writePlanJson(outDir + "/plan.json", *o.plan, metadata(o));
+                std::printf("wrote %s/plan.json\n", outDir.c_str());
+                writeReport(r, outDir + "/execution.csv", outDir + "/execution.json");
+            }
+            return 0;
+        }
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "aatsipp: error: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}

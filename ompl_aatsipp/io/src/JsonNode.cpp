@@ -1,0 +1,161 @@
+#include "JsonNode.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ompl_aatsipp/io/FormatError.h"
+
+namespace ompl_aatsipp::io::detail
+{
+    namespace
+    {
+        /** JSON pointer escaping (RFC 6901). */
+        std::string escapeKey(const std::string &key)
+        {
+            std::string out;
+            for (char c : key)
+                out += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+            return out;
+        }
+
+        std::string describe(const Json &v)
+        {
+            std::string text = v.dump();
+            if (text.size() > 40)
+                text = text.substr(0, 37) + "...";
+            if (v.is_null())
+                return "null";
+            return std::string(v.is_number() ? "number" : v.type_name()) + " " + text;
+        }
+    }
+
+    Json parseJson(const std::string &text, const std::string &file)
+    {
+        try
+        {
+            return Json::parse(text);
+        }
+        catch (const Json::parse_error &e)
+        {
+            const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+            const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), '\n');
+            // nlohmann's message starts "[json.exception.parse_error.101] parse error at line L, column C: ".
+            std::string what = e.what();
+            const std::size_t at = what.find("column ");
+            const std::size_t colon = at == std::string::npos ? std::string::npos : what.find(": ", at);
+            if (colon != std::string::npos)
+                what = what.substr(colon + 2);
+            throw FormatError(file, std::to_string(line), "malformed JSON (" + what + ")");
+        }
+    }
+
+    JsonNode::JsonNode(const Json &value, std::string pointer, const std::string &file)
+      : value_(&value), pointer_(std::move(pointer)), file_(&file)
+    {
+    }
+
+    void JsonNode::fail(const std::string &detail) const { throw FormatError(*file_, pointer_, detail); }
+
+    void JsonNode::wrongType(const char *expected) const
+    {
+        fail(std::string("expected ") + expected + ", got " + describe(*value_));
+    }
+
+    void JsonNode::requireObject() const
+    {
+        if (!value_->is_object())
+            wrongType("an object");
+    }
+
+    JsonNode JsonNode::at(const char *key) const
+    {
+        std::optional<JsonNode> n = find(key);
+        if (!n)
+            fail(std::string("missing required key \"") + key + "\"");
+        return *n;
+    }
+
+    std::optional<JsonNode> JsonNode::find(const char *key) const
+    {
+        requireObject();
+        const auto it = value_->find(key);
+        if (it == value_->end())
+            return std::nullopt;
+        return JsonNode(*it, pointer_ + "/" + escapeKey(key), *file_);
+    }
+
+    JsonNode JsonNode::at(std::size_t index) const
+    {
+        size();
+        return JsonNode((*value_)[index], pointer_ + "/" + std::to_string(index), *file_);
+    }
+
+    std::size_t JsonNode::size() const
+    {
+        if (!value_->is_array())
+            wrongType("an array");
+        return value_->size();
+    }
+
+    void JsonNode::allowOnly(std::initializer_list<const char *> keys) const
+    {
+        requireObject();
+        for (const auto &item : value_->items())
+            if (std::none_of(keys.begin(), keys.end(), [&](const char *k) { return item.key() == k; }))
+                fail("unknown key \"" + item.key() + "\"");
+    }
+
+    double JsonNode::number() const
+    {
+        if (!value_->is_number())
+            wrongType("a number");
+        const double v = value_->get<double>();
+        if (!std::isfinite(v))
+            fail("expected a finite number, got " + describe(*value_));
+        return v;
+    }
+
+    int JsonNode::integer() const
+    {
+        if (!value_->is_number_integer())
+            wrongType("an integer");
+        if (value_->is_number_unsigned() ? value_->get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                                         : value_->get<std::int64_t>() < std::numeric_limits<int>::min() ||
+                                               value_->get<std::int64_t>() > std::numeric_limits<int>::max())
+            fail("integer " + value_->dump() + " is out of range");
+        return value_->get<int>();
+    }
+
+    std::uint64_t JsonNode::unsignedInteger() const
+    {
+        if (!value_->is_number_integer() || (!value_->is_number_unsigned() && value_->get<std::int64_t>() < 0))
+            wrongType("a non-negative integer");
+        return value_->get<std::uint64_t>();
+    }
+
+    bool JsonNode::boolean() const
+    {
+        if (!value_->is_boolean())
+            wrongType("a boolean");
+        return value_->get<bool>();
+    }
+
+    std::string JsonNode::string() const
+    {
+        if (!value_->is_string())
+            wrongType("a string");
+        return value_->get<std::string>();
+    }
+
+    void JsonNode::requireHeader(const std::string &format, int version) const
+    {
+        const JsonNode f = at("format");
+        if (f.string() != format)
+            f.fail("expected \"" + format + "\", got \"" + f.string() + "\"");
+        const JsonNode v = at("version");
+        if (v.integer() != version)
+            v.fail("unsupported version " + std::to_string(v.integer()) + ", this library reads version " +
+                   std::to_string(version));
+    }
+}

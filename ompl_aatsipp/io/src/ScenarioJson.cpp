@@ -1,0 +1,217 @@
+#include "ompl_aatsipp/io/ScenarioJson.h"
+
+#include <cmath>
+
+#include "JsonNode.h"
+#include "Text.h"
+#include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/FormatError.h"
+#include "ompl_aatsipp/io/MovingAi.h"
+
+namespace ompl_aatsipp::io
+{
+    namespace
+    {
+        using detail::Json;
+        using detail::JsonNode;
+
+        double finite(double v, const std::string &field)
+        {
+            if (!std::isfinite(v))
+                throw ScenarioError("cannot write " + field + " = " + detail::formatNumber(v) + " to JSON: not finite");
+            return v;
+        }
+
+        Json cellJson(Cell c) { return Json{{"col", c.col}, {"row", c.row}}; }
+
+        Cell readCell(const JsonNode &n)
+        {
+            n.allowOnly({"col", "row"});
+            return {n.at("col").integer(), n.at("row").integer()};
+        }
+
+        Grid gridFromRows(const JsonNode &rows, double cellSize)
+        {
+            const std::size_t height = rows.size();
+            if (height == 0)
+                rows.fail("the grid has no rows");
+            const std::size_t width = rows.at(std::size_t{0}).string().size();
+            if (width == 0)
+                rows.at(std::size_t{0}).fail("the first row is empty");
+            Grid grid(static_cast<int>(width), static_cast<int>(height), cellSize);
+            for (std::size_t r = 0; r < height; ++r)
+            {
+                const JsonNode row = rows.at(r);
+                const std::string text = row.string();
+                if (text.size() != width)
+                    row.fail("row has " + std::to_string(text.size()) + " cells, expected " + std::to_string(width) +
+                             " like row 0");
+                for (std::size_t c = 0; c < width; ++c)
+                {
+                    if (text[c] != '.' && text[c] != '@')
+                        row.fail("character '" + std::string(1, text[c]) + "' at column " + std::to_string(c) +
+                                 " is neither '.' (free) nor '@' (blocked)");
+                    grid.setBlocked({static_cast<int>(c), static_cast<int>(r)}, text[c] == '@');
+                }
+            }
+            return grid;
+        }
+
+        Grid withCellSize(const Grid &g, double cellSize)
+        {
+            Grid out(g.width(), g.height(), cellSize);
+            for (std::size_t i = 0; i < g.numCells(); ++i)
+                out.setBlocked(g.cellOf(i), g.isBlocked(g.cellOf(i)));
+            return out;
+        }
+
+        Grid readGrid(const JsonNode &n, const std::string &sourceName)
+        {
+            n.allowOnly({"cellSize", "rows", "map"});
+            const std::optional<JsonNode> cellSizeNode = n.find("cellSize");
+            const double cellSize = cellSizeNode ? cellSizeNode->number() : 1.0;
+            if (cellSize <= 0.0)
+                cellSizeNode->fail("cell size must be positive, got " + detail::formatNumber(cellSize));
+            const std::optional<JsonNode> rows = n.find("rows");
+            const std::optional<JsonNode> map = n.find("map");
+            if (rows.has_value() == map.has_value())
+                n.fail("give exactly one of \"rows\" and \"map\"");
+            if (rows)
+                return gridFromRows(*rows, cellSize);
+
+            // A referenced map keeps its own cell size unless "cellSize" overrides it.
+            const std::string path = detail::siblingPath(sourceName, map->string());
+            const std::string ext = detail::extensionOf(path);
+            if (ext == ".map")
+                return readMovingAiMap(path, cellSize);
+            if (ext == ".xml")
+            {
+                const Grid g = readAASippMMap(path);
+                return cellSizeNode ? withCellSize(g, cellSize) : g;
+            }
+            map->fail("map file \"" + map->string() + "\" is neither a MovingAI .map nor an AA-SIPP-m .xml");
+        }
+
+        RobotSpec readRobot(const JsonNode &n)
+        {
+            n.allowOnly({"radius", "moveSpeed", "rotationSpeed", "start", "goal", "startHeading", "goalHeading"});
+            RobotSpec r;
+            r.radius = n.at("radius").number();
+            r.moveSpeed = n.at("moveSpeed").number();
+            r.rotationSpeed = n.at("rotationSpeed").number();
+            r.start = readCell(n.at("start"));
+            r.goal = readCell(n.at("goal"));
+            r.startHeading = n.at("startHeading").number();
+            if (const auto g = n.find("goalHeading"); g && !g->isNull())
+                r.goalHeading = g->number();
+            return r;
+        }
+
+        DynamicObstacle readObstacle(const JsonNode &n)
+        {
+            n.allowOnly({"id", "radius", "waypoints"});
+            DynamicObstacle o;
+            if (const auto id = n.find("id"))
+                o.id = id->string();
+            o.radius = n.at("radius").number();
+            const JsonNode w = n.at("waypoints");
+            for (std::size_t i = 0; i < w.size(); ++i)
+            {
+                const JsonNode p = w.at(i);
+                p.allowOnly({"t", "x", "y", "yaw"});
+                o.waypoints.push_back({p.at("t").number(), p.at("x").number(), p.at("y").number(), p.at("yaw").number()});
+            }
+            return o;
+        }
+
+        PlannerSettings readSettings(const JsonNode &n)
+        {
+            n.allowOnly({"anyAngle", "planForTurns", "connectedness", "inflate"});
+            PlannerSettings s;
+            if (const auto v = n.find("anyAngle"))
+                s.anyAngle = v->boolean();
+            if (const auto v = n.find("planForTurns"))
+                s.planForTurns = v->boolean();
+            if (const auto v = n.find("connectedness"))
+                s.connectedness = v->integer();
+            if (const auto v = n.find("inflate"))
+                s.inflate = v->number();
+            return s;
+        }
+    }
+
+    std::string scenarioToJson(const Scenario &s)
+    {
+        Json rows = Json::array();
+        for (int r = 0; r < s.grid.height(); ++r)
+        {
+            std::string row;
+            for (int c = 0; c < s.grid.width(); ++c)
+                row += s.grid.isBlocked({c, r}) ? '@' : '.';
+            rows.push_back(row);
+        }
+        const RobotSpec &r = s.robot;
+        Json robot = {{"radius", finite(r.radius, "robot.radius")},
+                      {"moveSpeed", finite(r.moveSpeed, "robot.moveSpeed")},
+                      {"rotationSpeed", finite(r.rotationSpeed, "robot.rotationSpeed")},
+                      {"start", cellJson(r.start)},
+                      {"goal", cellJson(r.goal)},
+                      {"startHeading", finite(r.startHeading, "robot.startHeading")},
+                      {"goalHeading", r.goalHeading ? Json(finite(*r.goalHeading, "robot.goalHeading")) : Json(nullptr)}};
+        Json obstacles = Json::array();
+        for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+        {
+            const DynamicObstacle &o = s.obstacles[i];
+            const std::string name = "obstacles[" + std::to_string(i) + "]";
+            Json waypoints = Json::array();
+            for (std::size_t k = 0; k < o.waypoints.size(); ++k)
+            {
+                const TimedPose &w = o.waypoints[k];
+                const std::string at = name + ".waypoints[" + std::to_string(k) + "]";
+                waypoints.push_back({{"t", finite(w.t, at + ".t")},
+                                     {"x", finite(w.x, at + ".x")},
+                                     {"y", finite(w.y, at + ".y")},
+                                     {"yaw", finite(w.yaw, at + ".yaw")}});
+            }
+            obstacles.push_back({{"id", o.id}, {"radius", finite(o.radius, name + ".radius")}, {"waypoints", waypoints}});
+        }
+        const Json doc = {{"format", kScenarioJsonFormat},
+                          {"version", kScenarioJsonVersion},
+                          {"name", s.name},
+                          {"grid", {{"cellSize", finite(s.grid.cellSize(), "grid.cellSize")}, {"rows", rows}}},
+                          {"robot", robot},
+                          {"obstacles", obstacles},
+                          {"settings",
+                           {{"anyAngle", s.settings.anyAngle},
+                            {"planForTurns", s.settings.planForTurns},
+                            {"connectedness", s.settings.connectedness},
+                            {"inflate", finite(s.settings.inflate, "settings.inflate")}}}};
+        return doc.dump(2) + "\n";
+    }
+
+    void writeScenarioJson(const std::string &path, const Scenario &scenario)
+    {
+        detail::writeFile(path, scenarioToJson(scenario));
+    }
+
+    Scenario scenarioFromJson(const std::string &text, const std::string &sourceName)
+    {
+        const Json doc = detail::parseJson(text, sourceName);
+        const JsonNode root(doc, "", sourceName);
+        root.allowOnly({"format", "version", "name", "grid", "robot", "obstacles", "settings"});
+        root.requireHeader(kScenarioJsonFormat, kScenarioJsonVersion);
+        Scenario s;
+        if (const auto name = root.find("name"))
+            s.name = name->string();
+        s.grid = readGrid(root.at("grid"), sourceName);
+        s.robot = readRobot(root.at("robot"));
+        if (const auto obstacles = root.find("obstacles"))
+            for (std::size_t i = 0; i < obstacles->size(); ++i)
+                s.obstacles.push_back(readObstacle(obstacles->at(i)));
+        if (const auto settings = root.find("settings"))
+            s.settings = readSettings(*settings);
+        return s;
+    }
+
+    Scenario readScenarioJson(const std::string &path) { return scenarioFromJson(detail::readFile(path), path); }
+}

@@ -1,0 +1,116 @@
+#include "Text.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ompl_aatsipp/io/FormatError.h"
+
+namespace ompl_aatsipp::io::detail
+{
+    std::string readFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw FormatError(path, "", "cannot open file");
+        std::ostringstream s;
+        s << in.rdbuf();
+        if (in.bad())
+            throw FormatError(path, "", "cannot read file");
+        return s.str();
+    }
+
+    void writeFile(const std::string &path, const std::string &text)
+    {
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.flush();
+        if (!out)
+            throw FormatError(path, "", "cannot write file");
+    }
+
+    std::string_view trim(std::string_view s)
+    {
+        const auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+        while (!s.empty() && blank(s.front()))
+            s.remove_prefix(1);
+        while (!s.empty() && blank(s.back()))
+            s.remove_suffix(1);
+        return s;
+    }
+
+    std::optional<double> parseDouble(std::string_view s)
+    {
+        s = trim(s);
+        // from_chars rejects a leading '+', which hand-written files sometimes carry.
+        if (s.size() > 1 && s.front() == '+' && s[1] != '-')
+            s.remove_prefix(1);
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size())
+            return std::nullopt;
+        return v;
+    }
+
+    std::optional<long long> parseInteger(std::string_view s)
+    {
+        s = trim(s);
+        if (s.size() > 1 && s.front() == '+' && s[1] != '-')
+            s.remove_prefix(1);
+        long long v = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size())
+            return std::nullopt;
+        return v;
+    }
+
+    std::string formatNumber(double v)
+    {
+        std::array<char, 64> buf{};
+        const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+        return ec == std::errc() ? std::string(buf.data(), end) : std::string("nan");
+    }
+
+    double degreesToRadians(double deg)
+    {
+        // Wrap in degrees so that 180 gives exactly +pi rather than a rounded value past it.
+        deg = std::fmod(deg, 360.0);
+        if (deg > 180.0)
+            deg -= 360.0;
+        else if (deg <= -180.0)
+            deg += 360.0;
+        return deg == 180.0 ? kPi : deg * kPi / 180.0;
+    }
+
+    double radiansToDegrees(double rad)
+    {
+        double deg = std::fmod(rad * 180.0 / kPi, 360.0);
+        if (deg < 0.0)
+            deg += 360.0;
+        if (std::abs(deg - std::round(deg)) < 1e-9)
+            deg = std::round(deg);
+        return deg >= 360.0 ? deg - 360.0 : deg;
+    }
+
+    std::string extensionOf(const std::string &path)
+    {
+        std::string ext = std::filesystem::path(path).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        return ext;
+    }
+
+    std::string siblingPath(const std::string &ofFile, const std::string &relative)
+    {
+        const std::filesystem::path rel(relative);
+        if (rel.is_absolute())
+            return relative;
+        return (std::filesystem::path(ofFile).parent_path() / rel).string();
+    }
+
+    std::string stemOf(const std::string &path) { return std::filesystem::path(path).stem().string(); }
+}
