@@ -13,6 +13,7 @@ add_library(ompl_aatsipp
   src/SippSearch.cpp
   src/AATSIPP.cpp
   src/PrioritizedPlanner.cpp
+  src/InstanceGenerator.cpp
   src/ControlAdapter.cpp
 )
 add_library(ompl_aatsipp::ompl_aatsipp ALIAS ompl_aatsipp)

@@ -14,9 +14,13 @@
 #include "control/Tracker.h"
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/ControlAdapter.h"
+#include "ompl_aatsipp/InstanceGenerator.h"
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/AASippMWriter.h"
+#include "ompl_aatsipp/io/MovingAi.h"
+#include "ompl_aatsipp/io/ScenarioJson.h"
 #include "ompl_aatsipp/io/LoadScenario.h"
 #include "ompl_aatsipp/io/PlanJson.h"
 
@@ -266,6 +270,17 @@ int main(int argc, char **argv)
     addTracking(runCmd, to);
     runCmd->add_option("--output", outDir, "folder for plan.json, execution.csv, execution.json");
 
+    CLI::App *genCmd = app.add_subcommand("generate", "the paper's experiment set-up: obstacles planned by prioritized AAt-SIPP, random tasks");
+    std::string genMap, genDir;
+    InstanceSetOptions gen;
+    bool genXml = false;
+    genCmd->add_option("--map", genMap, "grid: AA-SIPP-m map .xml or MovingAI .map")->required();
+    genCmd->add_option("--seed", gen.seed, "random seed")->capture_default_str();
+    genCmd->add_option("--obstacles", gen.numObstacles, "number of dynamic obstacles")->capture_default_str();
+    genCmd->add_option("--tasks", gen.numTasks, "number of robot tasks")->capture_default_str();
+    genCmd->add_option("--output", genDir, "folder for task_NNN.json scenarios")->required();
+    genCmd->add_flag("--xml", genXml, "also write each task as an AA-SIPP-m all-in-one task_NNN.xml");
+
     CLI11_PARSE(app, argc, argv);
 
     try
@@ -295,6 +310,26 @@ int main(int argc, char **argv)
             const ctl::ExecutionReport r = execute(scenario, io::readPlanJson(planIn).plan, to);
             writeReport(r, csvOut, jsonOut);
             return r.success ? 0 : 3;
+        }
+        if (*genCmd)
+        {
+            const std::string ext = std::filesystem::path(genMap).extension().string();
+            const Grid grid = ext == ".map" ? io::readMovingAiMap(genMap) : io::readAASippMMap(genMap);
+            const InstanceSet set = generateInstances(grid, gen);
+            std::filesystem::create_directories(genDir);
+            for (std::size_t i = 0; i < set.tasks.size(); ++i)
+            {
+                char name[32];
+                std::snprintf(name, sizeof name, "task_%03zu", i);
+                Scenario s = set.scenario(i);
+                s.name = name;
+                io::writeScenarioJson(genDir + "/" + name + ".json", s);
+                if (genXml)
+                    io::writeAASippM(genDir + "/" + name + ".xml", s);
+            }
+            std::printf("%zu obstacles planned in %.3f s (%zu prioritized calls), %zu tasks written to %s\n", set.obstacles.size(),
+                        set.obstaclePlanningTime, set.obstacleTries, set.tasks.size(), genDir.c_str());
+            return 0;
         }
         if (*runCmd)
         {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -96,6 +96,7 @@ namespace ompl_aatsipp
 
         bool staticCollision(double x, double y) const
         {
+            // Shrinking by the tolerance makes touching legal; the floor keeps microscopic robots a sphere.
             auto robot = sphereAt(std::max(radius - kTouchTolerance, 0.5 * radius), x, y);
             fcl::DefaultCollisionData<double> data;
             manager.collide(&robot, &data, fcl::DefaultCollisionFunction<double>);

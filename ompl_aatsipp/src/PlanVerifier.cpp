@@ -19,7 +19,8 @@ namespace ompl_aatsipp
         {
             std::ostringstream s;
             s.precision(6);
-            s << v;
+            // Rounding residue such as 4e-16 m would only obscure a message.
+            s << (std::abs(v) < 1e-12 ? 0.0 : v);
             return s.str();
         }
 

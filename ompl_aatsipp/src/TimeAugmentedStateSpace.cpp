@@ -33,6 +33,9 @@ namespace ompl_aatsipp
         addSubspace(std::make_shared<ompl::base::SE2StateSpace>(), 1.0 - timeWeight);
         addSubspace(std::make_shared<ompl::base::TimeStateSpace>(), timeWeight);
         lock();
+        // Settable by name from OMPL apps and benchmarks; the setter still refuses bad values.
+        params().declareParam<double>("v_max", [this](double v) { setVMax(v); }, [this] { return getVMax(); });
+        params()["v_max"].setRangeSuggestion("0.01:0.01:100.");
     }
 
     void TimeAugmentedStateSpace::setSpaceBounds(const ompl::base::RealVectorBounds &bounds)

@@ -1,0 +1,387 @@
+// The paper's experiment (Tables 1 and 2): plan the warehouse tasks with AAt-SIPP for each
+// inflate value, execute every plan with the flatness-based controller for each a_max, and
+// tabulate success, RMSE1, RMSE2 and cost beside the paper's numbers; analyse every collision.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "control/Tracker.h"
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/ControlAdapter.h"
+#include "ompl_aatsipp/InstanceGenerator.h"
+#include "ompl_aatsipp/PlanVerifier.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/io/AASippM.h"
+
+namespace ctl = ompl_aatsipp::control;
+using namespace ompl_aatsipp;
+
+namespace
+{
+    struct PlanResult
+    {
+        bool solved = false;
+        Plan plan;
+        double planningTime = 0.0;
+        bool verified = false;
+    };
+
+    struct Collision
+    {
+        std::string obstacle;
+        double time = 0.0, depth = 0.0;
+        double plannedClearance = 0.0;   // m, planned robot vs that obstacle at that time
+        double deviationPlan = 0.0;      // m, |executed - planned| at that time
+        double deviationReference = 0.0; // m, |executed - reference| at that time
+        double alongTrack = 0.0;         // m, (executed - planned) along the planned direction of travel (+ = ahead)
+        bool plannedAtRest = false;      // the plan waits or turns at that time
+        std::string cause;
+    };
+
+    struct Execution
+    {
+        bool dynamicFree = false, staticFree = false;
+        double rmse1 = 0.0, rmse2 = 0.0;
+        double minDynamicClearance = 0.0;
+        bool referenceWithinLimits = true;
+        double referenceMaxSpeed = 0.0, referenceMaxAcceleration = 0.0;
+        std::vector<Collision> collisions;
+    };
+
+    // Position on a piecewise-linear plan at time t, and whether the plan is at rest there.
+    TimedPose planAt(const Plan &p, double t, bool *atRest = nullptr, double *heading = nullptr)
+    {
+        const auto &w = p.waypoints;
+        if (t <= w.front().t || w.size() == 1)
+            return w.front();
+        for (std::size_t k = 1; k < w.size(); ++k)
+            if (t <= w[k].t)
+            {
+                const double dt = w[k].t - w[k - 1].t;
+                const double u = dt > 0 ? (t - w[k - 1].t) / dt : 1.0;
+                const bool moving = w[k].x != w[k - 1].x || w[k].y != w[k - 1].y;
+                if (atRest)
+                    *atRest = !moving;
+                if (heading)
+                    *heading = std::atan2(w[k].y - w[k - 1].y, w[k].x - w[k - 1].x);
+                return {t, w[k - 1].x + u * (w[k].x - w[k - 1].x), w[k - 1].y + u * (w[k].y - w[k - 1].y), w[k].yaw};
+            }
+        if (atRest)
+            *atRest = true;
+        return w.back();
+    }
+
+    // Why a collision happened, from what the plan and the execution did at that moment.
+    std::string classify(const Collision &c)
+    {
+        if (c.plannedClearance < 0.05)
+        {
+            if (c.plannedAtRest)
+                return "zero-margin plan, robot at rest in the plan";
+            return c.alongTrack < 0 ? "zero-margin plan, executed robot lags" : "zero-margin plan, executed robot leads";
+        }
+        return c.deviationPlan > c.plannedClearance ? "deviation exceeds planned margin" : "other";
+    }
+
+    class Progress
+    {
+    public:
+        Progress(std::size_t total, bool enabled) : total_(total), enabled_(enabled && isatty(2)), begin_(Clock::now()) {}
+        void tick()
+        {
+            const std::size_t done = ++done_;
+            if (!enabled_)
+                return;
+            std::lock_guard<std::mutex> lock(m_);
+            const double elapsed = std::chrono::duration<double>(Clock::now() - begin_).count();
+            const double eta = done ? elapsed * (total_ - done) / done : 0.0;
+            const int width = 30, filled = static_cast<int>(width * done / total_);
+            std::fprintf(stderr, "\r[%s%s] %zu/%zu  %.0fs elapsed, ETA %.0fs ", std::string(filled, '#').c_str(),
+                         std::string(width - filled, '.').c_str(), done, total_, elapsed, eta);
+            if (done == total_)
+                std::fprintf(stderr, "\n");
+        }
+
+    private:
+        using Clock = std::chrono::steady_clock;
+        std::size_t total_;
+        bool enabled_;
+        Clock::time_point begin_;
+        std::atomic<std::size_t> done_{0};
+        std::mutex m_;
+    };
+
+    template <typename F>
+    void parallelFor(std::size_t n, unsigned threads, F &&f)
+    {
+        std::atomic<std::size_t> next{0};
+        std::vector<std::thread> pool;
+        for (unsigned k = 0; k < std::max(1u, threads); ++k)
+            pool.emplace_back([&] {
+                for (std::size_t i; (i = next++) < n;)
+                    f(i);
+            });
+        for (auto &t : pool)
+            t.join();
+    }
+
+    double mean(const std::vector<double> &v)
+    {
+        double s = 0.0;
+        for (double x : v)
+            s += x;
+        return v.empty() ? std::nan("") : s / v.size();
+    }
+}
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    CLI::App app{"Reproduces the paper's Tables 1 and 2 on generated warehouse instances"};
+    std::string mapPath = OMPL_AATSIPP_DATA_DIR "/warehouse-70x46.xml", outDir = "paper-results";
+    InstanceSetOptions gen;
+    std::vector<double> aMaxes = {5.0, 8.0, 15.0}, inflates = {0.0, 0.05, 0.1, 0.2, 0.5};
+    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    unsigned connectedness = 2;
+    double timeLimit = 5.0;
+    bool progress = true;
+    ctl::TrackerParams tracker;  // l1 = -4, l2 = -5, v_max = 1 by default, as in the paper
+    app.add_option("--map", mapPath, "AA-SIPP-m map file")->capture_default_str();
+    app.add_option("--seed", gen.seed, "instance seed")->capture_default_str();
+    app.add_option("--obstacles", gen.numObstacles, "dynamic obstacles")->capture_default_str();
+    app.add_option("--tasks", gen.numTasks, "robot tasks")->capture_default_str();
+    app.add_option("--a-max", aMaxes, "acceleration limits, m/s^2")->capture_default_str();
+    app.add_option("--inflate", inflates, "inflate values, m (the first should be 0: costs are normalised by it)")
+        ->capture_default_str();
+    app.add_option("--connectedness", connectedness, "AAt-SIPP neighbourhood 2^k")->capture_default_str();
+    app.add_option("--time-limit", timeLimit, "planning time limit per query, s")->capture_default_str();
+    app.add_option("--threads", threads, "worker threads")->capture_default_str();
+    app.add_option("--output", outDir, "results folder (runs.csv, collisions.csv, tables.md)")->capture_default_str();
+    app.add_option("--l1", tracker.lambda1, "pole 1")->capture_default_str();
+    app.add_option("--l2", tracker.lambda2, "pole 2")->capture_default_str();
+    app.add_flag("--feed-forward", tracker.feedForward, "add the reference acceleration to the control law");
+    app.add_flag("!--no-progress", progress, "no progress bar");
+    CLI11_PARSE(app, argc, argv);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const InstanceSet set = generateInstances(io::readAASippMMap(mapPath), gen);
+    std::fprintf(stderr, "%zu obstacles planned in %.3f s, %zu tasks\n", set.obstacles.size(), set.obstaclePlanningTime,
+                 set.tasks.size());
+    std::vector<std::shared_ptr<const Scenario>> scenarios;
+    for (std::size_t i = 0; i < set.tasks.size(); ++i)
+        scenarios.push_back(std::make_shared<const Scenario>(set.scenario(i)));
+
+    const std::size_t T = scenarios.size(), I = inflates.size(), A = aMaxes.size();
+    std::vector<PlanResult> plans(I * T);
+    std::vector<Execution> runs(I * T * A);
+    Progress bar(I * T, progress);
+    parallelFor(I * T, threads, [&](std::size_t job) {
+        const std::size_t d = job / T, i = job % T;
+        const auto &scenario = scenarios[i];
+        auto si = createSpaceInformation(scenario);
+        auto pdef = createProblemDefinition(si);
+        AATSIPP planner(si);
+        planner.setConnectedness(connectedness);
+        planner.setInflate(inflates[d]);
+        planner.setProblemDefinition(pdef);
+        const auto b = std::chrono::steady_clock::now();
+        const bool solved = planner.solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        PlanResult &pr = plans[job];
+        pr.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - b).count();
+        pr.solved = solved;
+        if (solved)
+        {
+            pr.plan = toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+            VerifierOptions vo;
+            vo.inflate = inflates[d];
+            pr.verified = verifyPlan(*scenario, pr.plan, vo).valid;
+            const ScenarioWorkspace ws(scenario);
+            for (std::size_t a = 0; a < A; ++a)
+            {
+                ctl::TrackerParams tp = tracker;
+                tp.aMax = aMaxes[a];
+                const ctl::ExecutionReport r = ctl::Tracker(tp).execute(toPlannedPath(pr.plan), &ws);
+                Execution &e = runs[job * A + a];
+                e.rmse1 = r.rmse1;
+                e.rmse2 = r.rmse2;
+                e.referenceWithinLimits = r.limits.referenceWithinLimits;
+                e.referenceMaxSpeed = r.limits.referenceMaxSpeed;
+                e.referenceMaxAcceleration = r.limits.referenceMaxAcceleration;
+                e.minDynamicClearance = r.collision->minDynamicClearance;
+                e.dynamicFree = e.staticFree = true;
+                for (const ctl::CollisionRecord &c : r.collision->collisions)
+                {
+                    if (c.kind == ctl::CollisionKind::Static)
+                    {
+                        e.staticFree = false;
+                        continue;
+                    }
+                    e.dynamicFree = false;
+                    Collision k;
+                    k.obstacle = c.obstacleId;
+                    k.time = c.deepestTime;
+                    k.depth = c.depth;
+                    double heading = 0.0;
+                    const TimedPose planned = planAt(pr.plan, c.deepestTime, &k.plannedAtRest, &heading);
+                    const auto &o = scenario->obstacles[c.obstacleIndex];
+                    const TimedPose op = o.at(c.deepestTime);
+                    k.plannedClearance = std::hypot(planned.x - op.x, planned.y - op.y) - scenario->robot.radius - o.radius;
+                    const double ex = c.robotPosition.x() - planned.x, ey = c.robotPosition.y() - planned.y;
+                    k.deviationPlan = std::hypot(ex, ey);
+                    k.alongTrack = k.plannedAtRest ? 0.0 : ex * std::cos(heading) + ey * std::sin(heading);
+                    // Reference position at that time, from the report's samples (nearest sample).
+                    auto it = std::lower_bound(r.samples.begin(), r.samples.end(), c.deepestTime,
+                                               [](const ctl::TrajectorySample &s, double t) { return s.t < t; });
+                    if (it == r.samples.end())
+                        --it;
+                    k.deviationReference = std::hypot(c.robotPosition.x() - it->reference.position.x(),
+                                                      c.robotPosition.y() - it->reference.position.y());
+                    k.cause = classify(k);
+                    e.collisions.push_back(k);
+                }
+            }
+        }
+        bar.tick();
+    });
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    std::filesystem::create_directories(outDir);
+    std::ofstream runsCsv(outDir + "/runs.csv"), colCsv(outDir + "/collisions.csv"), md(outDir + "/tables.md");
+    runsCsv << "task,inflate,a_max,solved,verified,cost,planning_ms,dynamic_free,static_free,rmse1,rmse2,min_dynamic_clearance,"
+               "reference_within_limits,reference_max_speed,reference_max_acceleration\n";
+    colCsv << "task,inflate,a_max,obstacle,time,depth,planned_clearance,deviation_plan,deviation_reference,along_track,"
+              "planned_at_rest,cause\n";
+    std::map<std::string, int> causes;
+    for (std::size_t d = 0; d < I; ++d)
+        for (std::size_t i = 0; i < T; ++i)
+        {
+            const PlanResult &p = plans[d * T + i];
+            for (std::size_t a = 0; a < A; ++a)
+            {
+                const Execution &e = runs[(d * T + i) * A + a];
+                runsCsv << i << ',' << inflates[d] << ',' << aMaxes[a] << ',' << p.solved << ',' << p.verified << ','
+                        << (p.solved ? p.plan.cost() : std::nan("")) << ',' << p.planningTime * 1e3 << ',' << e.dynamicFree << ','
+                        << e.staticFree << ',' << e.rmse1 << ',' << e.rmse2 << ',' << e.minDynamicClearance << ','
+                        << e.referenceWithinLimits << ',' << e.referenceMaxSpeed << ',' << e.referenceMaxAcceleration << '\n';
+                for (const Collision &c : e.collisions)
+                {
+                    colCsv << i << ',' << inflates[d] << ',' << aMaxes[a] << ',' << c.obstacle << ',' << c.time << ',' << c.depth
+                           << ',' << c.plannedClearance << ',' << c.deviationPlan << ',' << c.deviationReference << ','
+                           << c.alongTrack << ',' << c.plannedAtRest << ',' << c.cause << '\n';
+                    if (inflates[d] == 0.0)
+                        ++causes[c.cause];
+                }
+            }
+        }
+
+    const double paperSuccess[3] = {57, 69, 73}, paperRmse1[3] = {0.06980, 0.04705, 0.03077}, paperRmse2[3] = {0.02156, 0.01997, 0.01878};
+    const auto paperIdx = [&](double a) { return a == 5.0 ? 0 : a == 8.0 ? 1 : a == 15.0 ? 2 : -1; };
+    std::ostringstream out;
+    out.precision(4);
+    std::size_t solved0 = 0;
+    for (std::size_t i = 0; i < T; ++i)
+        solved0 += plans[i].solved;
+    out << "Instances: seed " << gen.seed << ", " << set.obstacles.size() << " obstacles, " << T << " tasks; " << solved0
+        << " tasks solved by the planner without inflation (unsolved tasks are counted as failures of the planner, not of "
+           "the execution, and left out of the rates below). Wall time " << wall << " s on " << threads << " threads.\n\n";
+    out << "Table 1 (inflate = " << inflates[0] << "): success = no collision with a dynamic obstacle (the paper's measure); "
+        << "the column 'incl. static' also requires no contact with blocked cells.\n\n"
+        << "| a_max | success | paper | incl. static | RMSE1 | paper | RMSE2 | paper | reference within limits |\n"
+        << "|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t a = 0; a < A; ++a)
+    {
+        std::vector<double> r1, r2;
+        std::size_t ok = 0, okStatic = 0, limits = 0, n = 0;
+        for (std::size_t i = 0; i < T; ++i)
+        {
+            if (!plans[i].solved)
+                continue;
+            const Execution &e = runs[i * A + a];
+            ++n;
+            ok += e.dynamicFree;
+            okStatic += e.dynamicFree && e.staticFree;
+            limits += e.referenceWithinLimits;
+            r1.push_back(e.rmse1);
+            r2.push_back(e.rmse2);
+        }
+        const int p = paperIdx(aMaxes[a]);
+        out << "| " << aMaxes[a] << " | " << 100.0 * ok / n << " % | " << (p >= 0 ? std::to_string(int(paperSuccess[p])) + " %" : "-")
+            << " | " << 100.0 * okStatic / n << " % | " << mean(r1) << " | " << (p >= 0 ? std::to_string(paperRmse1[p]) : "-") << " | "
+            << mean(r2) << " | " << (p >= 0 ? std::to_string(paperRmse2[p]) : "-") << " | " << limits << "/" << n << " |\n";
+    }
+
+    const double paperT2[3][4] = {{72, 82, 86, 84}, {82, 86, 87, 85}, {86, 86, 87, 85}};
+    const double paperCost[4] = {100.3, 100.96, 101.45, 103.7};
+    out << "\nTable 2: success rate and mean planned cost normalised by the uninflated plan's cost (tasks solved at both), "
+           "paper's values in brackets.\n\n| a_max |";
+    for (std::size_t d = 0; d < I; ++d)
+        out << " inflate " << inflates[d] << " success | cost |";
+    out << "\n|---|";
+    for (std::size_t d = 0; d < I; ++d)
+        out << "---|---|";
+    out << "\n";
+    for (std::size_t a = 0; a < A; ++a)
+    {
+        out << "| " << aMaxes[a] << " |";
+        for (std::size_t d = 0; d < I; ++d)
+        {
+            std::size_t ok = 0, n = 0;
+            std::vector<double> rel;
+            for (std::size_t i = 0; i < T; ++i)
+            {
+                const PlanResult &p = plans[d * T + i];
+                if (!p.solved)
+                    continue;
+                ++n;
+                ok += runs[(d * T + i) * A + a].dynamicFree;
+                if (plans[i].solved)
+                    rel.push_back(100.0 * p.plan.cost() / plans[i].plan.cost());
+            }
+            const int p = paperIdx(aMaxes[a]);
+            const int q = inflates[d] == 0.05 ? 0 : inflates[d] == 0.1 ? 1 : inflates[d] == 0.2 ? 2 : inflates[d] == 0.5 ? 3 : -1;
+            out << " " << 100.0 * ok / std::max<std::size_t>(n, 1) << " %";
+            if (p >= 0 && q >= 0)
+                out << " (" << paperT2[p][q] << " %)";
+            out << " | " << mean(rel) << " %";
+            if (q >= 0)
+                out << " (" << paperCost[q] << " %)";
+            out << " |";
+        }
+        out << "\n";
+    }
+    out << "| planner solved |";
+    for (std::size_t d = 0; d < I; ++d)
+    {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < T; ++i)
+            n += plans[d * T + i].solved;
+        out << " " << n << " / " << T << " | |";
+    }
+    out << "\n";
+    out << "\nCollision causes without inflation (all a_max together):\n\n| cause | collisions |\n|---|---|\n";
+    for (const auto &[cause, n] : causes)
+        out << "| " << cause << " | " << n << " |\n";
+    std::size_t verified = 0, solvedAll = 0;
+    for (const PlanResult &p : plans)
+    {
+        solvedAll += p.solved;
+        verified += p.verified;
+    }
+    out << "\nEvery plan checked by the independent verifier: " << verified << " of " << solvedAll << " valid.\n";
+    md << out.str();
+    std::printf("%s", out.str().c_str());
+    return 0;
+}

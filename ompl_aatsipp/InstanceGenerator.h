@@ -1,0 +1,50 @@
+#ifndef OMPL_AATSIPP_INSTANCE_GENERATOR_H
+#define OMPL_AATSIPP_INSTANCE_GENERATOR_H
+
+#include <cstdint>
+#include <vector>
+
+#include "ompl_aatsipp/PrioritizedPlanner.h"
+#include "ompl_aatsipp/Scenario.h"
+
+namespace ompl_aatsipp
+{
+    /** @brief How to build a set of queries in the manner of the paper's experiment. */
+    struct InstanceSetOptions
+    {
+        std::uint32_t seed = 1;
+        std::size_t numObstacles = 128;
+        std::size_t numTasks = 100;
+        double radius = 0.5;                            ///< m, robot and obstacles
+        double moveSpeed = 1.0;                         ///< m/s
+        double rotationSpeed = 3.14159265358979323846;  ///< rad/s (180 deg/s)
+        /** Settings the obstacles are planned with (they move like the robot: turns in place). */
+        PlannerSettings obstacleSettings;
+        double timeLimit = 60.0;  ///< s, for planning the obstacles
+    };
+
+    /** @brief Dynamic obstacles shared by all tasks, and the robot tasks. */
+    struct InstanceSet
+    {
+        Grid grid;
+        std::vector<DynamicObstacle> obstacles;  ///< pairwise collision-free, parked at their goals forever after
+        std::vector<RobotSpec> tasks;            ///< start heading 0, any goal heading
+        std::size_t obstacleTries = 0;           ///< prioritized planning calls spent on the obstacles
+        double obstaclePlanningTime = 0.0;       ///< s
+
+        /** @brief The query of task i: the grid, the obstacles and that robot. */
+        Scenario scenario(std::size_t i) const;
+    };
+
+    /**
+     * @brief The paper's experiment set-up on a grid: `numObstacles` obstacles from random
+     * distinct free start and goal cells, planned one by one with AAt-SIPP (prioritized, each
+     * avoiding the ones before; an obstacle that cannot be planned is replaced by a new random
+     * one), and `numTasks` robot tasks with random free start and goal cells that are neither an
+     * obstacle's start nor its goal. Deterministic for a seed. Throws ScenarioError when the grid
+     * has too few free cells.
+     */
+    InstanceSet generateInstances(const Grid &grid, const InstanceSetOptions &options = {});
+}
+
+#endif
