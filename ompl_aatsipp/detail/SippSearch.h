@@ -103,6 +103,7 @@ namespace ompl_aatsipp::detail
         void generate(int fromId, Cell to);
         void addSuccessor(std::uint32_t cell, std::uint32_t interval, double heading, double g, double depart, int parent,
                           bool lastInterval);
+        bool dominated(std::uint32_t cell, std::uint32_t interval, double heading, double g) const;
         Plan extract(int terminalId) const;
 
         const Grid &grid_;

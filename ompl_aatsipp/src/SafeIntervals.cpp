@@ -35,6 +35,30 @@ namespace ompl_aatsipp
             x2 = x0 + w;
             return true;
         }
+        // Squared distance from p to the closed segment [a, b].
+        double pointSegmentDistance2(Point2 p, Point2 a, Point2 b)
+        {
+            const Point2 ab = detail::sub(b, a), ap = detail::sub(p, a);
+            const double len2 = dot(ab, ab);
+            const double u = len2 > 0.0 ? std::clamp(dot(ap, ab) / len2, 0.0, 1.0) : 0.0;
+            const Point2 d = detail::sub(ap, scale(ab, u));
+            return dot(d, d);
+        }
+
+        // Squared distance between the closed segments [a, b] and [c, d].
+        double segmentDistance2(Point2 a, Point2 b, Point2 c, Point2 d)
+        {
+            const Point2 r = detail::sub(b, a), s = detail::sub(d, c), w = detail::sub(c, a);
+            const double denom = r.x * s.y - r.y * s.x;
+            if (denom != 0.0)
+            {
+                const double t = (w.x * s.y - w.y * s.x) / denom, u = (w.x * r.y - w.y * r.x) / denom;
+                if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0)
+                    return 0.0;  // they cross
+            }
+            return std::min({pointSegmentDistance2(a, c, d), pointSegmentDistance2(b, c, d), pointSegmentDistance2(c, a, b),
+                             pointSegmentDistance2(d, a, b)});
+        }
     }
 
     SafeIntervalTable::SafeIntervalTable(const Scenario &scenario, double robotRadius, double moveSpeed, double inflate)
@@ -159,7 +183,14 @@ namespace ompl_aatsipp
         const double R2 = s.R * s.R;
         const double T = s.t1 - s.t0;
 
-        if (s.v.x == 0.0 && s.v.y == 0.0)
+        // Cheap rejection: if the two paths never come within R in space, they never do in time.
+        const bool rests = s.v.x == 0.0 && s.v.y == 0.0;
+        const Point2 q = add(p, scale(u, D));
+        const Point2 sEnd = rests ? s.a : add(s.a, scale(s.v, T));
+        if (segmentDistance2(p, q, s.a, sEnd) >= R2)
+            return;
+
+        if (rests)
         {
             // Resting obstacle: elapsed times in contact form one open interval (e1, e2).
             double e1, e2;

@@ -185,9 +185,9 @@ namespace ompl_aatsipp::detail
         const double latest = table_.cellIntervals(fc)[from.interval].end;
         if (earliest > latest)
             return;
-        const std::vector<Interval> &unsafe = table_.edgeUnsafeDepartures(fc, to);
         const std::vector<Interval> &target = table_.cellIntervals(to);
         const auto toIdx = static_cast<std::uint32_t>(grid_.index(to));
+        const std::vector<Interval> *unsafe = nullptr;  // computed only for a successor that could survive
         for (std::uint32_t j = 0; j < target.size(); ++j)
         {
             const Interval &J = target[j];
@@ -198,7 +198,11 @@ namespace ompl_aatsipp::detail
             const double lo = std::max(earliest, J.begin - D), hi = std::min(latest, J.end - D);
             if (lo > hi)
                 continue;
-            const double depart = SafeIntervalTable::earliestSafeDeparture(unsafe, lo, hi);
+            if (dominated(toIdx, j, heading, lo + D))
+                continue;  // even without waiting it would arrive no earlier than a known state
+            if (!unsafe)
+                unsafe = &table_.edgeUnsafeDepartures(fc, to);
+            const double depart = SafeIntervalTable::earliestSafeDeparture(*unsafe, lo, hi);
             if (!std::isfinite(depart))
                 continue;
             addSuccessor(toIdx, j, heading, depart + D, depart, fromId, !std::isfinite(J.end));
@@ -216,11 +220,9 @@ namespace ompl_aatsipp::detail
             open_.push({cost, cost, static_cast<int>(nodes_.size() - 1)});
             return;
         }
+        if (dominated(cell, interval, heading, g))
+            return;
         std::vector<int> &same = states_[static_cast<std::uint64_t>(cell) << 32 | interval];
-        // Lines 13-18 of Algorithm 1: a state is dominated by one that can turn to its heading and still be earlier.
-        for (int id : same)
-            if (g >= nodes_[id].g + turnTime(nodes_[id].heading, heading) - kTimeEps)
-                return;
         same.erase(std::remove_if(same.begin(), same.end(),
                                   [&](int id) {
                                       Node &o = nodes_[id];
@@ -236,6 +238,18 @@ namespace ompl_aatsipp::detail
         nodes_.push_back({cell, interval, g, heading, depart, parent, true, false, g});
         same.push_back(id);
         open_.push({g + heuristic(cell), g, id});
+    }
+
+    bool SippSearch::dominated(std::uint32_t cell, std::uint32_t interval, double heading, double g) const
+    {
+        const auto it = states_.find(static_cast<std::uint64_t>(cell) << 32 | interval);
+        if (it == states_.end())
+            return false;
+        // Lines 13-18 of Algorithm 1: a state is dominated by one that can turn to its heading and still be earlier.
+        for (int id : it->second)
+            if (g >= nodes_[id].g + turnTime(nodes_[id].heading, heading) - kTimeEps)
+                return true;
+        return false;
     }
 
     Plan SippSearch::extract(int terminalId) const

@@ -7,3 +7,4 @@ add_aatsipp_test(test_time_augmented_motion_validator SOURCES test_TimeAugmented
 add_aatsipp_test(test_plan_verifier SOURCES test_PlanVerifier.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_scenario_setup SOURCES test_ScenarioSetup.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_prioritized_planner SOURCES test_PrioritizedPlanner.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+add_aatsipp_test(test_aasippm_comparison SOURCES test_AASippMComparison.cpp LIBS ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io)
