@@ -1,0 +1,427 @@
+#include "control/Tracker.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include "control/SegmentReference.h"
+#include "Require.h"
+
+namespace ompl_aatsipp::control
+{
+    namespace
+    {
+        namespace odeint = boost::numeric::odeint;
+
+        // (x, y, yaw, x', y', yaw'): a fixed-size array keeps Odeint's steppers free of allocations.
+        using State = std::array<double, 6>;
+
+        constexpr double kTwoPi = 6.283185307179586476925286766559;
+        constexpr double kLimitSlack = 1e-9;
+        constexpr double kMaxSamples = 1e8;
+        constexpr double kMaxSteps = 1e10;
+
+        // How many equal pieces of at most `step` cover `length`; the tolerance keeps 0.3 / 0.1
+        // at 3 pieces instead of 4.
+        std::size_t pieces(double length, double step)
+        {
+            return static_cast<std::size_t>(std::max(1.0, std::ceil(length / step - 1e-9)));
+        }
+
+        double command(double gainVelocity, double gainPosition, bool feedForward, double position,
+                       double velocity, double refPosition, double refVelocity, double refAcceleration)
+        {
+            return gainVelocity * (velocity - refVelocity) - gainPosition * (position - refPosition) +
+                   (feedForward ? refAcceleration : 0.0);
+        }
+
+        struct ClosedLoop
+        {
+            const SegmentReference *reference;
+            double gainVelocity;  // l1 + l2
+            double gainPosition;  // l1 l2
+            bool feedForward;
+            // The phase of the piece being integrated: its end stages sit on phase changes, where
+            // they need that phase's one-sided x*''.
+            ProfilePhase phase = ProfilePhase::Acceleration;
+
+            void operator()(const State &s, State &ds, double t) const
+            {
+                const MotionState r = reference->evaluate(t, phase);
+                for (int q = 0; q < 3; ++q)
+                {
+                    ds[q] = s[q + 3];
+                    ds[q + 3] = command(gainVelocity, gainPosition, feedForward, s[q], s[q + 3], r.position[q],
+                                        r.velocity[q], r.acceleration[q]);
+                }
+            }
+        };
+
+        using Dopri5 = odeint::result_of::make_controlled<odeint::runge_kutta_dopri5<State>>::type;
+
+        class Execution
+        {
+        public:
+            Execution(const TrackerParams &tracker, const IntegratorParams &integrator, const PlannedPath &plan,
+                      const MotionState &initial, ExecutionReport &report)
+              : tracker_(tracker)
+              , integrator_(integrator)
+              , plan_(plan)
+              , report_(report)
+              , dopri5_(odeint::make_controlled(integrator.absTolerance, integrator.relTolerance,
+                                                odeint::runge_kutta_dopri5<State>()))
+            {
+                for (int q = 0; q < 3; ++q)
+                {
+                    state_[q] = initial.position[q];
+                    state_[q + 3] = initial.velocity[q];
+                }
+                // Plans give yaw modulo 2 pi; a turn is the shortest rotation between consecutive
+                // waypoints, and the whole sequence is shifted to start next to the robot's yaw.
+                yaw_.resize(plan.size());
+                yaw_[0] = plan[0].yaw + kTwoPi * std::round((initial.position.z() - plan[0].yaw) / kTwoPi);
+                for (std::size_t i = 1; i < plan.size(); ++i)
+                    yaw_[i] = yaw_[i - 1] + std::remainder(plan[i].yaw - plan[i - 1].yaw, kTwoPi);
+            }
+
+            void run()
+            {
+                reserveSamples();
+                const std::size_t last = plan_.size() - 1;
+                std::optional<SegmentReference> reference;
+                std::size_t segment = last;
+                for (std::size_t i = 0; i < last; ++i)
+                {
+                    // A zero-duration segment leaves nothing to track; the next one starts from the
+                    // state reached and aims at its own end.
+                    if (!(plan_[i + 1].t > plan_[i].t))
+                        continue;
+                    reference.emplace(plan_[i].t, plan_[i + 1].t, pose(), plannedPose(i + 1), tracker_);
+                    segment = i;
+                    runSegment(*reference, i);
+                }
+                double endTime = plan_[last].t;
+                if (plan_[last].t + integrator_.settleTime > plan_[last].t)
+                {
+                    // Holding the last pose continues the last reference, which ends there at rest.
+                    endTime += integrator_.settleTime;
+                    reference.emplace(plan_[last].t, endTime, plannedPose(last), plannedPose(last), tracker_);
+                    segment = last;
+                    runSegment(*reference, last);
+                }
+                MotionState hold;
+                hold.position = plannedPose(last);
+                record(endTime, segment, reference ? reference->evaluate(endTime) : hold);
+                summarize();
+            }
+
+        private:
+            Eigen::Vector3d pose() const { return {state_[0], state_[1], state_[2]}; }
+
+            Eigen::Vector3d plannedPose(std::size_t i) const { return {plan_[i].x, plan_[i].y, yaw_[i]}; }
+
+            Eigen::Vector3d plannedAt(std::size_t segment, double t) const
+            {
+                if (segment + 1 >= plan_.size())
+                    return plannedPose(plan_.size() - 1);
+                const double t0 = plan_[segment].t;
+                const double w = (t - t0) / (plan_[segment + 1].t - t0);
+                return (1.0 - w) * plannedPose(segment) + w * plannedPose(segment + 1);
+            }
+
+            // Refuses, before any work, a grid or a step count that could not be carried out.
+            void reserveSamples() const
+            {
+                double count = 1.0;
+                double duration = integrator_.settleTime;
+                for (std::size_t i = 0; i + 1 < plan_.size(); ++i)
+                    duration += std::max(0.0, plan_[i + 1].t - plan_[i].t);
+                count += std::ceil(duration / integrator_.sampleStep) + static_cast<double>(plan_.size());
+                if (!(count <= kMaxSamples))
+                    throw std::invalid_argument("IntegratorParams.sampleStep = " +
+                                                detail::formatNumber(integrator_.sampleStep) + " gives about " +
+                                                detail::formatNumber(count) + " samples for this plan; at most " +
+                                                detail::formatNumber(kMaxSamples) + " are allowed");
+                if (integrator_.method == IntegrationMethod::RungeKutta4 &&
+                    !(duration / std::min(integrator_.step, integrator_.sampleStep) <= kMaxSteps))
+                    throw std::invalid_argument("IntegratorParams.step = " + detail::formatNumber(integrator_.step) +
+                                                " gives more than " + detail::formatNumber(kMaxSteps) +
+                                                " RK4 steps for this plan");
+                report_.samples.reserve(static_cast<std::size_t>(count));
+            }
+
+            ClosedLoop closedLoop(const SegmentReference &reference) const
+            {
+                return {&reference, tracker_.lambda1 + tracker_.lambda2, tracker_.lambda1 * tracker_.lambda2,
+                        tracker_.feedForward};
+            }
+
+            void runSegment(const SegmentReference &reference, std::size_t segment)
+            {
+                addSummary(reference, segment);
+                const ClosedLoop loop = closedLoop(reference);
+                const SegmentReference::Breakpoints breaks = reference.breakpoints();
+                std::size_t nextBreak = 0;
+                const double t0 = reference.startTime();
+                const double tf = reference.endTime();
+                const double duration = tf - t0;
+                const std::size_t intervals = pieces(duration, integrator_.sampleStep);
+                for (std::size_t k = 0; k < intervals; ++k)
+                {
+                    const double ta = t0 + duration * static_cast<double>(k) / static_cast<double>(intervals);
+                    const double tb = k + 1 == intervals
+                                          ? tf
+                                          : t0 + duration * static_cast<double>(k + 1) / static_cast<double>(intervals);
+                    record(ta, segment, reference.evaluate(ta));
+                    // x*'' jumps at the phase changes: integrating across one would cost RK4 its order.
+                    double a = ta;
+                    while (nextBreak < breaks.count && breaks.times[nextBreak] <= a)
+                        ++nextBreak;
+                    while (nextBreak < breaks.count && breaks.times[nextBreak] < tb)
+                    {
+                        integrate(loop, a, breaks.times[nextBreak]);
+                        a = breaks.times[nextBreak++];
+                    }
+                    integrate(loop, a, tb);
+                }
+                // The command just before the boundary belongs to this segment's reference.
+                ClosedLoop ending = loop;
+                ending.phase = ProfilePhase::Deceleration;
+                State derivative;
+                ending(state_, derivative, tf);
+                observe(state_, derivative, tf);
+            }
+
+            void integrate(ClosedLoop loop, double a, double b)
+            {
+                loop.phase = loop.reference->spatialProfile().phaseAt(0.5 * (a + b));
+                if (integrator_.method == IntegrationMethod::RungeKutta4)
+                {
+                    const std::size_t steps = pieces(b - a, integrator_.step);
+                    const double h = (b - a) / static_cast<double>(steps);
+                    State derivative;
+                    for (std::size_t j = 0; j < steps; ++j)
+                    {
+                        const double t = a + static_cast<double>(j) * h;
+                        loop(state_, derivative, t);
+                        observe(state_, derivative, t);
+                        rk4_.do_step(loop, state_, derivative, t, h);
+                    }
+                    return;
+                }
+                // The FSAL derivative cached by dopri5 belongs to the previous piece's reference.
+                dopri5_.reset();
+                odeint::integrate_adaptive(dopri5_, loop, state_, a, b, std::min(integrator_.step, b - a),
+                                           [this, &loop](const State &s, double t) {
+                                               State derivative;
+                                               loop(s, derivative, t);
+                                               observe(s, derivative, t);
+                                           });
+            }
+
+            void observe(const State &s, const State &derivative, double t)
+            {
+                LimitUsage &usage = report_.limits;
+                const double speed = std::hypot(s[3], s[4]);
+                const double acceleration = std::hypot(derivative[3], derivative[4]);
+                if (speed > usage.executedMaxSpeed)
+                {
+                    usage.executedMaxSpeed = speed;
+                    usage.executedMaxSpeedTime = t;
+                }
+                if (acceleration > usage.executedMaxAcceleration)
+                {
+                    usage.executedMaxAcceleration = acceleration;
+                    usage.executedMaxAccelerationTime = t;
+                }
+            }
+
+            void record(double t, std::size_t segment, const MotionState &reference)
+            {
+                TrajectorySample &sample = report_.samples.emplace_back();
+                sample.t = t;
+                sample.segment = segment;
+                sample.reference = reference;
+                sample.executed.position = pose();
+                sample.executed.velocity = {state_[3], state_[4], state_[5]};
+                sample.executed.acceleration =
+                    Tracker::control(tracker_, sample.executed.position, sample.executed.velocity, reference);
+                sample.planned = plannedAt(segment, t);
+            }
+
+            void addSummary(const SegmentReference &reference, std::size_t segment)
+            {
+                const ThreePhaseProfile &profile = reference.spatialProfile();
+                SegmentSummary &summary = report_.segments.emplace_back();
+                summary.index = segment;
+                summary.t0 = reference.startTime();
+                summary.tf = reference.endTime();
+                summary.start = reference.start();
+                summary.goal = reference.goal();
+                summary.distance = reference.distance();
+                summary.direction = reference.direction();
+                summary.discriminant = profile.discriminant();
+                summary.profileCase = profile.profileCase();
+                summary.rampTime = profile.rampTime();
+                summary.cruiseSpeed = std::abs(profile.cruiseVelocity());
+                summary.peakSpeed = reference.peakSpeed();
+                summary.peakAcceleration = reference.peakAcceleration();
+            }
+
+            void summarize()
+            {
+                const std::vector<TrajectorySample> &samples = report_.samples;
+                double sum1 = 0.0;
+                double sum2 = 0.0;
+                for (const TrajectorySample &s : samples)
+                {
+                    const double d1 = (s.executed.position.head<2>() - s.planned.head<2>()).norm();
+                    const double d2 = (s.executed.position.head<2>() - s.reference.position.head<2>()).norm();
+                    sum1 += d1 * d1;
+                    sum2 += d2 * d2;
+                    if (d1 > report_.maxDeviation1)
+                    {
+                        report_.maxDeviation1 = d1;
+                        report_.maxDeviation1Time = s.t;
+                    }
+                    if (d2 > report_.maxDeviation2)
+                    {
+                        report_.maxDeviation2 = d2;
+                        report_.maxDeviation2Time = s.t;
+                    }
+                    report_.maxYawDeviation1 =
+                        std::max(report_.maxYawDeviation1, std::abs(s.executed.position.z() - s.planned.z()));
+                    report_.maxYawDeviation2 =
+                        std::max(report_.maxYawDeviation2, std::abs(s.executed.position.z() - s.reference.position.z()));
+                }
+                const double n = static_cast<double>(samples.size());
+                report_.rmse1 = std::sqrt(sum1 / n);
+                report_.rmse2 = std::sqrt(sum2 / n);
+
+                LimitUsage &usage = report_.limits;
+                usage.vMax = tracker_.vMax;
+                usage.aMax = tracker_.aMax;
+                for (std::size_t i = 0; i < report_.segments.size(); ++i)
+                {
+                    const SegmentSummary &segment = report_.segments[i];
+                    if (segment.peakSpeed > usage.referenceMaxSpeed)
+                    {
+                        usage.referenceMaxSpeed = segment.peakSpeed;
+                        usage.referenceMaxSpeedSegment = i;
+                    }
+                    if (segment.peakAcceleration > usage.referenceMaxAcceleration)
+                    {
+                        usage.referenceMaxAcceleration = segment.peakAcceleration;
+                        usage.referenceMaxAccelerationSegment = i;
+                    }
+                    if (segment.profileCase == ProfileCase::InfeasibleMinimumAcceleration ||
+                        segment.profileCase == ProfileCase::InfeasiblePaperVelocity)
+                        ++usage.infeasibleSegments;
+                }
+                const double vLimit = usage.vMax * (1.0 + kLimitSlack);
+                const double aLimit = usage.aMax * (1.0 + kLimitSlack);
+                usage.referenceWithinLimits = usage.referenceMaxSpeed <= vLimit && usage.referenceMaxAcceleration <= aLimit;
+                usage.executedWithinLimits = usage.executedMaxSpeed <= vLimit && usage.executedMaxAcceleration <= aLimit;
+            }
+
+            const TrackerParams &tracker_;
+            const IntegratorParams &integrator_;
+            const PlannedPath &plan_;
+            ExecutionReport &report_;
+            std::vector<double> yaw_;  // unwrapped planned yaw per waypoint
+            State state_{};
+            odeint::runge_kutta4<State> rk4_;
+            Dopri5 dopri5_;
+        };
+    }
+
+    Tracker::Tracker(const TrackerParams &tracker, const IntegratorParams &integrator,
+                     const CollisionCheckParams &collision)
+    {
+        setTrackerParams(tracker);
+        setIntegratorParams(integrator);
+        setCollisionCheckParams(collision);
+    }
+
+    void Tracker::setTrackerParams(const TrackerParams &params)
+    {
+        params.validate();
+        tracker_ = params;
+    }
+
+    void Tracker::setIntegratorParams(const IntegratorParams &params)
+    {
+        params.validate();
+        integrator_ = params;
+    }
+
+    void Tracker::setCollisionCheckParams(const CollisionCheckParams &params)
+    {
+        params.validate();
+        collision_ = params;
+    }
+
+    Eigen::Vector3d Tracker::control(const TrackerParams &params, const Eigen::Vector3d &position,
+                                     const Eigen::Vector3d &velocity, const MotionState &reference)
+    {
+        Eigen::Vector3d u;
+        for (int q = 0; q < 3; ++q)
+            u[q] = command(params.lambda1 + params.lambda2, params.lambda1 * params.lambda2, params.feedForward,
+                           position[q], velocity[q], reference.position[q], reference.velocity[q],
+                           reference.acceleration[q]);
+        return u;
+    }
+
+    void Tracker::validatePlan(const PlannedPath &plan)
+    {
+        if (plan.empty())
+            throw std::invalid_argument("PlannedPath is empty: at least one waypoint is needed");
+        for (std::size_t i = 0; i < plan.size(); ++i)
+        {
+            const std::string name = "PlannedPath[" + std::to_string(i) + "]";
+            detail::requireFinite(name + ".t", plan[i].t);
+            detail::requireFinite(name + ".x", plan[i].x);
+            detail::requireFinite(name + ".y", plan[i].y);
+            detail::requireFinite(name + ".yaw", plan[i].yaw);
+            if (i > 0 && plan[i].t < plan[i - 1].t)
+                throw std::invalid_argument(name + ".t = " + detail::formatNumber(plan[i].t) + " is earlier than PlannedPath[" +
+                                            std::to_string(i - 1) + "].t = " + detail::formatNumber(plan[i - 1].t) +
+                                            ": waypoint times must be non-decreasing");
+        }
+    }
+
+    ExecutionReport Tracker::execute(const PlannedPath &plan, const Workspace *workspace) const
+    {
+        validatePlan(plan);
+        MotionState initial;
+        initial.position = {plan.front().x, plan.front().y, plan.front().yaw};
+        return execute(plan, initial, workspace);
+    }
+
+    ExecutionReport Tracker::execute(const PlannedPath &plan, const MotionState &initial,
+                                     const Workspace *workspace) const
+    {
+        validatePlan(plan);
+        for (int q = 0; q < 3; ++q)
+        {
+            detail::requireFinite("initial state position[" + std::to_string(q) + "]", initial.position[q]);
+            detail::requireFinite("initial state velocity[" + std::to_string(q) + "]", initial.velocity[q]);
+        }
+        ExecutionReport report;
+        Execution(tracker_, integrator_, plan, initial, report).run();
+        if (workspace)
+        {
+            report.collision = checkCollisions(report.samples, *workspace, collision_);
+            report.success = report.collision->collisionFree();
+        }
+        return report;
+    }
+}
