@@ -8,6 +8,7 @@ add_library(ompl_aatsipp_control
   src/Tracker.cpp
   src/CollisionCheck.cpp
   src/ReportWriter.cpp
+  src/TrackingErrorBound.cpp
 )
 add_library(ompl_aatsipp::control ALIAS ompl_aatsipp_control)
 set_target_properties(ompl_aatsipp_control PROPERTIES

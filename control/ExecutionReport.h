@@ -46,7 +46,7 @@ namespace ompl_aatsipp::control
         double executedMaxAccelerationTime = 0.0;  ///< s
         std::size_t infeasibleSegments = 0;  ///< segments with D < 0: no reference within aMax meets the boundary conditions
         bool referenceWithinLimits = true;  ///< both reference maxima <= the limits (relative slack 1e-9)
-        bool executedWithinLimits = true;   ///< both executed maxima <= the limits (relative slack 1e-9)
+        bool executedWithinLimits = true;   ///< both executed maxima <= the limits (relative slack 1e-6: integration noise in the feedback)
     };
 
     /** @brief Everything one execution produced: the three motions on one time grid and how well the plan was followed. */

@@ -64,6 +64,20 @@ namespace ompl_aatsipp
         /** @brief Extra clearance from dynamic obstacles, metres (the paper's delta), >= 0. */
         void setInflate(double metres);
         double getInflate() const { return inflate_; }
+        /**
+         * @brief Acceleration-aware timing, m/s^2 (>= 0): every translation follows the trapezoidal
+         * profile the tracking library commands at this a_max (and turns its cubic yaw profile),
+         * so the plan is the controller's reference; 0 = the paper's instantaneous model.
+         */
+        void setAcceleration(double a);
+        double getAcceleration() const { return acceleration_; }
+        /**
+         * @brief Waive the inflation for obstacles already within the inflated distance of the
+         * start at the start time or parked within it of the goal: no plan can keep that margin,
+         * so without the waiver such queries have no solution.
+         */
+        void setWaiveInflationAtEnds(bool on) { waiveAtEnds_ = on; }
+        bool getWaiveInflationAtEnds() const { return waiveAtEnds_; }
         /** @brief Translation speed override, m/s (> 0); 0 means the scenario's. */
         void setMoveSpeed(double v);
         double getMoveSpeed() const;
@@ -81,6 +95,8 @@ namespace ompl_aatsipp
         unsigned long long getExpansions() const { return expansions_; }
         unsigned long long getGeneratedStates() const { return generated_; }
         bool searchExhausted() const { return exhausted_; }
+        /** @brief Obstacles the last solve() checked without inflation (see setWaiveInflationAtEnds). */
+        const std::vector<std::size_t> &getWaivedObstacles() const { return waived_; }
         /** @brief Arrival time of the last solution, s (+inf without one). */
         double getSolutionCost() const { return solutionCost_; }
 
@@ -93,6 +109,8 @@ namespace ompl_aatsipp
         bool planForTurns_ = true;
         unsigned int connectedness_ = 2;
         double inflate_ = 0.0;
+        double acceleration_ = 0.0;
+        bool waiveAtEnds_ = true;
         double moveSpeed_ = 0.0;
         double rotationSpeed_ = 0.0;
         double robotRadius_ = 0.0;
@@ -106,6 +124,7 @@ namespace ompl_aatsipp
         unsigned long long expansions_ = 0;
         unsigned long long generated_ = 0;
         bool exhausted_ = false;
+        std::vector<std::size_t> waived_;
         double solutionCost_ = std::numeric_limits<double>::infinity();
     };
 }

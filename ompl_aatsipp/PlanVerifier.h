@@ -13,6 +13,9 @@ namespace ompl_aatsipp
     {
         double inflate = 0.0;            ///< m, extra clearance required from dynamic obstacles
         bool instantaneousTurns = false; ///< true: turns may take no time (AA-SIPP plans)
+        /// m/s^2; > 0: translations follow the trapezoidal rest-to-rest profile of this acceleration
+        /// and turns the cubic yaw profile (MotionTiming), as acceleration-aware plans do; 0 = uniform motion
+        double acceleration = 0.0;
         double timeTolerance = 1e-6;     ///< s, slack on durations versus speeds
         double distanceTolerance = 1e-6; ///< m, slack on positions and clearances
         double headingTolerance = 1e-6;  ///< rad, slack on headings (start, goal, along a translation)

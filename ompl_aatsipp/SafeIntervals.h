@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/Scenario.h"
 
 namespace ompl_aatsipp
@@ -40,6 +41,21 @@ namespace ompl_aatsipp
          * @param inflate extra clearance (m) demanded from dynamic obstacles, the paper's delta
          */
         SafeIntervalTable(const Scenario &scenario, double robotRadius, double moveSpeed, double inflate);
+        /**
+         * @brief With a timing whose acceleration is > 0, translations follow the trapezoidal
+         * profile: the cruise is checked exactly, each ramp conservatively as the robot being
+         * anywhere on the ramp's stretch (rampDistance = v^2 / 2a long) for the ramp's duration.
+         */
+        SafeIntervalTable(const Scenario &scenario, double robotRadius, const MotionTiming &timing, double inflate);
+
+        /**
+         * @brief Checks the given obstacles (indices into the scenario's list, in order of
+         * addition) without the inflation margin, e.g. those already closer than the inflated
+         * distance at the start, which no plan could keep away; an empty list restores all.
+         */
+        void waiveInflation(const std::vector<std::size_t> &obstacles);
+        std::size_t numObstacles() const { return obstacleCount_; }
+        const MotionTiming &timing() const { return timing_; }
 
         /** @brief Adds an obstacle (its collision distance uses this table's robot radius and inflate); clears caches it affects. */
         void addObstacle(const DynamicObstacle &obstacle);
@@ -73,18 +89,22 @@ namespace ompl_aatsipp
             Point2 a, v;
             double t0, t1;  // t1 may be +inf (resting after the last waypoint)
             double R;       // collision distance: robotRadius + obstacle radius + inflate
+            double Rplain;  // the same without inflate
+            std::uint32_t obstacle;
         };
 
         void addSection(const Section &s);
         void sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const;
         static void restUnsafe(const Section &s, Point2 p, std::vector<Interval> &out);
         static void moveUnsafe(const Section &s, Point2 p, Point2 u, double duration, std::vector<Interval> &out);
+        static void capsuleUnsafe(const Section &s, Point2 A, Point2 B, double off0, double off1, std::vector<Interval> &out);
         static void mergeIntervals(std::vector<Interval> &v);
 
         const Grid &grid_;
         double radius_;
-        double speed_;
+        MotionTiming timing_;
         double inflate_;
+        std::uint32_t obstacleCount_ = 0;
         std::vector<Section> sections_;
         std::vector<std::vector<std::uint32_t>> buckets_;  // per cell: sections whose swept disk reaches it
         mutable std::vector<std::uint32_t> stamp_;

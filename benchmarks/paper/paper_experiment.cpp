@@ -19,6 +19,7 @@
 #include <ompl/util/Console.h>
 
 #include "control/Tracker.h"
+#include "control/TrackingErrorBound.h"
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/ControlAdapter.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
@@ -56,8 +57,10 @@ namespace
         bool dynamicFree = false, staticFree = false;
         double rmse1 = 0.0, rmse2 = 0.0;
         double minDynamicClearance = 0.0;
-        bool referenceWithinLimits = true;
+        bool referenceWithinLimits = true, executedWithinLimits = true;
         double referenceMaxSpeed = 0.0, referenceMaxAcceleration = 0.0;
+        double executedMaxSpeed = 0.0, executedMaxAcceleration = 0.0;
+        double maxDeviation2 = 0.0;
         std::vector<Collision> collisions;
     };
 
@@ -94,6 +97,81 @@ namespace
             return c.alongTrack < 0 ? "zero-margin plan, executed robot lags" : "zero-margin plan, executed robot leads";
         }
         return c.deviationPlan > c.plannedClearance ? "deviation exceeds planned margin" : "other";
+    }
+
+    PlanResult planTask(const std::shared_ptr<const Scenario> &scenario, unsigned connectedness, double inflate,
+                        double acceleration, double timeLimit)
+    {
+        auto si = createSpaceInformation(scenario);
+        auto pdef = createProblemDefinition(si);
+        AATSIPP planner(si);
+        planner.setConnectedness(connectedness);
+        planner.setInflate(inflate);
+        planner.setAcceleration(acceleration);
+        planner.setProblemDefinition(pdef);
+        const auto b = std::chrono::steady_clock::now();
+        PlanResult pr;
+        pr.solved = planner.solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        pr.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - b).count();
+        if (pr.solved)
+        {
+            pr.plan = toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+            // Physical validity (no contact), with the plan's own timing law.
+            VerifierOptions vo;
+            vo.acceleration = acceleration;
+            pr.verified = verifyPlan(*scenario, pr.plan, vo).valid;
+        }
+        return pr;
+    }
+
+    Execution execute(const std::shared_ptr<const Scenario> &scenario, const PlanResult &pr, const ctl::TrackerParams &tp)
+    {
+        Execution e;
+        if (!pr.solved)
+            return e;
+        const ScenarioWorkspace ws(scenario);
+        const ctl::ExecutionReport r = ctl::Tracker(tp).execute(toPlannedPath(pr.plan), &ws);
+        e.rmse1 = r.rmse1;
+        e.rmse2 = r.rmse2;
+        e.maxDeviation2 = r.maxDeviation2;
+        e.referenceWithinLimits = r.limits.referenceWithinLimits;
+        e.executedWithinLimits = r.limits.executedWithinLimits;
+        e.referenceMaxSpeed = r.limits.referenceMaxSpeed;
+        e.referenceMaxAcceleration = r.limits.referenceMaxAcceleration;
+        e.executedMaxSpeed = r.limits.executedMaxSpeed;
+        e.executedMaxAcceleration = r.limits.executedMaxAcceleration;
+        e.minDynamicClearance = r.collision->minDynamicClearance;
+        e.dynamicFree = e.staticFree = true;
+        for (const ctl::CollisionRecord &c : r.collision->collisions)
+        {
+            if (c.kind == ctl::CollisionKind::Static)
+            {
+                e.staticFree = false;
+                continue;
+            }
+            e.dynamicFree = false;
+            Collision k;
+            k.obstacle = c.obstacleId;
+            k.time = c.deepestTime;
+            k.depth = c.depth;
+            double heading = 0.0;
+            const TimedPose planned = planAt(pr.plan, c.deepestTime, &k.plannedAtRest, &heading);
+            const auto &o = scenario->obstacles[c.obstacleIndex];
+            const TimedPose op = o.at(c.deepestTime);
+            k.plannedClearance = std::hypot(planned.x - op.x, planned.y - op.y) - scenario->robot.radius - o.radius;
+            const double ex = c.robotPosition.x() - planned.x, ey = c.robotPosition.y() - planned.y;
+            k.deviationPlan = std::hypot(ex, ey);
+            k.alongTrack = k.plannedAtRest ? 0.0 : ex * std::cos(heading) + ey * std::sin(heading);
+            auto it = std::lower_bound(r.samples.begin(), r.samples.end(), c.deepestTime,
+                                       [](const ctl::TrajectorySample &s, double t) { return s.t < t; });
+            if (it == r.samples.end())
+                --it;
+            k.deviationReference = std::hypot(c.robotPosition.x() - it->reference.position.x(),
+                                              c.robotPosition.y() - it->reference.position.y());
+            k.cause = classify(k);
+            e.collisions.push_back(k);
+        }
+        return e;
     }
 
     class Progress
@@ -190,71 +268,45 @@ int main(int argc, char **argv)
     Progress bar(I * T, progress);
     parallelFor(I * T, threads, [&](std::size_t job) {
         const std::size_t d = job / T, i = job % T;
-        const auto &scenario = scenarios[i];
-        auto si = createSpaceInformation(scenario);
-        auto pdef = createProblemDefinition(si);
-        AATSIPP planner(si);
-        planner.setConnectedness(connectedness);
-        planner.setInflate(inflates[d]);
-        planner.setProblemDefinition(pdef);
-        const auto b = std::chrono::steady_clock::now();
-        const bool solved = planner.solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
-        PlanResult &pr = plans[job];
-        pr.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - b).count();
-        pr.solved = solved;
-        if (solved)
+        plans[job] = planTask(scenarios[i], connectedness, inflates[d], 0.0, timeLimit);
+        for (std::size_t a = 0; a < A; ++a)
         {
-            pr.plan = toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
-            VerifierOptions vo;
-            vo.inflate = inflates[d];
-            pr.verified = verifyPlan(*scenario, pr.plan, vo).valid;
-            const ScenarioWorkspace ws(scenario);
-            for (std::size_t a = 0; a < A; ++a)
-            {
-                ctl::TrackerParams tp = tracker;
-                tp.aMax = aMaxes[a];
-                const ctl::ExecutionReport r = ctl::Tracker(tp).execute(toPlannedPath(pr.plan), &ws);
-                Execution &e = runs[job * A + a];
-                e.rmse1 = r.rmse1;
-                e.rmse2 = r.rmse2;
-                e.referenceWithinLimits = r.limits.referenceWithinLimits;
-                e.referenceMaxSpeed = r.limits.referenceMaxSpeed;
-                e.referenceMaxAcceleration = r.limits.referenceMaxAcceleration;
-                e.minDynamicClearance = r.collision->minDynamicClearance;
-                e.dynamicFree = e.staticFree = true;
-                for (const ctl::CollisionRecord &c : r.collision->collisions)
-                {
-                    if (c.kind == ctl::CollisionKind::Static)
-                    {
-                        e.staticFree = false;
-                        continue;
-                    }
-                    e.dynamicFree = false;
-                    Collision k;
-                    k.obstacle = c.obstacleId;
-                    k.time = c.deepestTime;
-                    k.depth = c.depth;
-                    double heading = 0.0;
-                    const TimedPose planned = planAt(pr.plan, c.deepestTime, &k.plannedAtRest, &heading);
-                    const auto &o = scenario->obstacles[c.obstacleIndex];
-                    const TimedPose op = o.at(c.deepestTime);
-                    k.plannedClearance = std::hypot(planned.x - op.x, planned.y - op.y) - scenario->robot.radius - o.radius;
-                    const double ex = c.robotPosition.x() - planned.x, ey = c.robotPosition.y() - planned.y;
-                    k.deviationPlan = std::hypot(ex, ey);
-                    k.alongTrack = k.plannedAtRest ? 0.0 : ex * std::cos(heading) + ey * std::sin(heading);
-                    // Reference position at that time, from the report's samples (nearest sample).
-                    auto it = std::lower_bound(r.samples.begin(), r.samples.end(), c.deepestTime,
-                                               [](const ctl::TrajectorySample &s, double t) { return s.t < t; });
-                    if (it == r.samples.end())
-                        --it;
-                    k.deviationReference = std::hypot(c.robotPosition.x() - it->reference.position.x(),
-                                                      c.robotPosition.y() - it->reference.position.y());
-                    k.cause = classify(k);
-                    e.collisions.push_back(k);
-                }
-            }
+            ctl::TrackerParams tp = tracker;
+            tp.aMax = aMaxes[a];
+            runs[job * A + a] = execute(scenarios[i], plans[job], tp);
         }
         bar.tick();
+    });
+
+    // Tracking-aware pairing: the planner times every action as the controller will command it
+    // (acceleration = a_max), and keeps the closed loop's own error bound as inflation.
+    struct Aware
+    {
+        std::string name;
+        bool feedForward;
+    };
+    const std::vector<Aware> aware = {{"aware, paper's law, inflate = bound", false}, {"aware, feed-forward, inflate = 1 mm", true}};
+    const std::size_t W = aware.size();
+    std::vector<PlanResult> awarePlans(W * A * T);
+    std::vector<Execution> awareRuns(W * A * T);
+    std::vector<double> bounds(W * A);
+    for (std::size_t w = 0; w < W; ++w)
+        for (std::size_t a = 0; a < A; ++a)
+        {
+            ctl::TrackerParams tp = tracker;
+            tp.aMax = aMaxes[a];
+            tp.feedForward = aware[w].feedForward;
+            bounds[w * A + a] = ctl::worstCaseTrackingErrorBound(tp) + 1e-3;  // + 1 mm for integration and rounding
+        }
+    Progress bar2(W * A * T, progress);
+    parallelFor(W * A * T, threads, [&](std::size_t job) {
+        const std::size_t w = job / (A * T), a = job / T % A, i = job % T;
+        ctl::TrackerParams tp = tracker;
+        tp.aMax = aMaxes[a];
+        tp.feedForward = aware[w].feedForward;
+        awarePlans[job] = planTask(scenarios[i], connectedness, bounds[w * A + a], aMaxes[a], timeLimit);
+        awareRuns[job] = execute(scenarios[i], awarePlans[job], tp);
+        bar2.tick();
     });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -374,12 +426,65 @@ int main(int argc, char **argv)
     out << "\nCollision causes without inflation (all a_max together):\n\n| cause | collisions |\n|---|---|\n";
     for (const auto &[cause, n] : causes)
         out << "| " << cause << " | " << n << " |\n";
-    std::size_t verified = 0, solvedAll = 0;
-    for (const PlanResult &p : plans)
+    // Table 3: tracking-aware planning against the paper's best configuration (instantaneous plan, inflate 0.2).
+    std::size_t best = I;
+    for (std::size_t d = 0; d < I; ++d)
+        if (std::abs(inflates[d] - 0.2) < 1e-12)
+            best = d;
+    out << "\nTable 3: tracking-aware planning (acceleration = a_max, inflate = the closed loop's error bound), "
+           "success over executions of solved plans, and mean arrival time over the tasks solved by both it and the paper's "
+           "best configuration (instantaneous plan, inflate 0.2).\n\n"
+        << "| configuration | a_max | inflate (m) | planner solved | success | incl. static | mean arrival | paper-best arrival "
+           "| max dev. from reference (m) | reference within limits | executed within limits |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t w = 0; w < W; ++w)
+        for (std::size_t a = 0; a < A; ++a)
+        {
+            std::size_t n = 0, ok = 0, okStatic = 0, refOk = 0, exeOk = 0;
+            double maxDev = 0.0;
+            std::vector<double> ours, theirs;
+            for (std::size_t i = 0; i < T; ++i)
+            {
+                const PlanResult &p = awarePlans[(w * A + a) * T + i];
+                const Execution &e = awareRuns[(w * A + a) * T + i];
+                if (!p.solved)
+                    continue;
+                ++n;
+                ok += e.dynamicFree;
+                okStatic += e.dynamicFree && e.staticFree;
+                refOk += e.referenceWithinLimits;
+                exeOk += e.executedWithinLimits;
+                maxDev = std::max(maxDev, e.maxDeviation2);
+                if (best < I && plans[best * T + i].solved)
+                {
+                    ours.push_back(p.plan.cost());
+                    theirs.push_back(plans[best * T + i].plan.cost());
+                }
+            }
+            out << "| " << aware[w].name << " | " << aMaxes[a] << " | " << bounds[w * A + a] << " | " << n << " / " << T << " | "
+                << 100.0 * ok / std::max<std::size_t>(n, 1) << " % | " << 100.0 * okStatic / std::max<std::size_t>(n, 1) << " % | "
+                << mean(ours) << " s | " << mean(theirs) << " s | " << maxDev << " | " << refOk << "/" << n << " | " << exeOk << "/"
+                << n << " |\n";
+        }
     {
-        solvedAll += p.solved;
-        verified += p.verified;
+        std::size_t refOk = 0, n = 0;
+        for (std::size_t i = 0; i < T; ++i)
+            for (std::size_t a = 0; a < A; ++a)
+                if (plans[i].solved)
+                {
+                    ++n;
+                    refOk += runs[i * A + a].referenceWithinLimits;
+                }
+        out << "\nThe paper's pairing (instantaneous plan, inflate " << inflates[0] << "): the reference stays within v_max and a_max in "
+            << refOk << " of " << n << " executions.\n";
     }
+    std::size_t verified = 0, solvedAll = 0;
+    for (const auto *set : {&plans, &awarePlans})
+        for (const PlanResult &p : *set)
+        {
+            solvedAll += p.solved;
+            verified += p.verified;
+        }
     out << "\nEvery plan checked by the independent verifier: " << verified << " of " << solvedAll << " valid.\n";
     md << out.str();
     std::printf("%s", out.str().c_str());

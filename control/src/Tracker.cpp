@@ -26,6 +26,9 @@ namespace ompl_aatsipp::control
 
         constexpr double kTwoPi = 6.283185307179586476925286766559;
         constexpr double kLimitSlack = 1e-9;
+        // The executed command carries the feedback on integration-level errors (~1e-9 m times
+        // gains ~20), so it is held to the limits with a slack that tolerates that noise.
+        constexpr double kExecutedLimitSlack = 1e-6;
         constexpr double kMaxSamples = 1e8;
         constexpr double kMaxSteps = 1e10;
 
@@ -329,7 +332,8 @@ namespace ompl_aatsipp::control
                 const double vLimit = usage.vMax * (1.0 + kLimitSlack);
                 const double aLimit = usage.aMax * (1.0 + kLimitSlack);
                 usage.referenceWithinLimits = usage.referenceMaxSpeed <= vLimit && usage.referenceMaxAcceleration <= aLimit;
-                usage.executedWithinLimits = usage.executedMaxSpeed <= vLimit && usage.executedMaxAcceleration <= aLimit;
+                usage.executedWithinLimits = usage.executedMaxSpeed <= usage.vMax * (1.0 + kExecutedLimitSlack) &&
+                                             usage.executedMaxAcceleration <= usage.aMax * (1.0 + kExecutedLimitSlack);
             }
 
             const TrackerParams &tracker_;

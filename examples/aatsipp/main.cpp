@@ -12,6 +12,7 @@
 
 #include "control/ReportWriter.h"
 #include "control/Tracker.h"
+#include "control/TrackingErrorBound.h"
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/ControlAdapter.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
@@ -23,6 +24,8 @@
 #include "ompl_aatsipp/io/ScenarioJson.h"
 #include "ompl_aatsipp/io/LoadScenario.h"
 #include "ompl_aatsipp/io/PlanJson.h"
+#include "ompl_aatsipp/render/Animation.h"
+#include "ompl_aatsipp/render/Figures.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -44,6 +47,8 @@ namespace
         std::optional<bool> anyAngle, planForTurns;
         std::optional<unsigned int> connectedness;
         std::optional<double> inflate;
+        std::optional<double> acceleration;
+        bool trackingAware = false;
         double timeLimit = 10.0;
     };
 
@@ -71,6 +76,8 @@ namespace
         cmd->add_option("--plan-for-turns", p.planForTurns, "count turn durations (0 = AA-SIPP); default: the scenario's");
         cmd->add_option("--connectedness", p.connectedness, "2^k neighbourhood, k in 2..5; default: the scenario's");
         cmd->add_option("--inflate", p.inflate, "extra clearance from dynamic obstacles, m; default: the scenario's");
+        cmd->add_option("--acceleration", p.acceleration,
+                        "acceleration-aware timing, m/s^2: every action timed as the controller commands it (0 = instantaneous)");
         cmd->add_option("--time-limit", p.timeLimit, "planning time limit, s")->capture_default_str();
     }
 
@@ -115,6 +122,7 @@ namespace
         unsigned long long expansions = 0, generated = 0;
         double seconds = 0.0;
         double inflate = 0.0;
+        double acceleration = 0.0;
     };
 
     PlanOutcome plan(const std::shared_ptr<const Scenario> &scenario, const PlanOptions &p)
@@ -131,6 +139,8 @@ namespace
             planner->setConnectedness(*p.connectedness);
         if (p.inflate)
             planner->setInflate(*p.inflate);
+        if (p.acceleration)
+            planner->setAcceleration(*p.acceleration);
         planner->setProblemDefinition(pdef);
         planner->setup();
 
@@ -141,11 +151,13 @@ namespace
         out.expansions = planner->getExpansions();
         out.generated = planner->getGeneratedStates();
         out.inflate = planner->getInflate();
+        out.acceleration = planner->getAcceleration();
         if (out.status == ob::PlannerStatus::EXACT_SOLUTION)
             out.plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
         std::printf("status:      %s\n", out.status.asString().c_str());
-        std::printf("planner:     AATSIPP any_angle=%d plan_for_turns=%d connectedness=%u inflate=%g\n", planner->getAnyAngle(),
-                    planner->getPlanForTurns(), planner->getConnectedness(), planner->getInflate());
+        std::printf("planner:     AATSIPP any_angle=%d plan_for_turns=%d connectedness=%u inflate=%g acceleration=%g\n",
+                    planner->getAnyAngle(), planner->getPlanForTurns(), planner->getConnectedness(), planner->getInflate(),
+                    planner->getAcceleration());
         if (out.plan)
             std::printf("cost:        %.6f s (arrival time), %zu waypoints\n", out.plan->cost(), out.plan->waypoints.size());
         else if (planner->searchExhausted())
@@ -154,11 +166,12 @@ namespace
         return out;
     }
 
-    bool verify(const Scenario &scenario, const Plan &p, double inflate, bool instantTurns)
+    bool verify(const Scenario &scenario, const Plan &p, double inflate, bool instantTurns, double acceleration = 0.0)
     {
         VerifierOptions vo;
         vo.inflate = inflate;
         vo.instantaneousTurns = instantTurns;
+        vo.acceleration = acceleration;
         const VerificationReport v = verifyPlan(scenario, p, vo);
         std::printf("verified:    %s (static clearance %.4f m, dynamic clearance %.4f m at t = %.3f s%s%s)\n",
                     v.valid ? "valid" : "INVALID", v.minStaticClearance, v.minDynamicClearance, v.minDynamicClearanceTime,
@@ -220,6 +233,14 @@ namespace
         }
     }
 
+    void writeText(const std::string &path, const std::string &text)
+    {
+        std::ofstream out(path, std::ios::binary);
+        if (!out || !(out << text))
+            throw std::runtime_error("cannot write " + path);
+        std::printf("wrote %s\n", path.c_str());
+    }
+
     io::PlanMetadata metadata(const PlanOutcome &o)
     {
         io::PlanMetadata m;
@@ -256,6 +277,8 @@ int main(int argc, char **argv)
     bool instantTurns = false;
     verifyCmd->add_option("--inflate", verifyInflate, "clearance to demand beyond contact, m");
     verifyCmd->add_flag("--instantaneous-turns", instantTurns, "accept turns that take no time (AA-SIPP plans)");
+    double verifyAcceleration = 0.0;
+    verifyCmd->add_option("--acceleration", verifyAcceleration, "the plan's acceleration-aware timing, m/s^2 (0 = uniform)");
 
     CLI::App *execCmd = app.add_subcommand("execute", "execute a plan with the flatness-based controller");
     addInput(execCmd, in);
@@ -269,6 +292,8 @@ int main(int argc, char **argv)
     addPlanning(runCmd, po);
     addTracking(runCmd, to);
     runCmd->add_option("--output", outDir, "folder for plan.json, execution.csv, execution.json");
+    runCmd->add_flag("--tracking-aware", po.trackingAware,
+                     "plan with acceleration = a_max and inflate = the closed loop's error bound (+1 mm): the plan is the reference");
 
     CLI::App *genCmd = app.add_subcommand("generate", "the paper's experiment set-up: obstacles planned by prioritized AAt-SIPP, random tasks");
     std::string genMap, genDir;
@@ -281,6 +306,20 @@ int main(int argc, char **argv)
     genCmd->add_option("--output", genDir, "folder for task_NNN.json scenarios")->required();
     genCmd->add_flag("--xml", genXml, "also write each task as an AA-SIPP-m all-in-one task_NNN.xml");
 
+    CLI::App *renderCmd = app.add_subcommand(
+        "render", "pictures: an animated HTML page (grid, obstacles, planned and executed robot, collisions) and SVG figures");
+    std::string renderDir;
+    bool renderNoExecute = false;
+    render::TrackingFigureOptions trackingFigure;
+    addInput(renderCmd, in);
+    addPlanning(renderCmd, po);
+    addTracking(renderCmd, to);
+    renderCmd->add_option("--plan", planIn, "plan file (.json) to draw; default: plan the scenario");
+    renderCmd->add_flag("--no-execute", renderNoExecute, "draw the plan only, without executing it");
+    renderCmd->add_option("--from", trackingFigure.from, "tracking figure: start of the time window, s");
+    renderCmd->add_option("--to", trackingFigure.to, "tracking figure: end of the time window, s");
+    renderCmd->add_option("--output", renderDir, "folder for animation.html, path.svg and tracking.svg")->required();
+
     CLI11_PARSE(app, argc, argv);
 
     try
@@ -291,7 +330,7 @@ int main(int argc, char **argv)
             const PlanOutcome o = plan(scenario, po);
             if (!o.plan)
                 return 1;
-            verify(*scenario, *o.plan, o.inflate, po.planForTurns.value_or(scenario->settings.planForTurns) == false);
+            verify(*scenario, *o.plan, 0.0, po.planForTurns.value_or(scenario->settings.planForTurns) == false, o.acceleration);
             if (!planOut.empty())
             {
                 io::writePlanJson(planOut, *o.plan, metadata(o));
@@ -302,7 +341,7 @@ int main(int argc, char **argv)
         if (*verifyCmd)
         {
             const Scenario scenario = loadInput(in);
-            return verify(scenario, io::readPlanJson(planIn).plan, verifyInflate, instantTurns) ? 0 : 1;
+            return verify(scenario, io::readPlanJson(planIn).plan, verifyInflate, instantTurns, verifyAcceleration) ? 0 : 1;
         }
         if (*execCmd)
         {
@@ -331,15 +370,40 @@ int main(int argc, char **argv)
                         set.obstaclePlanningTime, set.obstacleTries, set.tasks.size(), genDir.c_str());
             return 0;
         }
+        if (*renderCmd)
+        {
+            auto scenario = std::make_shared<const Scenario>(loadInput(in));
+            std::optional<Plan> p;
+            if (!planIn.empty())
+                p = io::readPlanJson(planIn).plan;
+            else
+                p = plan(scenario, po).plan;
+            std::optional<ctl::ExecutionReport> r;
+            if (p && !renderNoExecute)
+                r = execute(scenario, *p, to);
+            std::filesystem::create_directories(renderDir);
+            const Plan *planned = p ? &*p : nullptr;
+            const ctl::ExecutionReport *executed = r ? &*r : nullptr;
+            writeText(renderDir + "/animation.html", render::animationHtml(*scenario, planned, executed));
+            writeText(renderDir + "/path.svg", render::pathFigureSvg(*scenario, planned, executed));
+            if (r)
+                writeText(renderDir + "/tracking.svg", render::trackingFigureSvg(*r, trackingFigure));
+            return p ? 0 : 1;
+        }
         if (*runCmd)
         {
             auto scenario = std::make_shared<const Scenario>(loadInput(in));
             std::printf("scenario:    %s, %dx%d grid, %zu dynamic obstacles\n", scenario->name.c_str(), scenario->grid.width(),
                         scenario->grid.height(), scenario->obstacles.size());
+            if (po.trackingAware)
+            {
+                po.acceleration = to.tracker.aMax;
+                po.inflate = ctl::worstCaseTrackingErrorBound(to.tracker) + 1e-3;
+            }
             const PlanOutcome o = plan(scenario, po);
             if (!o.plan)
                 return 1;
-            verify(*scenario, *o.plan, o.inflate, po.planForTurns.value_or(scenario->settings.planForTurns) == false);
+            verify(*scenario, *o.plan, 0.0, po.planForTurns.value_or(scenario->settings.planForTurns) == false, o.acceleration);
             const ctl::ExecutionReport r = execute(scenario, *o.plan, to);
             if (!outDir.empty())
             {

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/SafeIntervals.h"
 #include "ompl_aatsipp/Scenario.h"
 
@@ -24,6 +25,9 @@ namespace ompl_aatsipp::detail
         double moveSpeed = 1.0;      // m/s
         double rotationSpeed = M_PI; // rad/s
         double radius = 0.5;         // m
+        double acceleration = 0.0;   // m/s^2; 0 = instantaneous (uniform motion), see MotionTiming
+
+        MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
     };
 
     struct SearchQuery
@@ -109,6 +113,7 @@ namespace ompl_aatsipp::detail
         const Grid &grid_;
         SafeIntervalTable &table_;
         SearchOptions options_;
+        MotionTiming timing_;
         std::vector<std::pair<int, int>> moves_;
         std::vector<std::int8_t> moveClear_;                 // per cell and move: -1 unknown, 0 blocked, 1 clear
         std::unordered_map<std::uint64_t, bool> sightCache_; // parent shortcuts

@@ -37,6 +37,9 @@ namespace ompl_aatsipp
         declareParam<bool>("plan_for_turns", this, &AATSIPP::setPlanForTurns, &AATSIPP::getPlanForTurns, "0,1");
         declareParam<unsigned int>("connectedness", this, &AATSIPP::setConnectedness, &AATSIPP::getConnectedness, "2:1:5");
         declareParam<double>("inflate", this, &AATSIPP::setInflate, &AATSIPP::getInflate, "0.:0.05:2.");
+        declareParam<double>("acceleration", this, &AATSIPP::setAcceleration, &AATSIPP::getAcceleration, "0.:0.5:50.");
+        declareParam<bool>("waive_inflation_at_ends", this, &AATSIPP::setWaiveInflationAtEnds, &AATSIPP::getWaiveInflationAtEnds,
+                           "0,1");
         declareParam<double>("move_speed", this, &AATSIPP::setMoveSpeed, &AATSIPP::getMoveSpeed, "0.:0.1:10.");
         declareParam<double>("rotation_speed", this, &AATSIPP::setRotationSpeed, &AATSIPP::getRotationSpeed, "0.:0.1:20.");
         declareParam<double>("robot_radius", this, &AATSIPP::setRobotRadius, &AATSIPP::getRobotRadius, "0.:0.05:5.");
@@ -70,6 +73,15 @@ namespace ompl_aatsipp
         if (!std::isfinite(metres) || metres < 0.0)
             throw ompl::Exception("AATSIPP: inflate must be a non-negative number of metres, got " + std::to_string(metres));
         inflate_ = metres;
+        tableStale_ = true;
+    }
+
+    void AATSIPP::setAcceleration(double a)
+    {
+        if (!std::isfinite(a) || a < 0.0)
+            throw ompl::Exception("AATSIPP: acceleration must be a non-negative number of m/s^2 (0 = instantaneous), got " +
+                                  std::to_string(a));
+        acceleration_ = a;
         tableStale_ = true;
     }
 
@@ -117,6 +129,9 @@ namespace ompl_aatsipp
             scenario_ = std::move(scenario);
             tableStale_ = true;
         }
+        // The obstacles are bucketed here, outside any termination condition; solve() only
+        // rebuilds the table when a parameter it depends on changed since.
+        ensureTable();
     }
 
     void AATSIPP::clear()
@@ -133,7 +148,9 @@ namespace ompl_aatsipp
     {
         if (table_ && !tableStale_)
             return;
-        table_ = std::make_unique<SafeIntervalTable>(*scenario_, getRobotRadius(), getMoveSpeed(), inflate_);
+        waived_.clear();
+        table_ = std::make_unique<SafeIntervalTable>(
+            *scenario_, getRobotRadius(), MotionTiming{getMoveSpeed(), getRotationSpeed(), acceleration_}, inflate_);
         tableStale_ = false;
     }
 
@@ -177,6 +194,24 @@ namespace ompl_aatsipp
             goalHeading = stg->getHeading();
 
         ensureTable();
+        std::vector<std::size_t> waived;
+        if (inflate_ > 0.0 && waiveAtEnds_)
+        {
+            const Point2 sp = grid.center(*startCell), gp = grid.center(*goalCell);
+            for (std::size_t i = 0; i < scenario_->obstacles.size(); ++i)
+            {
+                const DynamicObstacle &o = scenario_->obstacles[i];
+                const double R = getRobotRadius() + o.radius + inflate_;
+                const TimedPose now = o.at(s->getTime()), last = o.at(o.endTime());
+                if (std::hypot(now.x - sp.x, now.y - sp.y) < R || std::hypot(last.x - gp.x, last.y - gp.y) < R)
+                    waived.push_back(i);
+            }
+        }
+        if (waived != waived_)
+        {
+            table_->waiveInflation(waived);
+            waived_ = std::move(waived);
+        }
         detail::SearchOptions options;
         options.anyAngle = anyAngle_;
         options.planForTurns = planForTurns_;
@@ -184,6 +219,7 @@ namespace ompl_aatsipp
         options.moveSpeed = getMoveSpeed();
         options.rotationSpeed = getRotationSpeed();
         options.radius = getRobotRadius();
+        options.acceleration = acceleration_;
         search_ = std::make_unique<detail::SippSearch>(grid, *table_, options);
 
         detail::SearchQuery query{*startCell, s->getTime(), s->getYaw(), *goalCell, goalHeading};
@@ -227,6 +263,7 @@ namespace ompl_aatsipp
         data.properties["expansions INTEGER"] = std::to_string(expansions_);
         data.properties["generated states INTEGER"] = std::to_string(generated_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
+        data.properties["waived obstacles INTEGER"] = std::to_string(waived_.size());
         if (!search_)
             return;
         const auto visited = search_->visited();

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/detail/ContinuousCollision.h"
 #include "ompl_aatsipp/detail/Geometry.h"
 
@@ -175,12 +176,13 @@ namespace ompl_aatsipp
                 const double ds = detail::norm(detail::sub(pos(i + 1), pos(i)));
                 const double dyaw = angularDistance(a.yaw, b.yaw);
                 const RobotSpec &robot = sc_.robot;
+                const MotionTiming timing{robot.moveSpeed, robot.rotationSpeed, opt_.acceleration};
                 if (ds <= opt_.distanceTolerance)
                 {
-                    if (dyaw > opt_.headingTolerance && !opt_.instantaneousTurns &&
-                        dyaw > robot.rotationSpeed * (dt + opt_.timeTolerance))
+                    const double needs = timing.turnDuration(dyaw);
+                    if (dyaw > opt_.headingTolerance && !opt_.instantaneousTurns && dt + opt_.timeTolerance < needs)
                         fail(name + ": turns " + str(dyaw) + " rad in " + str(dt) + " s, faster than rotationSpeed " +
-                             str(robot.rotationSpeed) + " rad/s (needs " + str(dyaw / robot.rotationSpeed) + " s)");
+                             str(robot.rotationSpeed) + " rad/s (needs " + str(needs) + " s)");
                     return;
                 }
                 // Positions carry distanceTolerance of slack, so the direction of travel carries some too.
@@ -190,12 +192,13 @@ namespace ompl_aatsipp
                     fail(name + ": not a wait, a turn in place or a translation along the heading: moves " + str(ds) +
                          " m towards " + str(heading) + " rad with heading " + str(a.yaw) + " rad at waypoint " +
                          std::to_string(i) + " and " + str(b.yaw) + " rad at waypoint " + std::to_string(i + 1));
-                if (ds > robot.moveSpeed * (dt + opt_.timeTolerance))
+                if (dt + opt_.timeTolerance < timing.moveDuration(ds))
                     fail(name + ": covers " + str(ds) + " m in " + str(dt) + " s, faster than moveSpeed " +
-                         str(robot.moveSpeed) + " m/s (needs " + str(ds / robot.moveSpeed) + " s)");
+                         str(robot.moveSpeed) + " m/s" + (timing.uniform() ? "" : " with acceleration " + str(opt_.acceleration) + " m/s^2") +
+                         " (needs " + str(timing.moveDuration(ds)) + " s)");
             }
 
-            void checkDynamic(const std::string &name, const detail::LinearMotion &motion)
+            void checkDynamic(const std::string &name, const detail::LinearMotion &motion, double slack = 0.0)
             {
                 for (std::size_t j = 0; j < sc_.obstacles.size(); ++j)
                 {
@@ -209,7 +212,7 @@ namespace ompl_aatsipp
                         report_.minDynamicClearanceTime = ap.time;
                         report_.minDynamicClearanceObstacle = o.id;
                     }
-                    if (clearance < -opt_.distanceTolerance)
+                    if (clearance < -opt_.distanceTolerance - slack)
                         fail(name + ": collides with obstacle " + obstacleName(o, j) + " at t = " + str(ap.time) +
                              " s (centre distance " + str(ap.distance) + " m < " + str(needed) + " m)");
                 }
@@ -227,7 +230,36 @@ namespace ompl_aatsipp
                     return;
                 }
                 checkKinematics(name, i);
-                checkDynamic(name, {a.t, pos(i), b.t, pos(i + 1)});
+                const double L = detail::norm(detail::sub(pos(i + 1), pos(i)));
+                if (opt_.acceleration <= 0.0 || L <= opt_.distanceTolerance || b.t <= a.t)
+                {
+                    checkDynamic(name, {a.t, pos(i), b.t, pos(i + 1)});
+                    return;
+                }
+                // The rest-to-rest profile that fills the segment's duration T: ramps at the
+                // acceleration, cruise at v_c = (T a - sqrt(T^2 a^2 - 4 L a)) / 2 (the paper's v_x).
+                // Ramps are checked as chords, each within acc h^2 / 8 of the true parabola.
+                const double acc = opt_.acceleration, T = b.t - a.t;
+                const double disc = std::max(0.0, T * T * acc * acc - 4.0 * L * acc);
+                const double vc = 0.5 * (T * acc - std::sqrt(disc)), tr = vc / acc;
+                const auto along = [&](double t) {
+                    const double e = std::clamp(t - a.t, 0.0, T);
+                    const double d = e <= tr ? 0.5 * acc * e * e
+                                             : e <= T - tr ? 0.5 * acc * tr * tr + vc * (e - tr) : L - 0.5 * acc * (T - e) * (T - e);
+                    const double u = std::clamp(d / L, 0.0, 1.0);
+                    const Point2 p = pos(i), q = pos(i + 1);
+                    return Point2{p.x + u * (q.x - p.x), p.y + u * (q.y - p.y)};
+                };
+                constexpr int kChords = 32;
+                const double h = tr / kChords, chordError = acc * h * h / 8.0;
+                std::vector<double> cuts;
+                for (int k = 0; k <= kChords; ++k)
+                    cuts.push_back(a.t + k * h);
+                for (int k = 0; k <= kChords; ++k)
+                    cuts.push_back(b.t - tr + k * h);
+                for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+                    if (cuts[k + 1] > cuts[k])
+                        checkDynamic(name, {cuts[k], along(cuts[k]), cuts[k + 1], along(cuts[k + 1])}, chordError);
             }
 
             void checkAfterEnd()
@@ -258,6 +290,7 @@ namespace ompl_aatsipp
         requireNonNegative(options.timeTolerance, "timeTolerance");
         requireNonNegative(options.distanceTolerance, "distanceTolerance");
         requireNonNegative(options.headingTolerance, "headingTolerance");
+        requireNonNegative(options.acceleration, "acceleration");
         return Verifier(scenario, plan, options).run();
     }
 }

@@ -62,12 +62,20 @@ namespace ompl_aatsipp
     }
 
     SafeIntervalTable::SafeIntervalTable(const Scenario &scenario, double robotRadius, double moveSpeed, double inflate)
-      : grid_(scenario.grid), radius_(robotRadius), speed_(moveSpeed), inflate_(inflate)
+      : SafeIntervalTable(scenario, robotRadius, MotionTiming{moveSpeed, 1.0, 0.0}, inflate)
+    {
+    }
+
+    SafeIntervalTable::SafeIntervalTable(const Scenario &scenario, double robotRadius, const MotionTiming &timing, double inflate)
+      : grid_(scenario.grid), radius_(robotRadius), timing_(timing), inflate_(inflate)
     {
         if (!(robotRadius > 0.0) || !std::isfinite(robotRadius))
             throw ScenarioError("SafeIntervalTable: robot radius must be positive and finite, got " + std::to_string(robotRadius));
-        if (!(moveSpeed > 0.0) || !std::isfinite(moveSpeed))
-            throw ScenarioError("SafeIntervalTable: move speed must be positive and finite, got " + std::to_string(moveSpeed));
+        if (!(timing.moveSpeed > 0.0) || !std::isfinite(timing.moveSpeed))
+            throw ScenarioError("SafeIntervalTable: move speed must be positive and finite, got " + std::to_string(timing.moveSpeed));
+        if (!(timing.acceleration >= 0.0) || !std::isfinite(timing.acceleration))
+            throw ScenarioError("SafeIntervalTable: acceleration must be non-negative and finite (0 = instantaneous), got " +
+                                std::to_string(timing.acceleration));
         if (!(inflate >= 0.0) || !std::isfinite(inflate))
             throw ScenarioError("SafeIntervalTable: inflate must be non-negative and finite, got " + std::to_string(inflate));
 
@@ -82,32 +90,106 @@ namespace ompl_aatsipp
     {
         if (o.waypoints.empty())
             return;
-        const double R = radius_ + o.radius + inflate_;
+        const double R = radius_ + o.radius + inflate_, Rplain = radius_ + o.radius;
+        const std::uint32_t id = obstacleCount_++;
         // Resting at the first waypoint before it: an obstacle already in contact at t = 0
         // must make t = 0 itself unsafe, not the open end of an interval.
         const TimedPose &first = o.waypoints.front();
-        addSection({{first.x, first.y}, {0.0, 0.0}, -kInf, first.t, R});
+        addSection({{first.x, first.y}, {0.0, 0.0}, -kInf, first.t, R, Rplain, id});
         for (std::size_t k = 0; k < o.waypoints.size(); ++k)
         {
             const TimedPose &w = o.waypoints[k];
             if (k + 1 == o.waypoints.size())
             {
-                addSection({{w.x, w.y}, {0.0, 0.0}, w.t, kInf, R});
+                addSection({{w.x, w.y}, {0.0, 0.0}, w.t, kInf, R, Rplain, id});
                 break;
             }
             const TimedPose &n = o.waypoints[k + 1];
             const double dt = n.t - w.t;
             if (dt <= 0.0)
                 continue;  // an instantaneous change of heading
-            addSection({{w.x, w.y}, {(n.x - w.x) / dt, (n.y - w.y) / dt}, w.t, n.t, R});
+            addSection({{w.x, w.y}, {(n.x - w.x) / dt, (n.y - w.y) / dt}, w.t, n.t, R, Rplain, id});
         }
         edges_.clear();
     }
 
     void SafeIntervalTable::addReservation(Point2 p, double radius, double t0, double t1)
     {
-        addSection({p, {0.0, 0.0}, t0, t1, radius_ + radius + inflate_});
+        addSection({p, {0.0, 0.0}, t0, t1, radius_ + radius + inflate_, radius_ + radius, obstacleCount_++});
         edges_.clear();
+    }
+
+    void SafeIntervalTable::waiveInflation(const std::vector<std::size_t> &obstacles)
+    {
+        std::vector<std::uint8_t> waived(obstacleCount_, 0);
+        for (std::size_t i : obstacles)
+            if (i < waived.size())
+                waived[i] = 1;
+        for (Section &s : sections_)
+            s.R = waived[s.obstacle] ? s.Rplain : s.Rplain + inflate_;
+        std::fill(cellCached_.begin(), cellCached_.end(), 0);
+        for (auto &c : cellCache_)
+            c.clear();
+        edges_.clear();
+    }
+
+    void SafeIntervalTable::capsuleUnsafe(const Section &s, Point2 A, Point2 B, double off0, double off1, std::vector<Interval> &out)
+    {
+        // Times the obstacle is within R of the stretch [A, B], then the departures whose window
+        // [tau + off0, tau + off1] meets them. The capsule is convex, so the union of the times
+        // inside its two end disks and its rectangle is one interval.
+        const double R2 = s.R * s.R;
+        double b = kInf, e = -kInf;
+        if (s.v.x == 0.0 && s.v.y == 0.0)
+        {
+            if (pointSegmentDistance2(s.a, A, B) < R2 - 1e-12)
+            {
+                b = s.t0;
+                e = s.t1;
+            }
+        }
+        else
+        {
+            const auto take = [&](double x1, double x2) {
+                b = std::min(b, x1);
+                e = std::max(e, x2);
+            };
+            double x1, x2;
+            if (crossing(detail::sub(s.a, A), s.v, R2, x1, x2))
+                take(x1, x2);
+            if (crossing(detail::sub(s.a, B), s.v, R2, x1, x2))
+                take(x1, x2);
+            const Point2 ab = detail::sub(B, A);
+            const double len = detail::norm(ab);
+            if (len > 0.0)
+            {
+                const Point2 ax{ab.x / len, ab.y / len}, nx{-ax.y, ax.x};
+                const Point2 w = detail::sub(s.a, A);
+                // along in (0, len) and |across| < R, both linear in time since the section start
+                double lo = -kInf, hi = kInf;
+                const auto slab = [&](double c0, double c1, double min, double max) {
+                    if (c1 == 0.0)
+                    {
+                        if (c0 <= min || c0 >= max)
+                            lo = kInf;
+                        return;
+                    }
+                    double ta = (min - c0) / c1, tb = (max - c0) / c1;
+                    if (ta > tb)
+                        std::swap(ta, tb);
+                    lo = std::max(lo, ta);
+                    hi = std::min(hi, tb);
+                };
+                slab(dot(w, ax), dot(s.v, ax), 0.0, len);
+                slab(dot(w, nx), dot(s.v, nx), -s.R, s.R);
+                if (hi - lo > kMinLength)
+                    take(lo, hi);
+            }
+            b = std::max(s.t0 + b, s.t0);
+            e = std::min(s.t0 + e, s.t1);
+        }
+        if (e - b > kMinLength)
+            out.push_back({b - off1, e - off0});
     }
 
     void SafeIntervalTable::addSection(const Section &s)
@@ -280,11 +362,36 @@ namespace ompl_aatsipp
         std::vector<Interval> out;
         if (len == 0.0)
             return unsafeAtRest(a);
-        const Point2 u = scale(detail::sub(b, a), speed_ / len);
+        const Point2 dir{(b.x - a.x) / len, (b.y - a.y) / len};
         std::vector<std::uint32_t> near;
         sectionsNear(a, b, near);
-        for (std::uint32_t i : near)
-            moveUnsafe(sections_[i], a, u, len / speed_, out);
+        const MotionTiming::Phases ph = timing_.phases(len);
+        if (ph.rampTime == 0.0)
+        {
+            const Point2 u = scale(dir, timing_.moveSpeed);
+            for (std::uint32_t i : near)
+                moveUnsafe(sections_[i], a, u, len / timing_.moveSpeed, out);
+        }
+        else
+        {
+            const Point2 p1 = add(a, scale(dir, ph.rampDistance)), p2 = detail::sub(b, scale(dir, ph.rampDistance));
+            const double D = 2.0 * ph.rampTime + ph.cruiseTime;
+            const Point2 u = scale(dir, ph.peakSpeed);
+            std::vector<Interval> cruise;
+            for (std::uint32_t i : near)
+            {
+                const Section &s = sections_[i];
+                capsuleUnsafe(s, a, p1, 0.0, ph.rampTime, out);
+                capsuleUnsafe(s, p2, b, ph.rampTime + ph.cruiseTime, D, out);
+                if (ph.cruiseTime > 0.0)
+                {
+                    cruise.clear();
+                    moveUnsafe(s, p1, u, ph.cruiseTime, cruise);
+                    for (const Interval &c : cruise)
+                        out.push_back({c.begin - ph.rampTime, c.end - ph.rampTime});
+                }
+            }
+        }
         mergeIntervals(out);
         return out;
     }

@@ -33,19 +33,20 @@ namespace ompl_aatsipp::detail
     }
 
     SippSearch::SippSearch(const Grid &grid, SafeIntervalTable &table, const SearchOptions &options)
-      : grid_(grid), table_(table), options_(options), moves_(neighbourhood(options.connectedness))
+      : grid_(grid), table_(table), options_(options), timing_(options.timing()), moves_(neighbourhood(options.connectedness))
     {
         moveClear_.assign(grid_.numCells() * moves_.size(), -1);
     }
 
     double SippSearch::turnTime(double from, double to) const
     {
-        return options_.planForTurns ? angularDistance(from, to) / options_.rotationSpeed : 0.0;
+        return options_.planForTurns ? timing_.turnDuration(angularDistance(from, to)) : 0.0;
     }
 
     double SippSearch::heuristic(std::uint32_t cell) const
     {
-        return norm(sub(grid_.center(grid_.cellOf(cell)), goalPoint_)) / options_.moveSpeed;
+        // Rest-to-rest durations are subadditive, so the straight line's is a lower bound.
+        return timing_.moveDuration(norm(sub(grid_.center(grid_.cellOf(cell)), goalPoint_)));
     }
 
     bool SippSearch::moveClear(std::uint32_t cell, std::size_t move)
@@ -179,7 +180,7 @@ namespace ompl_aatsipp::detail
         const Node from = nodes_[fromId];
         const Cell fc = grid_.cellOf(from.cell);
         const Point2 a = grid_.center(fc), b = grid_.center(to);
-        const double D = norm(sub(b, a)) / options_.moveSpeed;
+        const double D = timing_.moveDuration(norm(sub(b, a)));
         const double heading = std::atan2(b.y - a.y, b.x - a.x);
         const double earliest = from.g + turnTime(from.heading, heading);
         const double latest = table_.cellIntervals(fc)[from.interval].end;

@@ -202,7 +202,7 @@ TEST(AATSIPP, RandomScenariosPassTheVerifier)
         Query aat;
         try
         {
-            aat = solve(s, {{"inflate", inf}});
+            aat = solve(s, {{"inflate", inf}, {"waive_inflation_at_ends", "0"}});
         }
         catch (const ScenarioError &)
         {
@@ -218,8 +218,8 @@ TEST(AATSIPP, RandomScenariosPassTheVerifier)
         const Point2 a = s.startPoint(), b = s.goalPoint();
         EXPECT_GE(aat.plan.cost() + 1e-9, std::hypot(a.x - b.x, a.y - b.y) / s.robot.moveSpeed);
 
-        const Query aa = solve(s, {{"inflate", inf}, {"plan_for_turns", "0"}});
-        const Query sipp = solve(s, {{"inflate", inf}, {"plan_for_turns", "0"}, {"any_angle", "0"}});
+        const Query aa = solve(s, {{"inflate", inf}, {"plan_for_turns", "0"}, {"waive_inflation_at_ends", "0"}});
+        const Query sipp = solve(s, {{"inflate", inf}, {"plan_for_turns", "0"}, {"any_angle", "0"}, {"waive_inflation_at_ends", "0"}});
         ASSERT_EQ(aa.status, ob::PlannerStatus::EXACT_SOLUTION);
         ASSERT_EQ(sipp.status, ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_GE(sipp.plan.cost() + 1e-9, aa.plan.cost()) << "instance " << k;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
+#include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/SafeIntervals.h"
 
 using namespace ompl_aatsipp;
@@ -232,4 +234,63 @@ TEST(SafeIntervals, UnsafeDepartureEndingAtAWindowVertex)
     EXPECT_NEAR(unsafe.back().end, T, 1e-6);
     EXPECT_TRUE(inside(unsafe, T - 0.3));
     EXPECT_LT(exactGap(s, 0.5, 0.0, {0.5, 0.5}, {0.5, 1.5}, 1.0, T - 0.3), 0.0);
+}
+
+// Acceleration-aware edges: the trapezoidal motion is checked exactly on the cruise and
+// conservatively on the ramps. Against a fine sampling of the true motion, no collision may be
+// missed, and no departure may be refused unless the true clearance is below the ramp length.
+TEST(SafeIntervals, TrapezoidalEdgesAreConservativeAndTight)
+{
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> pos(0.5, 9.5), unit(0.0, 1.0);
+    int refusedTight = 0, collisions = 0;
+    for (int sc = 0; sc < 30; ++sc)
+    {
+        Scenario s = emptyScenario(10, 10);
+        for (int i = 0; i < 3; ++i)
+            s.obstacles.push_back(mover(std::to_string(i), 0.5,
+                                        {{0.0, pos(rng), pos(rng), 0.0}, {4.0 + 4 * unit(rng), pos(rng), pos(rng), 0.0},
+                                         {12.0, pos(rng), pos(rng), 0.0}}));
+        const MotionTiming timing{1.0, M_PI, unit(rng) < 0.5 ? 5.0 : 15.0};
+        SafeIntervalTable table(s, 0.5, timing, 0.0);
+        for (int e = 0; e < 8; ++e)
+        {
+            const Point2 a{std::floor(pos(rng)) + 0.5, std::floor(pos(rng)) + 0.5};
+            const Point2 b{std::floor(pos(rng)) + 0.5, std::floor(pos(rng)) + 0.5};
+            const double L = std::hypot(b.x - a.x, b.y - a.y);
+            if (L == 0.0)
+                continue;
+            const double D = timing.moveDuration(L), ramp = timing.phases(L).rampDistance;
+            const auto unsafe = table.unsafeDepartures(a, b);
+            for (int k = 0; k < 40; ++k)
+            {
+                const double tau = unit(rng) * 16.0;
+                double gap = 1e300;
+                for (int n = 0; n <= 4000; ++n)
+                {
+                    const double t = D * n / 4000.0, d = timing.distanceAt(L, t) / L;
+                    const Point2 r{a.x + d * (b.x - a.x), a.y + d * (b.y - a.y)};
+                    for (const auto &o : s.obstacles)
+                    {
+                        const TimedPose q = o.at(tau + t);
+                        gap = std::min(gap, std::hypot(q.x - r.x, q.y - r.y) - 1.0);
+                    }
+                }
+                // Sampling error: relative speed <= 1 + ~3 m/s over D / 4000 s.
+                const double slack = 4.0 * D / 4000.0;
+                if (gap < -slack)
+                {
+                    ++collisions;
+                    EXPECT_TRUE(inside(unsafe, tau)) << "missed: scenario " << sc << " edge " << e << " tau " << tau;
+                }
+                if (inside(unsafe, tau))
+                {
+                    EXPECT_LT(gap, ramp + slack) << "too loose: scenario " << sc << " edge " << e << " tau " << tau;
+                    refusedTight += gap > 0.0;
+                }
+            }
+        }
+    }
+    EXPECT_GT(collisions, 50);
+    std::printf("departures refused although the true motion is clear (within the ramp bound): %d\n", refusedTight);
 }

@@ -144,3 +144,16 @@ TEST(SippSearch, InflationChangesThePlan)
     EXPECT_NEAR(plain, 11.0, 1e-9);
     EXPECT_GT(inflated, plain + 1e-3);
 }
+
+TEST(SippSearch, AccelerationAwareTimingIsTheTrapezoidAndTheCubicTurn)
+{
+    Scenario s = open(20, 20, {0, 0}, {13, 7});
+    s.robot.startHeading = std::atan2(-7.0, 13.0);
+    SearchOptions o;
+    o.acceleration = 5.0;
+    const double L = std::hypot(13.0, 7.0);
+    EXPECT_NEAR(plan(s, o).plan.cost(), L / 1.0 + 1.0 / 5.0, 1e-9);  // L / v + v / a
+    Scenario t = open(5, 5, {2, 2}, {2, 2});
+    t.robot.goalHeading = M_PI / 2;
+    EXPECT_NEAR(plan(t, o).plan.cost(), 1.5 * (M_PI / 2) / M_PI, 1e-12);  // peak rate of the cubic = w
+}
