@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <random>
 #include <sstream>
 #include <thread>
 #include <unistd.h>
@@ -93,8 +94,8 @@ namespace
         if (c.plannedClearance < 0.05)
         {
             if (c.plannedAtRest)
-                return "zero-margin plan, robot at rest in the plan";
-            return c.alongTrack < 0 ? "zero-margin plan, executed robot lags" : "zero-margin plan, executed robot leads";
+                return "zero-margin plan - robot at rest in the plan";
+            return c.alongTrack < 0 ? "zero-margin plan - executed robot lags" : "zero-margin plan - executed robot leads";
         }
         return c.deviationPlan > c.plannedClearance ? "deviation exceeds planned margin" : "other";
     }
@@ -124,13 +125,26 @@ namespace
         return pr;
     }
 
-    Execution execute(const std::shared_ptr<const Scenario> &scenario, const PlanResult &pr, const ctl::TrackerParams &tp)
+    // `truth` is what the robot meets (by default the planned-for scenario); `noise` offsets the
+    // initial position by a seeded normal sample of that standard deviation per axis, m.
+    Execution execute(const std::shared_ptr<const Scenario> &scenario, const PlanResult &pr, const ctl::TrackerParams &tp,
+                      const std::shared_ptr<const Scenario> &truth = nullptr, double noise = 0.0, std::uint32_t seed = 0)
     {
         Execution e;
         if (!pr.solved)
             return e;
-        const ScenarioWorkspace ws(scenario);
-        const ctl::ExecutionReport r = ctl::Tracker(tp).execute(toPlannedPath(pr.plan), &ws);
+        const ScenarioWorkspace ws(truth ? truth : scenario);
+        const ctl::PlannedPath path = toPlannedPath(pr.plan);
+        ctl::MotionState initial;
+        initial.position = {path.front().x, path.front().y, path.front().yaw};
+        if (noise > 0.0)
+        {
+            std::mt19937 rng(seed);
+            std::normal_distribution<double> n(0.0, noise);
+            initial.position.x() += n(rng);
+            initial.position.y() += n(rng);
+        }
+        const ctl::ExecutionReport r = ctl::Tracker(tp).execute(path, initial, &ws);
         e.rmse1 = r.rmse1;
         e.rmse2 = r.rmse2;
         e.maxDeviation2 = r.maxDeviation2;
@@ -156,7 +170,7 @@ namespace
             k.depth = c.depth;
             double heading = 0.0;
             const TimedPose planned = planAt(pr.plan, c.deepestTime, &k.plannedAtRest, &heading);
-            const auto &o = scenario->obstacles[c.obstacleIndex];
+            const auto &o = (truth ? truth : scenario)->obstacles[c.obstacleIndex];
             const TimedPose op = o.at(c.deepestTime);
             k.plannedClearance = std::hypot(planned.x - op.x, planned.y - op.y) - scenario->robot.radius - o.radius;
             const double ex = c.robotPosition.x() - planned.x, ey = c.robotPosition.y() - planned.y;
@@ -308,6 +322,81 @@ int main(int argc, char **argv)
         awareRuns[job] = execute(scenarios[i], awarePlans[job], tp);
         bar2.tick();
     });
+    // Robustness: obstacles executed by the controller (paper's law, same a_max) so they deviate
+    // from the trajectories the robot planned against; noise on the robot's initial position.
+    struct Condition
+    {
+        std::string name;
+        bool obstaclesExecuted;
+        double noise;
+    };
+    const std::vector<Condition> conditions = {
+        {"obstacles executed by the controller", true, 0.0}, {"initial position noise 0.02 m", false, 0.02},
+        {"initial position noise 0.05 m", false, 0.05}};
+    std::vector<std::shared_ptr<const Scenario>> executedWorld(A);
+    parallelFor(A, threads, [&](std::size_t a) {
+        ctl::TrackerParams tp = tracker;
+        tp.aMax = aMaxes[a];
+        tp.feedForward = false;
+        std::vector<DynamicObstacle> moved = set.obstacles;
+        ctl::IntegratorParams ip;
+        ip.sampleStep = 0.02;
+        for (DynamicObstacle &o : moved)
+        {
+            ctl::PlannedPath path;
+            for (const TimedPose &w : o.waypoints)
+                path.push_back({w.t, w.x, w.y, w.yaw});
+            const ctl::ExecutionReport r = ctl::Tracker(tp, ip).execute(path);
+            o.waypoints.clear();
+            for (const ctl::TrajectorySample &smp : r.samples)
+                o.waypoints.push_back({smp.t, smp.executed.position.x(), smp.executed.position.y(), smp.executed.position.z()});
+        }
+        auto world = std::make_shared<Scenario>(set.scenario(0));
+        world->obstacles = std::move(moved);
+        executedWorld[a] = world;
+    });
+    const std::size_t C = conditions.size();
+    // Two pairings: the paper's best (instantaneous plan, inflate 0.2) and tracking-aware with feed-forward.
+    std::vector<std::size_t> robustOk(2 * C * A, 0), robustN(2 * C * A, 0), robustEarly(2 * C * A, 0);
+    std::mutex robustMutex;
+    Progress bar3(2 * C * A * T, progress);
+    parallelFor(2 * C * A * T, threads, [&](std::size_t job) {
+        const std::size_t pairing = job / (C * A * T), c = job / (A * T) % C, a = job / T % A, i = job % T;
+        const PlanResult *pr = nullptr;
+        ctl::TrackerParams tp = tracker;
+        tp.aMax = aMaxes[a];
+        std::size_t bestIdx = I;
+        for (std::size_t d = 0; d < I; ++d)
+            if (std::abs(inflates[d] - 0.2) < 1e-12)
+                bestIdx = d;
+        if (pairing == 0 && bestIdx < I)
+            pr = &plans[bestIdx * T + i];
+        else if (pairing == 1)
+        {
+            pr = &awarePlans[(1 * A + a) * T + i];
+            tp.feedForward = true;
+        }
+        if (pr && pr->solved)
+        {
+            std::shared_ptr<const Scenario> truth;
+            if (conditions[c].obstaclesExecuted)
+            {
+                auto t = std::make_shared<Scenario>(*executedWorld[a]);
+                t->robot = scenarios[i]->robot;
+                truth = t;
+            }
+            const Execution e = execute(scenarios[i], *pr, tp, truth, conditions[c].noise, static_cast<std::uint32_t>(1000 + i));
+            std::lock_guard<std::mutex> lock(robustMutex);
+            ++robustN[(pairing * C + c) * A + a];
+            robustOk[(pairing * C + c) * A + a] += e.dynamicFree;
+            bool early = false;
+            for (const Collision &k : e.collisions)
+                early = early || k.time < 1.0;
+            robustEarly[(pairing * C + c) * A + a] += early;
+        }
+        bar3.tick();
+    });
+
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     std::filesystem::create_directories(outDir);
@@ -478,6 +567,27 @@ int main(int argc, char **argv)
         out << "\nThe paper's pairing (instantaneous plan, inflate " << inflates[0] << "): the reference stays within v_max and a_max in "
             << refOk << " of " << n << " executions.\n";
     }
+    out << "\nRobustness: success (no dynamic collision) of solved plans when the world differs from the plan's assumptions.\n\n"
+        << "| pairing | condition |";
+    for (std::size_t a = 0; a < A; ++a)
+        out << " a_max " << aMaxes[a] << " |";
+    out << "\n|---|---|";
+    for (std::size_t a = 0; a < A; ++a)
+        out << "---|";
+    out << "\n";
+    for (std::size_t pairing = 0; pairing < 2; ++pairing)
+        for (std::size_t c = 0; c < C; ++c)
+        {
+            out << "| " << (pairing == 0 ? "paper-best (instantaneous plan, inflate 0.2)" : aware[1].name) << " | " << conditions[c].name
+                << " |";
+            for (std::size_t a = 0; a < A; ++a)
+            {
+                const std::size_t k = (pairing * C + c) * A + a;
+                out << " " << 100.0 * robustOk[k] / std::max<std::size_t>(robustN[k], 1) << " % (" << robustN[k] << " runs, "
+                    << robustN[k] - robustOk[k] << " failed, " << robustEarly[k] << " in the first second) |";
+            }
+            out << "\n";
+        }
     std::size_t verified = 0, solvedAll = 0;
     for (const auto *set : {&plans, &awarePlans})
         for (const PlanResult &p : *set)
