@@ -1,6 +1,7 @@
 add_aatsipp_test(test_safe_intervals SOURCES test_SafeIntervals.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_sipp_search SOURCES test_SippSearch.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_aatsipp SOURCES test_AATSIPP.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+add_aatsipp_test(test_agreement SOURCES test_Agreement.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_time_augmented_state_space SOURCES test_TimeAugmentedStateSpace.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_fcl_validity_checker SOURCES test_FclValidityChecker.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_time_augmented_motion_validator SOURCES test_TimeAugmentedMotionValidator.cpp LIBS ompl_aatsipp::ompl_aatsipp)
