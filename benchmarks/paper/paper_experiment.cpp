@@ -298,8 +298,11 @@ int main(int argc, char **argv)
     {
         std::string name;
         bool feedForward;
+        double inflate;  // m; < 0: the closed loop's error bound + 1 mm
     };
-    const std::vector<Aware> aware = {{"aware, paper's law, inflate = bound", false}, {"aware, feed-forward, inflate = 1 mm", true}};
+    const std::vector<Aware> aware = {{"aware, paper's law, inflate = bound", false, -1.0},
+                                      {"aware, feed-forward, inflate = bound (1 mm)", true, -1.0},
+                                      {"aware, feed-forward, inflate = 0.2 m", true, 0.2}};
     const std::size_t W = aware.size();
     std::vector<PlanResult> awarePlans(W * A * T);
     std::vector<Execution> awareRuns(W * A * T);
@@ -310,7 +313,8 @@ int main(int argc, char **argv)
             ctl::TrackerParams tp = tracker;
             tp.aMax = aMaxes[a];
             tp.feedForward = aware[w].feedForward;
-            bounds[w * A + a] = ctl::worstCaseTrackingErrorBound(tp) + 1e-3;  // + 1 mm for integration and rounding
+            // + 1 mm for integration and rounding
+            bounds[w * A + a] = aware[w].inflate >= 0.0 ? aware[w].inflate : ctl::worstCaseTrackingErrorBound(tp) + 1e-3;
         }
     Progress bar2(W * A * T, progress);
     parallelFor(W * A * T, threads, [&](std::size_t job) {
@@ -356,11 +360,16 @@ int main(int argc, char **argv)
         executedWorld[a] = world;
     });
     const std::size_t C = conditions.size();
-    // Two pairings: the paper's best (instantaneous plan, inflate 0.2) and tracking-aware with feed-forward.
-    std::vector<std::size_t> robustOk(2 * C * A, 0), robustN(2 * C * A, 0), robustEarly(2 * C * A, 0);
+    // Pairings: the paper's best (instantaneous plan, inflate 0.2), then every tracking-aware one with feed-forward.
+    std::vector<std::size_t> pairings = {W};  // W stands for the paper's best
+    for (std::size_t w = 0; w < W; ++w)
+        if (aware[w].feedForward)
+            pairings.push_back(w);
+    const std::size_t P = pairings.size();
+    std::vector<std::size_t> robustOk(P * C * A, 0), robustN(P * C * A, 0), robustEarly(P * C * A, 0);
     std::mutex robustMutex;
-    Progress bar3(2 * C * A * T, progress);
-    parallelFor(2 * C * A * T, threads, [&](std::size_t job) {
+    Progress bar3(P * C * A * T, progress);
+    parallelFor(P * C * A * T, threads, [&](std::size_t job) {
         const std::size_t pairing = job / (C * A * T), c = job / (A * T) % C, a = job / T % A, i = job % T;
         const PlanResult *pr = nullptr;
         ctl::TrackerParams tp = tracker;
@@ -369,11 +378,14 @@ int main(int argc, char **argv)
         for (std::size_t d = 0; d < I; ++d)
             if (std::abs(inflates[d] - 0.2) < 1e-12)
                 bestIdx = d;
-        if (pairing == 0 && bestIdx < I)
-            pr = &plans[bestIdx * T + i];
-        else if (pairing == 1)
+        if (pairings[pairing] == W)
         {
-            pr = &awarePlans[(1 * A + a) * T + i];
+            if (bestIdx < I)
+                pr = &plans[bestIdx * T + i];
+        }
+        else
+        {
+            pr = &awarePlans[(pairings[pairing] * A + a) * T + i];
             tp.feedForward = true;
         }
         if (pr && pr->solved)
@@ -575,10 +587,11 @@ int main(int argc, char **argv)
     for (std::size_t a = 0; a < A; ++a)
         out << "---|";
     out << "\n";
-    for (std::size_t pairing = 0; pairing < 2; ++pairing)
+    for (std::size_t pairing = 0; pairing < P; ++pairing)
         for (std::size_t c = 0; c < C; ++c)
         {
-            out << "| " << (pairing == 0 ? "paper-best (instantaneous plan, inflate 0.2)" : aware[1].name) << " | " << conditions[c].name
+            out << "| " << (pairings[pairing] == W ? "paper-best (instantaneous plan, inflate 0.2)" : aware[pairings[pairing]].name)
+                << " | " << conditions[c].name
                 << " |";
             for (std::size_t a = 0; a < A; ++a)
             {
