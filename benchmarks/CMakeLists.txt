@@ -1,1 +1,23 @@
-# benchmarks
+# Benchmarks: OMPL Benchmark runs, Google Benchmark micro benchmarks, the per-query table
+# (docs/benchmarks.md), and the paper reproduction in paper/.
+find_package(Threads REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(ompl_aatsipp_benchmark_support STATIC BenchmarkSupport.cpp)
+target_link_libraries(ompl_aatsipp_benchmark_support PUBLIC ompl_aatsipp::ompl_aatsipp PRIVATE ompl_aatsipp::io)
+target_compile_definitions(ompl_aatsipp_benchmark_support PRIVATE OMPL_AATSIPP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_executable(ompl_aatsipp_benchmark ompl_benchmark.cpp)
+target_link_libraries(ompl_aatsipp_benchmark PRIVATE ompl_aatsipp_benchmark_support CLI11::CLI11 Threads::Threads)
+
+add_executable(ompl_aatsipp_query_table query_table.cpp)
+target_link_libraries(ompl_aatsipp_query_table PRIVATE ompl_aatsipp_benchmark_support CLI11::CLI11)
+
+add_executable(ompl_aatsipp_micro_benchmarks micro_benchmarks.cpp)
+target_link_libraries(ompl_aatsipp_micro_benchmarks PRIVATE ompl_aatsipp_benchmark_support ompl_aatsipp::control
+  benchmark::benchmark)
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/paper/CMakeLists.txt")
+  add_subdirectory(paper)
+endif()
+add_subdirectory(scale)

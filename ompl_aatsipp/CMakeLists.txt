@@ -15,13 +15,15 @@ add_library(ompl_aatsipp
   src/PrioritizedPlanner.cpp
   src/InstanceGenerator.cpp
   src/ControlAdapter.cpp
+  src/PlannerConfig.cpp
+  src/PlannerRegistry.cpp
 )
 add_library(ompl_aatsipp::ompl_aatsipp ALIAS ompl_aatsipp)
 target_compile_features(ompl_aatsipp PUBLIC cxx_std_17)
 target_include_directories(ompl_aatsipp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_aatsipp PUBLIC ompl_aatsipp::control ompl::ompl fcl Eigen3::Eigen Boost::boost)
+target_link_libraries(ompl_aatsipp PUBLIC ompl_aatsipp::control ompl::ompl fcl Eigen3::Eigen Boost::boost PRIVATE yaml-cpp)
 set_target_properties(ompl_aatsipp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 install(TARGETS ompl_aatsipp EXPORT ompl_aatsippTargets
@@ -31,3 +33,4 @@ install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLU
   FILES_MATCHING PATTERN "*.h" PATTERN "src" EXCLUDE PATTERN "io" EXCLUDE)
 
 add_subdirectory(io)
+add_subdirectory(render)

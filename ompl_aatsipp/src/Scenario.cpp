@@ -1,6 +1,8 @@
 #include "ompl_aatsipp/Scenario.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "ompl_aatsipp/detail/Geometry.h"
@@ -29,6 +31,43 @@ namespace ompl_aatsipp
         {
             if (!std::isfinite(v))
                 throw ScenarioError(field + " must be finite, got " + str(v));
+        }
+
+        // Headings are wrapped to [-pi, pi); past 1e6 rad the wrap loses the precision that the plan
+        // verifier checks headings to (8.6e176 rad + 1 rad is 8.6e176 rad).
+        void requireHeading(double v, const std::string &field)
+        {
+            if (!std::isfinite(v) || std::abs(v) > 1e6)
+                throw ScenarioError(field + " must be a finite angle within +-1e6 rad, got " + str(v));
+        }
+
+        std::string nameOf(const std::vector<DynamicObstacle> &obstacles, std::size_t i)
+        {
+            return "obstacle " + (obstacles[i].id.empty() ? std::to_string(i) : "'" + obstacles[i].id + "'");
+        }
+
+        // Two bodies cannot share space: obstacles must be apart (touching is fine) at t = 0.
+        // Sweep along x so thousands of obstacles cost n log n, not n^2.
+        void requireApartAtStart(const std::vector<DynamicObstacle> &obstacles)
+        {
+            std::vector<std::size_t> order(obstacles.size());
+            std::iota(order.begin(), order.end(), std::size_t{0});
+            const auto x = [&](std::size_t i) { return obstacles[i].waypoints.front().x; };
+            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x(a) != x(b) ? x(a) < x(b) : a < b; });
+            double maxRadius = 0.0;
+            for (const DynamicObstacle &o : obstacles)
+                maxRadius = std::max(maxRadius, o.radius);
+            for (std::size_t k = 0; k < order.size(); ++k)
+                for (std::size_t m = k + 1; m < order.size() && x(order[m]) - x(order[k]) < obstacles[order[k]].radius + maxRadius; ++m)
+                {
+                    const std::size_t a = std::min(order[k], order[m]), b = std::max(order[k], order[m]);
+                    const TimedPose &pa = obstacles[a].waypoints.front(), &pb = obstacles[b].waypoints.front();
+                    const double d = std::hypot(pa.x - pb.x, pa.y - pb.y);
+                    if (d < obstacles[a].radius + obstacles[b].radius - 1e-9)
+                        throw ScenarioError(nameOf(obstacles, a) + " and " + nameOf(obstacles, b) + " overlap at t = 0: centres " +
+                                            str(d) + " m apart, radii " + str(obstacles[a].radius) + " + " +
+                                            str(obstacles[b].radius) + " m");
+                }
         }
     }
 
@@ -100,14 +139,18 @@ namespace ompl_aatsipp
         requirePositive(robot.radius, "robot.radius");
         requirePositive(robot.moveSpeed, "robot.moveSpeed");
         requirePositive(robot.rotationSpeed, "robot.rotationSpeed");
-        requireFinite(robot.startHeading, "robot.startHeading");
+        requireHeading(robot.startHeading, "robot.startHeading");
         if (robot.goalHeading)
-            requireFinite(*robot.goalHeading, "robot.goalHeading");
+            requireHeading(*robot.goalHeading, "robot.goalHeading");
         if (!std::isfinite(settings.inflate) || settings.inflate < 0.0)
             throw ScenarioError("settings.inflate must be a non-negative finite number, got " + str(settings.inflate));
         if (settings.connectedness < 2 || settings.connectedness > 5)
             throw ScenarioError("settings.connectedness must be 2..5, got " + std::to_string(settings.connectedness));
 
+        // A disk wider than the grid fits nowhere; saying so before the cell search also keeps
+        // absurd radii (1e300 m) away from the search's integer cell arithmetic.
+        const double extentX = grid.width() * grid.cellSize(), extentY = grid.height() * grid.cellSize();
+        const auto fitsNowhere = [&](double radius) { return 2.0 * radius > std::min(extentX, extentY); };
         const auto checkCell = [&](Cell c, const std::string &what) {
             if (!grid.contains(c))
                 throw ScenarioError(what + " " + str(c) + " is outside the " + std::to_string(grid.width()) + "x" +
@@ -115,7 +158,7 @@ namespace ompl_aatsipp
             if (grid.isBlocked(c))
                 throw ScenarioError(what + " " + str(c) + " is a blocked cell");
             const Point2 p = grid.center(c);
-            if (detail::sweptDiskHitsBlocked(grid, p, p, robot.radius))
+            if (fitsNowhere(robot.radius) || detail::sweptDiskHitsBlocked(grid, p, p, robot.radius))
                 throw ScenarioError("robot of radius " + str(robot.radius) + " m does not fit at " + what + " " + str(c) +
                                     ": it overlaps a blocked cell or the grid border");
         };
@@ -125,7 +168,7 @@ namespace ompl_aatsipp
         for (std::size_t i = 0; i < obstacles.size(); ++i)
         {
             const DynamicObstacle &o = obstacles[i];
-            const std::string name = "obstacle " + (o.id.empty() ? std::to_string(i) : "'" + o.id + "'");
+            const std::string name = nameOf(obstacles, i);
             requirePositive(o.radius, name + " radius");
             if (o.waypoints.empty())
                 throw ScenarioError(name + " has no trajectory");
@@ -141,12 +184,23 @@ namespace ompl_aatsipp
                 requireFinite(w.yaw, at + " yaw");
                 if (k > 0 && w.t < o.waypoints[k - 1].t)
                     throw ScenarioError(at + " goes back in time: t = " + str(w.t) + " after t = " + str(o.waypoints[k - 1].t));
+                // Cells outside the grid are walls: a centre beyond them is a unit or frame error.
+                if (w.x < 0.0 || w.x > extentX || w.y < 0.0 || w.y > extentY)
+                    throw ScenarioError(at + " (" + str(w.x) + ", " + str(w.y) + ") m is outside the grid's " + str(extentX) +
+                                        " x " + str(extentY) + " m workspace");
+                // A move over a subnormal duration (1e-320 s) has an infinite speed, which the
+                // interval algebra cannot take.
+                if (const TimedPose *p = k > 0 ? &o.waypoints[k - 1] : nullptr;
+                    p != nullptr && w.t > p->t && !std::isfinite(std::hypot(w.x - p->x, w.y - p->y) / (w.t - p->t)))
+                    throw ScenarioError(at + " is reached from waypoint " + std::to_string(k - 1) +
+                                        " at an infinite speed (" + str(w.t - p->t) + " s for the move)");
             }
             const TimedPose &w0 = o.waypoints.front();
-            if (detail::sweptDiskHitsBlocked(grid, {w0.x, w0.y}, {w0.x, w0.y}, o.radius))
+            if (fitsNowhere(o.radius) || detail::sweptDiskHitsBlocked(grid, {w0.x, w0.y}, {w0.x, w0.y}, o.radius))
                 throw ScenarioError(name + " starts inside a blocked cell or the grid border at (" + str(w0.x) + ", " +
                                     str(w0.y) + ") m");
         }
+        requireApartAtStart(obstacles);
     }
 
     double wrapAngle(double a)

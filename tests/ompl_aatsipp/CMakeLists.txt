@@ -9,3 +9,5 @@ add_aatsipp_test(test_plan_verifier SOURCES test_PlanVerifier.cpp LIBS ompl_aats
 add_aatsipp_test(test_scenario_setup SOURCES test_ScenarioSetup.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_prioritized_planner SOURCES test_PrioritizedPlanner.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_aasippm_comparison SOURCES test_AASippMComparison.cpp LIBS ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io)
+add_aatsipp_test(test_termination SOURCES test_Termination.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+add_aatsipp_test(test_determinism SOURCES test_Determinism.cpp LIBS ompl_aatsipp::ompl_aatsipp)

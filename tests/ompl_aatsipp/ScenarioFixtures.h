@@ -2,6 +2,7 @@
 #define OMPL_AATSIPP_TESTS_SCENARIO_FIXTURES_H
 
 #include <memory>
+#include <cmath>
 #include <random>
 #include <string>
 #include <utility>
@@ -64,8 +65,15 @@ namespace ompl_aatsipp::test
             for (int w = 0; w < 6; ++w)
             {
                 Point2 p{ux(rng), uy(rng)};
-                // Only the first waypoint must be free of walls; later ones may pass through them.
-                while (w == 0 && detail::sweptDiskHitsBlocked(s.grid, p, p, o.radius))
+                // Only the first waypoint must be free of walls and of the other obstacles
+                // (Scenario::validate refuses overlaps at t = 0); later ones may pass through them.
+                const auto overlapsOthers = [&](Point2 q) {
+                    for (const DynamicObstacle &other : s.obstacles)
+                        if (std::hypot(other.waypoints.front().x - q.x, other.waypoints.front().y - q.y) < other.radius + o.radius)
+                            return true;
+                    return false;
+                };
+                while (w == 0 && (detail::sweptDiskHitsBlocked(s.grid, p, p, o.radius) || overlapsOthers(p)))
                     p = {ux(rng), uy(rng)};
                 o.waypoints.push_back({t, p.x, p.y, 0.0});
                 t += dt(rng);

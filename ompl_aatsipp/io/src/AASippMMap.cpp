@@ -1,4 +1,6 @@
+#include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include "AASippMParts.h"
 #include "Text.h"
@@ -24,7 +26,9 @@ namespace ompl_aatsipp::io
             if (cellSize <= 0.0)
                 a.failValue("cellsize", "must be positive");
 
-            Grid grid(width, height, cellSize);
+            // Cells are collected before the grid is allocated, so width and height claiming
+            // billions of cells over a few bytes of rows are a FormatError, not an exhausted heap.
+            std::vector<std::uint8_t> cells;
             int row = 0;
             for (const tinyxml2::XMLElement *r = g.FirstChildElement("row"); r != nullptr; r = r->NextSiblingElement("row"), ++row)
             {
@@ -47,7 +51,7 @@ namespace ompl_aatsipp::io
                                          "' is neither 0 nor 1");
                     if (col >= width)
                         doc.fail(*r, where + " has more cells than width = " + std::to_string(width));
-                    grid.setBlocked({col, row}, token == "1");
+                    cells.push_back(token == "1" ? 1 : 0);
                     ++col;
                 }
                 if (col != width)
@@ -56,6 +60,10 @@ namespace ompl_aatsipp::io
             if (row != height)
                 doc.fail(g, "<grid> has " + std::to_string(row) + " <row> elements, expected height = " +
                                 std::to_string(height));
+
+            Grid grid(width, height, cellSize);
+            for (std::size_t k = 0; k < cells.size(); ++k)
+                grid.setBlocked(grid.cellOf(k), cells[k] != 0);
             return grid;
         }
     }

@@ -48,6 +48,20 @@ namespace ompl_aatsipp::io::detail
                 what = what.substr(colon + 2);
             throw FormatError(file, std::to_string(line), "malformed JSON (" + what + ")");
         }
+        catch (const Json::out_of_range &e)
+        {
+            // A number beyond double range ("1e400"); nlohmann gives no position, so the line is
+            // that of the first occurrence of the quoted literal.
+            std::string what = e.what();
+            if (const std::size_t close = what.find("] "); what.rfind("[json.exception.", 0) == 0 && close != std::string::npos)
+                what = what.substr(close + 2);
+            std::string line;
+            const std::size_t open = what.find('\''), end = what.rfind('\'');
+            if (open != std::string::npos && end > open + 1)
+                if (const std::size_t at = text.find(what.substr(open + 1, end - open - 1)); at != std::string::npos)
+                    line = std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+            throw FormatError(file, line, "malformed JSON (" + what + ")");
+        }
     }
 
     JsonNode::JsonNode(const Json &value, std::string pointer, const std::string &file)

@@ -66,33 +66,39 @@ namespace ompl_aatsipp::io
         if (height == 0 || width == 0)
             fail(i, std::string("the header has no '") + (height == 0 ? "height" : "width") + "' line");
 
-        Grid grid(width, height, cellSize);
-        std::size_t row = 0;
+        // Check every row before allocating: a header claiming 2^31 x 2^31 cells over a few bytes
+        // of rows must be a FormatError, not an allocation of exabytes.
+        std::vector<std::size_t> rowLines;
         for (++i; i < lines.size(); ++i)
         {
             const std::string &line = lines[i];
-            if (row == static_cast<std::size_t>(height))
+            if (rowLines.size() == static_cast<std::size_t>(height))
             {
                 if (!detail::trim(line).empty())
                     fail(i, "more map rows than height = " + std::to_string(height));
                 continue;
             }
             if (line.size() != static_cast<std::size_t>(width))
-                fail(i, "row " + std::to_string(row) + " has " + std::to_string(line.size()) +
+                fail(i, "row " + std::to_string(rowLines.size()) + " has " + std::to_string(line.size()) +
                             " characters, expected width = " + std::to_string(width));
             for (int col = 0; col < width; ++col)
             {
                 const char c = line[col];
                 if (c == '\0' || std::strchr(".GS@OTW", c) == nullptr)
                     throw FormatError(path, std::to_string(i + 1) + ":" + std::to_string(col + 1),
-                                      "character '" + std::string(1, c) +
+                                      "character '" + detail::printable(c) +
                                           "' is not a MovingAI terrain ('.', 'G', 'S' free; '@', 'O', 'T', 'W' blocked)");
-                grid.setBlocked({col, static_cast<int>(row)}, std::strchr("@OTW", c) != nullptr);
             }
-            ++row;
+            rowLines.push_back(i);
         }
-        if (row != static_cast<std::size_t>(height))
-            fail(heightLine, "height = " + std::to_string(height) + " but " + std::to_string(row) + " map rows follow");
+        if (rowLines.size() != static_cast<std::size_t>(height))
+            fail(heightLine, "height = " + std::to_string(height) + " but " + std::to_string(rowLines.size()) +
+                                 " map rows follow");
+
+        Grid grid(width, height, cellSize);
+        for (int row = 0; row < height; ++row)
+            for (int col = 0; col < width; ++col)
+                grid.setBlocked({col, row}, std::strchr("@OTW", lines[rowLines[row]][col]) != nullptr);
         return grid;
     }
 

@@ -49,7 +49,7 @@ namespace ompl_aatsipp::io
                 for (std::size_t c = 0; c < width; ++c)
                 {
                     if (text[c] != '.' && text[c] != '@')
-                        row.fail("character '" + std::string(1, text[c]) + "' at column " + std::to_string(c) +
+                        row.fail("character '" + detail::printable(text[c]) + "' at column " + std::to_string(c) +
                                  " is neither '.' (free) nor '@' (blocked)");
                     grid.setBlocked({static_cast<int>(c), static_cast<int>(r)}, text[c] == '@');
                 }

@@ -69,6 +69,15 @@ namespace ompl_aatsipp::io::detail
         return v;
     }
 
+    std::string printable(char c)
+    {
+        const auto u = static_cast<unsigned char>(c);
+        if (u >= 0x20 && u < 0x7f)
+            return std::string(1, c);
+        static const char *hex = "0123456789abcdef";
+        return std::string("\\x") + hex[u >> 4] + hex[u & 15];
+    }
+
     std::string formatNumber(double v)
     {
         std::array<char, 64> buf{};

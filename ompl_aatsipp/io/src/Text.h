@@ -20,6 +20,9 @@ namespace ompl_aatsipp::io::detail
     std::optional<double> parseDouble(std::string_view s);
     std::optional<long long> parseInteger(std::string_view s);
 
+    /** The character itself when printable ASCII, else an escape like \x00, so a message never carries raw control bytes. */
+    std::string printable(char c);
+
     /** Shortest decimal spelling that reads back as the same double. */
     std::string formatNumber(double v);
 

@@ -1,0 +1,227 @@
+// ompl_aatsipp_micro_benchmarks: Google Benchmark timings of the pieces of a query on the paper's
+// warehouse set-up (seed 1, 128 obstacles, 100 tasks): safe intervals of a cell and of an edge,
+// one whole OMPL solve, obstacle generation, and one execution of a ~100 s plan by the tracker.
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "BenchmarkSupport.h"
+#include "control/Tracker.h"
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/ControlAdapter.h"
+#include "ompl_aatsipp/SafeIntervals.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/io/AASippM.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace ompl_aatsipp;
+
+namespace
+{
+    constexpr std::uint32_t kSeed = 1;
+    constexpr std::size_t kObstacles = 128;
+    constexpr std::size_t kTasks = 100;
+
+    const InstanceSet &warehouse()
+    {
+        static const InstanceSet set = [] {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            return bench::warehouseInstances(bench::defaultMapPath(), kSeed, kObstacles, kTasks);
+        }();
+        return set;
+    }
+
+    // Task 0's scenario: the 128 obstacles are shared by all tasks, so any task's table is the same.
+    const Scenario &scenario0()
+    {
+        static const Scenario s = warehouse().scenario(0);
+        return s;
+    }
+
+    std::unique_ptr<SafeIntervalTable> freshTable()
+    {
+        const Scenario &s = scenario0();
+        return std::make_unique<SafeIntervalTable>(s, s.robot.radius, s.robot.moveSpeed, 0.0);
+    }
+
+    std::vector<Cell> freeCells()
+    {
+        std::vector<Cell> cells;
+        const Grid &g = scenario0().grid;
+        for (std::size_t i = 0; i < g.numCells(); ++i)
+            if (!g.isBlocked(g.cellOf(i)))
+                cells.push_back(g.cellOf(i));
+        return cells;
+    }
+
+    void BM_SafeIntervalTableConstruction(benchmark::State &state)
+    {
+        scenario0();  // generate the instances before timing
+        for (auto _ : state)
+            benchmark::DoNotOptimize(freshTable());
+        state.counters["sections"] = static_cast<double>(freshTable()->numSections());
+    }
+    BENCHMARK(BM_SafeIntervalTableConstruction)->Unit(benchmark::kMicrosecond);
+
+    // Each iteration computes one cell's intervals for the first time: the cells are visited in turn
+    // and the table is replaced (untimed) once all have been asked for, so no answer comes from the cache.
+    void BM_CellSafeIntervals(benchmark::State &state)
+    {
+        const std::vector<Cell> cells = freeCells();
+        auto table = freshTable();
+        std::size_t next = 0, intervals = 0;
+        for (auto _ : state)
+        {
+            if (next == cells.size())
+            {
+                state.PauseTiming();
+                table = freshTable();
+                next = 0;
+                state.ResumeTiming();
+            }
+            intervals += table->cellIntervals(cells[next++]).size();
+        }
+        state.counters["intervals per cell"] = benchmark::Counter(static_cast<double>(intervals), benchmark::Counter::kAvgIterations);
+    }
+    BENCHMARK(BM_CellSafeIntervals);
+
+    // Unsafe departure windows of edges never asked for before, from every free cell to the free cell
+    // at offset (dcol, drow): (1, 0) and (1, 1) are grid moves, (3, 1) a typical any-angle shortcut.
+    void BM_EdgeSafeIntervals(benchmark::State &state)
+    {
+        const int dc = static_cast<int>(state.range(0)), dr = static_cast<int>(state.range(1));
+        const Grid &g = scenario0().grid;
+        std::vector<std::pair<Cell, Cell>> edges;
+        for (const Cell c : freeCells())
+        {
+            const Cell to{c.col + dc, c.row + dr};
+            if (!g.isBlocked(to))
+                edges.push_back({c, to});
+        }
+        auto table = freshTable();
+        std::size_t next = 0, windows = 0;
+        for (auto _ : state)
+        {
+            if (next == edges.size())
+            {
+                state.PauseTiming();
+                table = freshTable();
+                next = 0;
+                state.ResumeTiming();
+            }
+            windows += table->edgeUnsafeDepartures(edges[next].first, edges[next].second).size();
+            ++next;
+        }
+        state.counters["windows per edge"] = benchmark::Counter(static_cast<double>(windows), benchmark::Counter::kAvgIterations);
+    }
+    BENCHMARK(BM_EdgeSafeIntervals)->Args({1, 0})->Args({1, 1})->Args({3, 1});
+
+    struct TaskSetup
+    {
+        std::shared_ptr<const Scenario> scenario;
+        ob::SpaceInformationPtr si;
+    };
+
+    const std::vector<TaskSetup> &taskSetups(bool withObstacles)
+    {
+        static std::vector<TaskSetup> setups[2];
+        std::vector<TaskSetup> &v = setups[withObstacles];
+        if (v.empty())
+            for (std::size_t i = 0; i < warehouse().tasks.size(); ++i)
+            {
+                Scenario s = warehouse().scenario(i);
+                if (!withObstacles)
+                    s.obstacles.clear();
+                auto scenario = std::make_shared<const Scenario>(std::move(s));
+                v.push_back({scenario, createSpaceInformation(scenario)});
+            }
+        return v;
+    }
+
+    // One query as a user runs it on a ready SpaceInformation: planner allocation, setup and solve
+    // (the safe-interval table is built inside solve()). One iteration per task, all 100 tasks in
+    // turn: the time per iteration is the *mean* query time over the set.
+    void BM_Query(benchmark::State &state, const char *config, bool withObstacles)
+    {
+        const std::vector<TaskSetup> &setups = taskSetups(withObstacles);
+        const bench::SippConfig &cfg = bench::sippConfig(config);
+        std::size_t next = 0, solved = 0;
+        unsigned long long expansions = 0;
+        for (auto _ : state)
+        {
+            const TaskSetup &t = setups[next++ % setups.size()];
+            state.PauseTiming();
+            const ob::ProblemDefinitionPtr pdef = createProblemDefinition(t.si);
+            state.ResumeTiming();
+            auto planner = bench::makePlanner(t.si, cfg);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+            solved += planner->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION;
+            expansions += planner->getExpansions();
+        }
+        state.counters["solved"] = benchmark::Counter(static_cast<double>(solved), benchmark::Counter::kAvgIterations);
+        state.counters["expansions"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kAvgIterations);
+    }
+    BENCHMARK_CAPTURE(BM_Query, AATSIPP, "AATSIPP", true)->Iterations(kTasks)->Unit(benchmark::kMillisecond);
+    BENCHMARK_CAPTURE(BM_Query, AA_SIPP, "AA-SIPP", true)->Iterations(kTasks)->Unit(benchmark::kMillisecond);
+    BENCHMARK_CAPTURE(BM_Query, SIPP, "SIPP", true)->Iterations(kTasks)->Unit(benchmark::kMillisecond);
+    BENCHMARK_CAPTURE(BM_Query, AATSIPP_static_grid, "AATSIPP", false)->Iterations(kTasks)->Unit(benchmark::kMillisecond);
+
+    // The whole experiment set-up: 128 obstacles planned one by one with AAt-SIPP, then 100 tasks.
+    void BM_GenerateInstances128(benchmark::State &state)
+    {
+        const Grid grid = io::readAASippMMap(bench::defaultMapPath());
+        InstanceSetOptions options;
+        options.seed = kSeed;
+        options.numObstacles = kObstacles;
+        options.numTasks = kTasks;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(generateInstances(grid, options));
+    }
+    BENCHMARK(BM_GenerateInstances128)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+    // The AAt-SIPP plan of the task whose arrival time is closest to 100 s.
+    const std::pair<std::shared_ptr<const Scenario>, Plan> &plan100s()
+    {
+        static const std::pair<std::shared_ptr<const Scenario>, Plan> best = [] {
+            std::pair<std::shared_ptr<const Scenario>, Plan> b;
+            for (const TaskSetup &t : taskSetups(true))
+            {
+                const ob::ProblemDefinitionPtr pdef = createProblemDefinition(t.si);
+                auto planner = bench::makePlanner(t.si, bench::sippConfig("AATSIPP"));
+                planner->setProblemDefinition(pdef);
+                planner->setup();
+                if (planner->solve(10.0) != ob::PlannerStatus::EXACT_SOLUTION)
+                    continue;
+                const Plan p = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
+                if (b.second.waypoints.empty() || std::abs(p.cost() - 100.0) < std::abs(b.second.cost() - 100.0))
+                    b = {t.scenario, p};
+            }
+            return b;
+        }();
+        return best;
+    }
+
+    // Flatness-based tracking with the paper's a_max = 5, l1 = -4, l2 = -5 (RK4 at the default step);
+    // range(0) = 1 also checks collisions against the scenario along the executed trajectory.
+    void BM_TrackerExecute(benchmark::State &state)
+    {
+        const auto &[scenario, plan] = plan100s();
+        const control::Tracker tracker;
+        const ScenarioWorkspace workspace(scenario);
+        const control::PlannedPath path = toPlannedPath(plan);
+        const bool check = state.range(0) != 0;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(tracker.execute(path, check ? &workspace : nullptr));
+        state.counters["plan seconds"] = plan.cost();
+        state.counters["waypoints"] = static_cast<double>(plan.waypoints.size());
+    }
+    BENCHMARK(BM_TrackerExecute)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK_MAIN();

@@ -1,0 +1,304 @@
+// ompl_aatsipp_benchmark: OMPL Benchmark runs of AAt-SIPP, AA-SIPP, SIPP and stock OMPL planners
+// on the paper's warehouse instances, one Benchmark (one .log) per task. Read the logs with
+// ompl_benchmark_statistics and Planner Arena (docs/benchmarks.md).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/config.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+
+#include "BenchmarkSupport.h"
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/PlanVerifier.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/TimeAugmentedMotionValidator.h"
+#include "ompl_aatsipp/TimeAugmentedStateSpace.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace ot = ompl::tools;
+using namespace ompl_aatsipp;
+
+namespace
+{
+    /** Cost of a motion = the time it takes, so a path's cost is its arrival time (paths start at t = 0). */
+    class ArrivalTimeObjective : public ob::OptimizationObjective
+    {
+    public:
+        explicit ArrivalTimeObjective(const ob::SpaceInformationPtr &si) : ob::OptimizationObjective(si)
+        {
+            description_ = "arrival time";
+        }
+        ob::Cost stateCost(const ob::State *) const override { return identityCost(); }
+        ob::Cost motionCost(const ob::State *s1, const ob::State *s2) const override
+        {
+            return ob::Cost(TimeAugmentedStateSpace::getStateTime(s2) - TimeAugmentedStateSpace::getStateTime(s1));
+        }
+    };
+
+    struct Options
+    {
+        std::string map = bench::defaultMapPath();
+        std::uint32_t seed = 1;
+        std::size_t obstacles = 128;
+        std::size_t tasks = 100;
+        std::size_t firstTask = 0;
+        unsigned int runs = 1;
+        double timeLimit = 1.0;    // s per run
+        double memoryLimit = 4096; // MB per run
+        double timeHorizon = 300;  // s, time bounds of the space, sampled by the stock planners
+        double relaxedGoalRadius = 0.5;  // m
+        std::string output = "benchmark-results";
+        std::vector<std::string> planners = {"AATSIPP", "AA-SIPP", "SIPP", "AATSIPP inflate 0.2", "RRTConnect", "RRT",
+                                             "RRT relaxed"};
+        bool progress = false;
+        bool timedTurnsOnly = false;  // check AA-SIPP's paths with timed turns too
+        bool simplify = false;        // let Benchmark simplify solutions (to show why it is off)
+        bool showViolations = false;  // print the verifier's first violation for every solved path it rejects
+    };
+
+    // Stock planners are run against the project's checker and validator untouched, except "RRT
+    // relaxed": translations may turn (the validator's combined motion) and the goal is any state
+    // within relaxedGoalRadius of the goal centre, so that a sampling planner can reach it at all.
+    struct StockConfig
+    {
+        bool combinedMotion = false;
+        bool relaxedGoal = false;
+    };
+
+    const char *const kStockPlanners[] = {"RRTConnect", "RRT", "RRT relaxed"};
+
+    bool isSippConfig(const std::string &name)
+    {
+        return std::any_of(bench::sippConfigs().begin(), bench::sippConfigs().end(),
+                           [&](const bench::SippConfig &c) { return c.name == name; });
+    }
+
+    void requireKnownPlanner(const std::string &name)
+    {
+        if (isSippConfig(name) || std::find(std::begin(kStockPlanners), std::end(kStockPlanners), name) != std::end(kStockPlanners))
+            return;
+        std::string known;
+        for (const bench::SippConfig &c : bench::sippConfigs())
+            known += c.name + ", ";
+        for (const char *n : kStockPlanners)
+            known += std::string(n) + (n == kStockPlanners[std::size(kStockPlanners) - 1] ? "" : ", ");
+        throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
+    }
+
+    ob::PlannerPtr makeStockPlanner(const ob::SpaceInformationPtr &si, const std::string &name, StockConfig &cfg)
+    {
+        ob::PlannerPtr p;
+        if (name == "RRTConnect")
+            p = std::make_shared<og::RRTConnect>(si);
+        else
+            p = std::make_shared<og::RRT>(si);
+        cfg.combinedMotion = cfg.relaxedGoal = name == "RRT relaxed";
+        p->setName(name);
+        return p;
+    }
+
+    std::string taskLogName(std::size_t task)
+    {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "task_%03zu.log", task);
+        return buf;
+    }
+
+    // Debian's OMPL 1.5.2 defines OMPL_VERSION as "", so the log's first line reads "OMPL version "
+    // and Planner Arena finds no version; put the numeric one there.
+    std::string withVersion(const ot::Benchmark &b)
+    {
+        std::ostringstream ss;
+        b.saveResultsToStream(ss);
+        std::string log = ss.str();
+        const std::string empty = "OMPL version \n";
+        if (log.compare(0, empty.size(), empty) == 0)
+            log.replace(0, empty.size(), "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                                             std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + "\n");
+        return log;
+    }
+
+    struct Tally
+    {
+        unsigned int runs = 0, solved = 0, correct = 0, verified = 0, allInflated = 0;
+        double time = 0.0;
+    };
+
+    void runTask(const Options &opt, const InstanceSet &set, std::size_t task, std::map<std::string, Tally> &tally)
+    {
+        auto scenario = std::make_shared<const Scenario>(set.scenario(task));
+        // Contact-only checker (inflate 0): "correct solution" asks whether the robot touches anything.
+        const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
+        si->getStateSpace()->as<TimeAugmentedStateSpace>()->setTimeBounds(0.0, opt.timeHorizon);
+        si->setup();
+        auto *validator = dynamic_cast<TimeAugmentedMotionValidator *>(si->getMotionValidator().get());
+
+        og::SimpleSetup ss(si);
+        ss.getProblemDefinition() = createProblemDefinition(si);
+        ss.setOptimizationObjective(std::make_shared<ArrivalTimeObjective>(si));
+        // SimpleSetup made its simplifier for its own, goal-less problem definition; give it ours.
+        ss.getPathSimplifier() =
+            std::make_shared<og::PathSimplifier>(si, ss.getGoal(), ss.getProblemDefinition()->getOptimizationObjective());
+        auto *goal = ss.getProblemDefinition()->getGoal()->as<ob::GoalRegion>();
+        const double goalThreshold = goal->getThreshold();
+
+        // One word: ompl_benchmark_statistics keeps only the last word of the experiment line.
+        ot::Benchmark b(ss, "warehouse_seed" + std::to_string(opt.seed) + "_" + std::to_string(set.obstacles.size()) +
+                                "obstacles_" + taskLogName(task).substr(0, 8));
+        b.addExperimentParameter("seed", "INTEGER", std::to_string(opt.seed));
+        b.addExperimentParameter("obstacles", "INTEGER", std::to_string(set.obstacles.size()));
+        b.addExperimentParameter("task", "INTEGER", std::to_string(task));
+        const RobotSpec &r = scenario->robot;
+        b.addExperimentParameter("start_col", "INTEGER", std::to_string(r.start.col));
+        b.addExperimentParameter("start_row", "INTEGER", std::to_string(r.start.row));
+        b.addExperimentParameter("goal_col", "INTEGER", std::to_string(r.goal.col));
+        b.addExperimentParameter("goal_row", "INTEGER", std::to_string(r.goal.row));
+        const Point2 s = scenario->startPoint(), g = scenario->goalPoint();
+        b.addExperimentParameter("straight_line_distance", "REAL", std::to_string(std::hypot(g.x - s.x, g.y - s.y)));
+
+        std::map<const ob::Planner *, StockConfig> stock;
+        for (const std::string &name : opt.planners)
+        {
+            if (isSippConfig(name))
+                b.addPlanner(bench::makePlanner(si, bench::sippConfig(name)));
+            else
+            {
+                StockConfig cfg;
+                ob::PlannerPtr p = makeStockPlanner(si, name, cfg);
+                stock[p.get()] = cfg;
+                b.addPlanner(p);
+            }
+        }
+
+        // Every run checks with the motion model its planner plans for: AA-SIPP's turns take no time.
+        b.setPreRunEvent([&](const ob::PlannerPtr &planner) {
+            const auto *sipp = dynamic_cast<const AATSIPP *>(planner.get());
+            const StockConfig cfg = sipp ? StockConfig{} : stock.at(planner.get());
+            validator->setInstantaneousTurns(!opt.timedTurnsOnly && sipp != nullptr && !sipp->getPlanForTurns());
+            validator->setAllowCombinedMotion(cfg.combinedMotion);
+            goal->setThreshold(cfg.relaxedGoal ? opt.relaxedGoalRadius : goalThreshold);
+        });
+        b.setPostRunEvent([&](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run) {
+            const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
+            Tally &t = tally[planner->getName()];
+            ++t.runs;
+            t.time += std::stod(run["time REAL"]);
+            bool verified = false;
+            if (pdef->hasSolution())
+            {
+                const Plan plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
+                const auto *sipp = dynamic_cast<const AATSIPP *>(planner.get());
+                const VerificationReport rep = sipp ? bench::verifyAgainstPlanner(*scenario, plan, *sipp) : verifyPlan(*scenario, plan);
+                if (sipp)
+                {
+                    // The paper's delta on every obstacle, waiver or not.
+                    const bool strict = bench::verifyAsPromised(*scenario, plan, sipp->getInflate(), sipp->getPlanForTurns()).valid;
+                    run["verified all inflated BOOLEAN"] = strict && pdef->hasExactSolution() ? "1" : "0";
+                    t.allInflated += strict && pdef->hasExactSolution();
+                }
+                verified = rep.valid && pdef->hasExactSolution();
+                if (opt.showViolations && pdef->hasExactSolution() && !rep.valid)
+                    std::printf("task %zu, %s: not verified (%zu violations): %s\n", task, planner->getName().c_str(),
+                                rep.violations.size(), rep.violations.empty() ? "" : rep.violations.front().c_str());
+                run["arrival time REAL"] = std::to_string(plan.cost());
+                run["verifier violations INTEGER"] = std::to_string(rep.violations.size());
+                run["min dynamic clearance REAL"] = std::to_string(rep.minDynamicClearance);
+                run["min static clearance REAL"] = std::to_string(rep.minStaticClearance);
+                t.solved += pdef->hasExactSolution();
+                t.correct += run["correct solution BOOLEAN"] == "1";
+            }
+            run["verified BOOLEAN"] = verified ? "1" : "0";
+            if (dynamic_cast<const AATSIPP *>(planner.get()) != nullptr && run.count("verified all inflated BOOLEAN") == 0)
+                run["verified all inflated BOOLEAN"] = "0";
+            t.verified += verified;
+        });
+
+        // No simplification by default: OMPL's simplifier joins states by the space's interpolation,
+        // which cuts across waits and turns in time; the planner's waypoints are the plan.
+        ot::Benchmark::Request req(opt.timeLimit, opt.memoryLimit, opt.runs, 0.05, opt.progress, false, opt.simplify);
+        b.benchmark(req);
+        const std::string log = (std::filesystem::path(opt.output) / taskLogName(task)).string();
+        std::ofstream out(log);
+        if (!out || !(out << withVersion(b)))
+            throw std::runtime_error("cannot write " + log);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    Options opt;
+    CLI::App app{"OMPL Benchmark of AAt-SIPP, AA-SIPP, SIPP and stock OMPL planners on the warehouse instances"};
+    app.add_option("--map", opt.map, "AA-SIPP-m map file")->capture_default_str();
+    app.add_option("--seed", opt.seed, "instance seed")->capture_default_str();
+    app.add_option("--obstacles", opt.obstacles, "number of dynamic obstacles")->capture_default_str();
+    app.add_option("--tasks", opt.tasks, "number of tasks generated and benchmarked")->capture_default_str();
+    app.add_option("--first-task", opt.firstTask, "skip the tasks before this index")->capture_default_str();
+    app.add_option("--runs", opt.runs, "runs per planner and task")->capture_default_str();
+    app.add_option("--time-limit", opt.timeLimit, "time limit per run, s")->capture_default_str();
+    app.add_option("--memory-limit", opt.memoryLimit, "memory limit per run, MB")->capture_default_str();
+    app.add_option("--time-horizon", opt.timeHorizon, "time bounds [0, this] of the state space, s")->capture_default_str();
+    app.add_option("--relaxed-goal-radius", opt.relaxedGoalRadius, "goal tolerance of 'RRT relaxed', m")->capture_default_str();
+    app.add_option("--planners", opt.planners, "planners to run, comma-separated")->delimiter(',')->capture_default_str();
+    app.add_option("-o,--output", opt.output, "folder for the .log files")->capture_default_str();
+    app.add_flag("--progress", opt.progress, "show OMPL Benchmark's progress bar");
+    app.add_flag("--simplify", opt.simplify,
+                 "let OMPL Benchmark simplify each solution (off by default; 'verified' then checks the simplified path)");
+    app.add_flag("--show-violations", opt.showViolations, "print why the verifier rejects a solved path");
+    app.add_flag("--timed-turns-only", opt.timedTurnsOnly,
+                 "check every path with timed turns (AA-SIPP's zero-time turns then fail 'correct solution')");
+    CLI11_PARSE(app, argc, argv);
+
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    try
+    {
+        for (const std::string &name : opt.planners)
+            requireKnownPlanner(name);
+        std::filesystem::create_directories(opt.output);
+
+        const auto t0 = std::chrono::steady_clock::now();
+        const InstanceSet set = bench::warehouseInstances(opt.map, opt.seed, opt.obstacles, opt.firstTask + opt.tasks);
+        std::printf("instances: seed %u, %zu obstacles (%zu planning calls, %.2f s), %zu tasks, generated in %.2f s\n", opt.seed,
+                    set.obstacles.size(), set.obstacleTries, set.obstaclePlanningTime, set.tasks.size(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
+        std::map<std::string, Tally> tally;
+        for (std::size_t task = opt.firstTask; task < set.tasks.size(); ++task)
+            runTask(opt, set, task, tally);
+
+        std::printf("%-22s %6s %7s %8s %9s %13s %12s\n", "planner", "runs", "solved", "correct", "verified", "all inflated",
+                    "mean time s");
+        for (const std::string &name : opt.planners)
+        {
+            const Tally &t = tally[name];
+            std::printf("%-22s %6u %7u %8u %9u %13s %12.4f\n", name.c_str(), t.runs, t.solved, t.correct, t.verified,
+                        isSippConfig(name) ? std::to_string(t.allInflated).c_str() : "-", t.runs ? t.time / t.runs : 0.0);
+        }
+        std::printf("wrote %zu logs to %s\n", set.tasks.size() - opt.firstTask, opt.output.c_str());
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "ompl_aatsipp_benchmark: error: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,357 @@
+// ompl_aatsipp_query_table: per-query planning time, expansions and peak heap of AAt-SIPP, AA-SIPP
+// and SIPP on the warehouse instances, each also on the static grid alone (same map and query, no
+// dynamic obstacles). Prints Markdown tables (docs/benchmarks.md).
+#include <malloc.h>
+#include <sys/resource.h>
+#include <time.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <new>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "BenchmarkSupport.h"
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/SafeIntervals.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+
+// Heap accounting: every operator new/delete of the process goes through these counters, so the
+// peak of bytes in use during a query is measured exactly (usable sizes, allocator overhead excluded).
+namespace
+{
+    std::atomic<long long> g_heapInUse{0};
+    std::atomic<long long> g_heapPeak{0};
+
+    void *countedAlloc(std::size_t size)
+    {
+        void *p = std::malloc(size == 0 ? 1 : size);
+        if (p == nullptr)
+            throw std::bad_alloc();
+        const long long now = g_heapInUse.fetch_add(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed) +
+                              static_cast<long long>(malloc_usable_size(p));
+        long long peak = g_heapPeak.load(std::memory_order_relaxed);
+        while (now > peak && !g_heapPeak.compare_exchange_weak(peak, now, std::memory_order_relaxed))
+        {
+        }
+        return p;
+    }
+
+    void countedFree(void *p) noexcept
+    {
+        if (p == nullptr)
+            return;
+        g_heapInUse.fetch_sub(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed);
+        std::free(p);
+    }
+}
+
+void *operator new(std::size_t size) { return countedAlloc(size); }
+void *operator new[](std::size_t size) { return countedAlloc(size); }
+void operator delete(void *p) noexcept { countedFree(p); }
+void operator delete[](void *p) noexcept { countedFree(p); }
+void operator delete(void *p, std::size_t) noexcept { countedFree(p); }
+void operator delete[](void *p, std::size_t) noexcept { countedFree(p); }
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace ompl_aatsipp;
+
+namespace
+{
+    struct Options
+    {
+        std::string map = bench::defaultMapPath();
+        std::uint32_t seed = 1;
+        std::size_t obstacles = 128;
+        std::size_t tasks = 100;
+        unsigned int repeat = 5;  // timed repetitions per query; the median is kept
+        double timeLimit = 10.0;  // s per query
+        std::vector<std::string> configs = {"AATSIPP", "AA-SIPP", "SIPP"};
+        std::string environment = "both";  // dynamic, static or both
+        std::string csv;
+    };
+
+    struct QueryResult
+    {
+        bool solved = false;
+        bool verified = false;
+        double seconds = 0.0;      // thread CPU time, median over the repetitions
+        double wallSeconds = 0.0;  // wall time, median over the repetitions
+        double cost = 0.0;
+        unsigned long long expansions = 0, generated = 0;
+        long long peakHeap = 0;  // bytes above what was in use before the query
+        std::vector<std::size_t> waived;  // obstacles the planner kept no inflated margin from
+    };
+
+    // Where a query's CPU time goes: the table alone, the cold solve (what QueryResult times, less
+    // planner allocation), and the same query solved again by the same planner, whose table and
+    // interval caches are then warm: the search alone.
+    struct Breakdown
+    {
+        double table = 0.0, cold = 0.0, warm = 0.0;  // s, thread CPU, medians over the repetitions
+    };
+
+    struct Run
+    {
+        std::string config;
+        std::string environment;
+        std::vector<QueryResult> queries;
+        std::vector<Breakdown> breakdowns;
+    };
+
+    double threadCpuSeconds()
+    {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    }
+
+    // One query as a user runs it: allocate the planner on the SpaceInformation, set it up, solve.
+    // The safe-interval table is built inside solve(), so its cost is included.
+    [[gnu::noinline]] ob::PlannerStatus measuredQuery(const ob::SpaceInformationPtr &si, const ob::ProblemDefinitionPtr &pdef,
+                                                      const bench::SippConfig &cfg, double timeLimit, QueryResult &out,
+                                                      std::unique_ptr<Plan> &plan)
+    {
+        auto planner = bench::makePlanner(si, cfg);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        const ob::PlannerStatus status = planner->solve(timeLimit);
+        out.expansions = planner->getExpansions();
+        out.generated = planner->getGeneratedStates();
+        out.waived = planner->getWaivedObstacles();
+        if (status == ob::PlannerStatus::EXACT_SOLUTION)
+            plan = std::make_unique<Plan>(toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>()));
+        return status;
+    }
+
+    QueryResult runQuery(const std::shared_ptr<const Scenario> &scenario, const ob::SpaceInformationPtr &si,
+                         const bench::SippConfig &cfg, const Options &opt)
+    {
+        QueryResult r;
+        std::vector<double> times, wallTimes;
+        for (unsigned int k = 0; k < std::max(1u, opt.repeat); ++k)
+        {
+            const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si);
+            std::unique_ptr<Plan> plan;
+            const long long before = g_heapInUse.load();
+            g_heapPeak.store(before);
+            const auto t0 = std::chrono::steady_clock::now();
+            const double c0 = threadCpuSeconds();
+            const ob::PlannerStatus status = measuredQuery(si, pdef, cfg, opt.timeLimit, r, plan);
+            times.push_back(threadCpuSeconds() - c0);
+            wallTimes.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            r.peakHeap = g_heapPeak.load() - before;
+            r.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+            if (plan && k == 0)
+            {
+                r.cost = plan->cost();
+                r.verified = bench::verifyAsPromised(*scenario, *plan, cfg.inflate, cfg.planForTurns, r.waived).valid;
+            }
+        }
+        r.seconds = bench::quantile(times, 0.5);
+        r.wallSeconds = bench::quantile(wallTimes, 0.5);
+        return r;
+    }
+
+    Breakdown breakdown(const Scenario &scenario, const ob::SpaceInformationPtr &si, const bench::SippConfig &cfg,
+                        const Options &opt)
+    {
+        std::vector<double> table, cold, warm;
+        for (unsigned int k = 0; k < std::max(1u, opt.repeat); ++k)
+        {
+            double c0 = threadCpuSeconds();
+            {
+                const SafeIntervalTable t(scenario, scenario.robot.radius, scenario.robot.moveSpeed, cfg.inflate);
+                table.push_back(threadCpuSeconds() - c0);
+            }
+            const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si);
+            auto planner = bench::makePlanner(si, cfg);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+            c0 = threadCpuSeconds();
+            planner->solve(opt.timeLimit);
+            cold.push_back(threadCpuSeconds() - c0);
+            planner->clear();  // drops the search, keeps the table and its caches
+            pdef->clearSolutionPaths();
+            c0 = threadCpuSeconds();
+            planner->solve(opt.timeLimit);
+            warm.push_back(threadCpuSeconds() - c0);
+        }
+        return {bench::quantile(table, 0.5), bench::quantile(cold, 0.5), bench::quantile(warm, 0.5)};
+    }
+
+    template <class F>
+    std::vector<double> column(const std::vector<QueryResult> &q, F f)
+    {
+        std::vector<double> v;
+        for (const QueryResult &r : q)
+            v.push_back(f(r));
+        return v;
+    }
+
+    double maxRssMiB()
+    {
+        rusage u{};
+        getrusage(RUSAGE_SELF, &u);
+        return static_cast<double>(u.ru_maxrss) / 1024.0;
+    }
+}
+
+int main(int argc, char **argv)
+{
+    Options opt;
+    CLI::App app{"Per-query planning time, expansions and peak heap of the SIPP family on the warehouse instances"};
+    app.add_option("--map", opt.map, "AA-SIPP-m map file")->capture_default_str();
+    app.add_option("--seed", opt.seed, "instance seed")->capture_default_str();
+    app.add_option("--obstacles", opt.obstacles, "number of dynamic obstacles")->capture_default_str();
+    app.add_option("--tasks", opt.tasks, "number of tasks")->capture_default_str();
+    app.add_option("--repeat", opt.repeat, "timed repetitions per query (median kept)")->capture_default_str();
+    app.add_option("--time-limit", opt.timeLimit, "time limit per query, s")->capture_default_str();
+    app.add_option("--configs", opt.configs, "configurations, comma-separated")->delimiter(',')->capture_default_str();
+    app.add_option("--environment", opt.environment, "dynamic, static or both")
+        ->check(CLI::IsMember({"dynamic", "static", "both"}))
+        ->capture_default_str();
+    app.add_option("--csv", opt.csv, "also write every query's numbers to this CSV file");
+    CLI11_PARSE(app, argc, argv);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+    try
+    {
+        const auto g0 = std::chrono::steady_clock::now();
+        const double rssStart = maxRssMiB();
+        const InstanceSet set = bench::warehouseInstances(opt.map, opt.seed, opt.obstacles, opt.tasks);
+        const double genSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
+        const double rssAfterGeneration = maxRssMiB();
+
+        std::vector<std::string> environments;
+        if (opt.environment != "static")
+            environments.push_back("dynamic");
+        if (opt.environment != "dynamic")
+            environments.push_back("static");
+
+        std::vector<Run> runs;
+        std::vector<double> setupSeconds;
+        for (const std::string &config : opt.configs)
+            for (const std::string &env : environments)
+                runs.push_back({bench::sippConfig(config).name, env, {}, {}});
+        for (std::size_t task = 0; task < set.tasks.size(); ++task)
+            for (const std::string &env : environments)
+            {
+                Scenario s = set.scenario(task);
+                if (env == "static")
+                    s.obstacles.clear();
+                auto scenario = std::make_shared<const Scenario>(std::move(s));
+                const auto t0 = std::chrono::steady_clock::now();
+                const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
+                if (env == "dynamic")
+                    setupSeconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                for (Run &run : runs)
+                    if (run.environment == env)
+                    {
+                        run.queries.push_back(runQuery(scenario, si, bench::sippConfig(run.config), opt));
+                        run.breakdowns.push_back(breakdown(*scenario, si, bench::sippConfig(run.config), opt));
+                    }
+            }
+
+        std::printf("instances: seed %u, %zu obstacles, %zu tasks, generated in %.2f s; createSpaceInformation median %.3f ms\n",
+                    opt.seed, set.obstacles.size(), set.tasks.size(), genSeconds,
+                    1e3 * bench::quantile(setupSeconds, 0.5));
+        std::printf("repetitions per query: %u (median kept); peak RSS: %.1f MiB at start, %.1f MiB after generation, %.1f MiB at the end\n\n",
+                    opt.repeat, rssStart, rssAfterGeneration, maxRssMiB());
+
+        std::printf("| configuration | environment | solved | verified | CPU median ms | CPU p90 ms | CPU max ms | wall median ms | "
+                    "expansions median | expansions p90 | expansions max | peak heap median KiB | peak heap p90 KiB | peak heap max KiB |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        for (const Run &run : runs)
+        {
+            const auto ms = column(run.queries, [](const QueryResult &r) { return 1e3 * r.seconds; });
+            const auto wall = column(run.queries, [](const QueryResult &r) { return 1e3 * r.wallSeconds; });
+            const auto ex = column(run.queries, [](const QueryResult &r) { return static_cast<double>(r.expansions); });
+            const auto kib = column(run.queries, [](const QueryResult &r) { return r.peakHeap / 1024.0; });
+            const auto solved = std::count_if(run.queries.begin(), run.queries.end(), [](const QueryResult &r) { return r.solved; });
+            const auto verified = std::count_if(run.queries.begin(), run.queries.end(), [](const QueryResult &r) { return r.verified; });
+            std::printf("| %s | %s | %ld/%zu | %ld | %.3f | %.3f | %.3f | %.3f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |\n",
+                        run.config.c_str(), run.environment.c_str(), static_cast<long>(solved), run.queries.size(),
+                        static_cast<long>(verified), bench::quantile(ms, 0.5), bench::quantile(ms, 0.9), bench::quantile(ms, 1.0),
+                        bench::quantile(wall, 0.5), bench::quantile(ex, 0.5),
+                        bench::quantile(ex, 0.9), bench::quantile(ex, 1.0), bench::quantile(kib, 0.5), bench::quantile(kib, 0.9),
+                        bench::quantile(kib, 1.0));
+        }
+
+        std::printf("\n| configuration | environment | table construction median ms | cold solve median ms | warm solve median ms | "
+                    "share of CPU: table | share: interval computation | share: search |\n|---|---|---|---|---|---|---|---|\n");
+        for (const Run &run : runs)
+        {
+            const auto part = [&](double Breakdown::*m) {
+                std::vector<double> v;
+                double sum = 0.0;
+                for (const Breakdown &b : run.breakdowns)
+                {
+                    v.push_back(b.*m);
+                    sum += b.*m;
+                }
+                return std::make_pair(bench::quantile(v, 0.5), sum);
+            };
+            const auto [tableMed, tableSum] = part(&Breakdown::table);
+            const auto [coldMed, coldSum] = part(&Breakdown::cold);
+            const auto [warmMed, warmSum] = part(&Breakdown::warm);
+            std::printf("| %s | %s | %.3f | %.3f | %.3f | %.0f %% | %.0f %% | %.0f %% |\n", run.config.c_str(), run.environment.c_str(),
+                        1e3 * tableMed, 1e3 * coldMed, 1e3 * warmMed, 100.0 * tableSum / coldSum,
+                        100.0 * (coldSum - tableSum - warmSum) / coldSum, 100.0 * warmSum / coldSum);
+        }
+
+        if (environments.size() == 2)
+        {
+            std::printf("\n| configuration | ratio of median CPU times (dynamic / static) | per-query ratio median | per-query ratio p90 | "
+                        "per-query ratio max | dynamic cost / static cost (median) |\n|---|---|---|---|---|---|\n");
+            for (std::size_t i = 0; i + 1 < runs.size(); i += 2)
+            {
+                const Run &dyn = runs[i], &stat = runs[i + 1];
+                std::vector<double> dynMs, statMs, ratio, costRatio;
+                for (std::size_t q = 0; q < dyn.queries.size(); ++q)
+                {
+                    dynMs.push_back(dyn.queries[q].seconds);
+                    statMs.push_back(stat.queries[q].seconds);
+                    ratio.push_back(dyn.queries[q].seconds / stat.queries[q].seconds);
+                    if (dyn.queries[q].solved && stat.queries[q].solved)
+                        costRatio.push_back(dyn.queries[q].cost / stat.queries[q].cost);
+                }
+                std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.4f |\n", dyn.config.c_str(),
+                            bench::quantile(dynMs, 0.5) / bench::quantile(statMs, 0.5), bench::quantile(ratio, 0.5),
+                            bench::quantile(ratio, 0.9), bench::quantile(ratio, 1.0), bench::quantile(costRatio, 0.5));
+            }
+        }
+
+        if (!opt.csv.empty())
+        {
+            std::ofstream out(opt.csv);
+            if (!out)
+                throw std::runtime_error("cannot write " + opt.csv);
+            out << "config,environment,task,solved,verified,cpu_seconds,wall_seconds,cost,expansions,generated,peak_heap_bytes\n";
+            for (const Run &run : runs)
+                for (std::size_t q = 0; q < run.queries.size(); ++q)
+                {
+                    const QueryResult &r = run.queries[q];
+                    out << run.config << ',' << run.environment << ',' << q << ',' << r.solved << ',' << r.verified << ','
+                        << r.seconds << ',' << r.wallSeconds << ',' << r.cost << ',' << r.expansions << ',' << r.generated << ',' << r.peakHeap << '\n';
+                }
+        }
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "ompl_aatsipp_query_table: error: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}

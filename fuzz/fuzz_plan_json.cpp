@@ -1,0 +1,74 @@
+// JSON plans: planFromJson on any text; an accepted plan goes through the plan verifier against a
+// small fixed scenario (it must answer, never crash) and through an exact write/read round trip.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "ompl_aatsipp/PlanVerifier.h"
+#include "ompl_aatsipp/io/FormatError.h"
+#include "ompl_aatsipp/io/PlanJson.h"
+
+using namespace ompl_aatsipp;
+
+namespace
+{
+    Scenario room()
+    {
+        Scenario s;
+        s.grid = Grid(6, 4);
+        s.grid.setBlocked({2, 1}, true);
+        s.robot.radius = 0.4;
+        s.robot.start = {0, 3};
+        s.robot.goal = {5, 3};
+        DynamicObstacle o;
+        o.id = "walker";
+        o.radius = 0.3;
+        o.waypoints = {{0.0, 5.5, 0.5, 0.0}, {4.0, 0.5, 0.5, 0.0}, {6.0, 0.5, 2.5, 0.0}};
+        s.obstacles.push_back(o);
+        return s;
+    }
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, std::size_t size)
+{
+    static const Scenario scenario = room();
+    const std::string text(reinterpret_cast<const char *>(data), size);
+    io::PlanRecord r;
+    try
+    {
+        r = io::planFromJson(text, "fuzz-plan.json");
+    }
+    catch (const io::FormatError &)
+    {
+        return 0;
+    }
+    // Open finding F6 (docs/hardening.md): a waypoint 1e42 m away makes verifyPlan's wall search
+    // cast the distance to int (detail::forEachCellNear), undefined behaviour. Until that is fixed
+    // where it lives, only plans within 1e6 m are verified; the reader itself sees every input.
+    bool near = true;
+    for (const TimedPose &w : r.plan.waypoints)
+        near = near && std::abs(w.x) < 1e6 && std::abs(w.y) < 1e6;
+    for (bool instant : {false, true})
+    {
+        if (!near)
+            break;
+        VerifierOptions options;
+        options.instantaneousTurns = instant;
+        options.inflate = 0.05;
+        const VerificationReport report = verifyPlan(scenario, r.plan, options);
+        if (report.valid != report.violations.empty())
+            std::abort();
+    }
+    const io::PlanRecord back = io::planFromJson(io::planToJson(r.plan, r.metadata), "fuzz-plan.json");
+    if (back.metadata != r.metadata || back.plan.waypoints.size() != r.plan.waypoints.size())
+        std::abort();
+    for (std::size_t k = 0; k < r.plan.waypoints.size(); ++k)
+    {
+        const TimedPose &a = r.plan.waypoints[k], &b = back.plan.waypoints[k];
+        if (a.t != b.t || a.x != b.x || a.y != b.y || a.yaw != b.yaw)
+            std::abort();
+    }
+    return 0;
+}

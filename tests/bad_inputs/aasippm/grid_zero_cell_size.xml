@@ -1,0 +1,9 @@
+<?xml version="1.0" ?>
+<root>
+  <agents number="1">
+    <agent id="0" start.x="0" start.y="3" goal.x="5" goal.y="3"/>
+  </agents>
+  <map type="grid">
+    <grid width="1" height="1" cellsize="0"><row>0</row></grid>
+  </map>
+</root>

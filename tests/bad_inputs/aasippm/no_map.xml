@@ -1,0 +1,7 @@
+<?xml version="1.0" ?>
+<root>
+  <agents number="1">
+    <agent id="0" start.x="0" start.y="3" goal.x="5" goal.y="3"/>
+  </agents>
+  <!-- the map was left out -->
+</root>

@@ -1,0 +1,2 @@
+agents: 1
+map: 6x4

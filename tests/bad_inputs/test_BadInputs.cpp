@@ -1,0 +1,259 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "control/IntegratorParams.h"
+#include "control/TrackerParams.h"
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/FormatError.h"
+#include "ompl_aatsipp/io/LoadScenario.h"
+#include "ompl_aatsipp/io/MovingAi.h"
+#include "ompl_aatsipp/io/PlanJson.h"
+#include "ompl_aatsipp/io/ScenarioJson.h"
+
+namespace ob = ompl::base;
+using namespace ompl_aatsipp;
+
+namespace
+{
+    const std::string kDir = OMPL_AATSIPP_BAD_INPUTS_DIR;
+
+    /** One line of catalogue.tsv: how the file is read, the file, and the exact message. */
+    struct Case
+    {
+        std::string check;
+        std::string file;
+        std::string message;
+        int line;
+    };
+
+    std::vector<Case> catalogue()
+    {
+        std::ifstream in(kDir + "/catalogue.tsv");
+        std::vector<Case> cases;
+        int n = 0;
+        for (std::string line; std::getline(in, line);)
+        {
+            ++n;
+            if (line.empty() || line[0] == '#')
+                continue;
+            const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
+            if (a == std::string::npos || b == std::string::npos)
+                ADD_FAILURE() << "catalogue.tsv:" << n << ": expected check<TAB>file<TAB>message";
+            else
+                cases.push_back({line.substr(0, a), line.substr(a + 1, b - a - 1), line.substr(b + 1), n});
+        }
+        return cases;
+    }
+
+    /** Every message an OMPL planner logs, so the planner's reasons can be compared too. */
+    class Capture : public ompl::msg::OutputHandler
+    {
+    public:
+        Capture() : previous_(ompl::msg::getOutputHandler()), level_(ompl::msg::getLogLevel())
+        {
+            ompl::msg::useOutputHandler(this);
+            ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
+        }
+        ~Capture() override
+        {
+            ompl::msg::useOutputHandler(previous_);
+            ompl::msg::setLogLevel(level_);
+        }
+        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
+        {
+            if (level >= ompl::msg::LOG_INFO)
+                lines.push_back(text);
+        }
+        std::vector<std::string> lines;
+
+    private:
+        ompl::msg::OutputHandler *previous_;
+        ompl::msg::LogLevel level_;
+    };
+
+    /** OMPL 1.5's PlannerStatus::asString() says "Unknown status" for ABORT: the enumerator names instead. */
+    std::string statusName(ob::PlannerStatus s)
+    {
+        static const char *names[] = {"UNKNOWN", "INVALID_START", "INVALID_GOAL", "UNRECOGNIZED_GOAL_TYPE", "TIMEOUT",
+                                      "APPROXIMATE_SOLUTION", "EXACT_SOLUTION", "CRASH", "ABORT"};
+        const auto k = static_cast<std::size_t>(ob::PlannerStatus::StatusType(s));
+        return k < std::size(names) ? names[k] : "?";
+    }
+
+    /** The planner's answer: "<status>: <what it logged, messages joined by ' | '>". */
+    std::string planOutcome(const std::string &path)
+    {
+        auto scenario = std::make_shared<Scenario>(io::loadScenario(path));
+        const ob::SpaceInformationPtr si = createSpaceInformation(scenario, scenario->settings.inflate);
+        const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si);
+        auto planner = std::make_shared<AATSIPP>(si);
+        planner->applySettings(scenario->settings);
+        planner->setProblemDefinition(pdef);
+        Capture capture;
+        const ob::PlannerStatus status = planner->solve(10.0);
+        std::string logged;
+        for (const std::string &line : capture.lines)
+            logged += (logged.empty() ? "" : " | ") + line;
+        return statusName(status) + ": " + logged;
+    }
+
+    /** Reads the file as `check` says; the refusal's message with the catalogue directory removed. */
+    std::string refusal(const Case &c)
+    {
+        const std::string path = kDir + "/" + c.file;
+        const std::map<std::string, std::function<void()>> readers = {
+            {"movingai", [&] { io::readMovingAiMap(path); }},
+            {"aasippm", [&] { io::readAASippM(path); }},
+            {"aasippm-map", [&] { io::readAASippMMap(path); }},
+            {"scenario", [&] { io::readScenarioJson(path); }},
+            {"load", [&] { io::loadScenario(path); }},
+            {"plan", [&] { io::readPlanJson(path); }},
+        };
+        std::string message;
+        if (c.check == "planner")
+            message = planOutcome(path);
+        else
+        {
+            const auto reader = readers.find(c.check);
+            if (reader == readers.end())
+                return "unknown check '" + c.check + "'";
+            try
+            {
+                reader->second();
+                return "(accepted)";
+            }
+            catch (const io::FormatError &e)
+            {
+                message = e.what();
+            }
+            catch (const std::exception &e)
+            {
+                return std::string("not a FormatError: ") + e.what();
+            }
+        }
+        for (std::size_t at; (at = message.find(kDir + "/")) != std::string::npos;)
+            message.erase(at, kDir.size() + 1);
+        return message;
+    }
+}
+
+// With OMPL_AATSIPP_BAD_INPUTS_REGENERATE=<file>, the catalogue is also written there with the
+// messages as they are now, for a reviewed update after a deliberate change of wording.
+TEST(BadInputCatalogue, EveryCaseIsRefusedWithItsExactMessage)
+{
+    const std::vector<Case> cases = catalogue();
+    std::ofstream regenerated;
+    if (const char *path = std::getenv("OMPL_AATSIPP_BAD_INPUTS_REGENERATE"))
+    {
+        regenerated.open(path);
+        std::ifstream in(kDir + "/catalogue.tsv");
+        for (std::string line; std::getline(in, line) && line.rfind('#', 0) == 0;)
+            regenerated << line << "\n";
+    }
+    for (const Case &c : cases)
+    {
+        const std::string actual = refusal(c);
+        EXPECT_EQ(actual, c.message) << "catalogue.tsv:" << c.line << " (" << c.check << " " << c.file << ")";
+        if (regenerated)
+            regenerated << c.check << '\t' << c.file << '\t' << actual << "\n";
+    }
+}
+
+TEST(BadInputCatalogue, HasFortyDistinctCasesAndEveryFileIsListed)
+{
+    const std::vector<Case> cases = catalogue();
+    std::set<std::string> files, messages;
+    for (const Case &c : cases)
+    {
+        EXPECT_TRUE(files.insert(c.file).second) << c.file << " is listed twice";
+        EXPECT_TRUE(messages.insert(c.message).second) << "two cases share the message " << c.message;
+    }
+    EXPECT_GE(cases.size(), 40u);
+    for (const char *dir : {"movingai", "aasippm", "scenario", "plan", "planner"})
+        for (const auto &entry : std::filesystem::directory_iterator(kDir + "/" + dir))
+        {
+            const std::string rel = std::string(dir) + "/" + entry.path().filename().string();
+            EXPECT_EQ(files.count(rel), 1u) << rel << " is not in catalogue.tsv";
+        }
+}
+
+// The decision documented in docs/hardening.md: start == goal is a query, not an error. The plan
+// is the start itself, or a turn in place when a different goal heading is required.
+TEST(BadInputCatalogue, StartEqualsGoalIsATrivialPlan)
+{
+    Scenario s;
+    s.grid = Grid(4, 3);
+    s.robot.radius = 0.4;
+    s.robot.rotationSpeed = 1.0;
+    s.robot.start = s.robot.goal = {1, 1};
+    for (const std::optional<double> heading : {std::optional<double>(), std::optional<double>(1.5)})
+    {
+        s.robot.goalHeading = heading;
+        auto scenario = std::make_shared<Scenario>(s);
+        EXPECT_NO_THROW(scenario->validate());
+        const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
+        const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si);
+        auto planner = std::make_shared<AATSIPP>(si);
+        planner->setProblemDefinition(pdef);
+        ASSERT_EQ(planner->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        const Plan plan = toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+        EXPECT_EQ(plan.waypoints.front().t, 0.0);
+        EXPECT_DOUBLE_EQ(plan.cost(), heading ? 1.5 : 0.0);  // the turn at 1 rad/s
+    }
+}
+
+// Refusals that have no file: parameters set in code, with their exact messages.
+TEST(BadInputCatalogue, ParametersSetInCodeAreRefusedByName)
+{
+    const auto messageOf = [](const std::function<void()> &f) -> std::string {
+        try
+        {
+            f();
+        }
+        catch (const std::exception &e)
+        {
+            return e.what();
+        }
+        return "(accepted)";
+    };
+    control::TrackerParams tracker;
+    tracker.aMax = 0.0;
+    EXPECT_EQ(messageOf([&] { tracker.validate(); }), "TrackerParams.aMax must be > 0, got 0");
+    tracker = {};
+    tracker.lambda1 = 1.0;
+    EXPECT_EQ(messageOf([&] { tracker.validate(); }), "TrackerParams.lambda1 must be < 0 (a stable pole), got 1");
+    control::IntegratorParams integrator;
+    integrator.step = -0.01;
+    EXPECT_EQ(messageOf([&] { integrator.validate(); }), "IntegratorParams.step must be > 0, got -0.01");
+
+    Scenario s;
+    s.grid = Grid(3, 3);
+    s.robot.start = {0, 0};
+    s.robot.goal = {2, 2};
+    auto planner = std::make_shared<AATSIPP>(createSpaceInformation(std::make_shared<Scenario>(s)));
+    EXPECT_EQ(messageOf([&] { planner->setConnectedness(1); }), "AATSIPP: connectedness must be 2..5 (2^k neighbourhood), got 1");
+    EXPECT_EQ(messageOf([&] { planner->params().setParam("inflate", "-1"); }),
+              "AATSIPP: inflate must be a non-negative number of metres, got -1.000000");
+    EXPECT_EQ(planner->getInflate(), 0.0);  // refused, not stored
+    EXPECT_EQ(messageOf([&] { planner->setRotationSpeed(-2.0); }),
+              "AATSIPP: rotation_speed must be positive (or 0 for the scenario's value), got -2.000000");
+    EXPECT_EQ(messageOf([] { Grid(0, 5); }), "grid size must be positive, got width 0 and height 5");
+}

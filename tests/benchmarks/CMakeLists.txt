@@ -1,0 +1,16 @@
+# The OMPL Benchmark pipeline end to end: ompl_aatsipp_benchmark on a small set, OMPL's own
+# ompl_benchmark_statistics into SQLite, then checks of the database (and the PDF of plots when
+# matplotlib is there).
+if(OMPL_AATSIPP_BUILD_BENCHMARKS)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
+  if(NOT OMPL_BENCHMARK_STATISTICS)
+    set(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)  # the test says it is missing (Debian package ompl-demos)
+  endif()
+  add_test(NAME benchmark_statistics_pipeline
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchmark_pipeline.py
+      --benchmark $<TARGET_FILE:ompl_aatsipp_benchmark>
+      --statistics ${OMPL_BENCHMARK_STATISTICS}
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_pipeline)
+  set_tests_properties(benchmark_statistics_pipeline PROPERTIES TIMEOUT 120 LABELS benchmarks)
+endif()

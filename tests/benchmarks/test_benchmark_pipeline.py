@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""ompl_aatsipp_benchmark -> .log files -> ompl_benchmark_statistics -> SQLite, checked row by row.
+
+Runs the benchmark program on a small set (2 tasks, 16 obstacles, 1 run), turns the logs into a
+database with OMPL's own script, and checks what Planner Arena will read: the planner names, one
+row per task and planner, and the columns the benchmark adds (expansions, verified, arrival time).
+The PDF of plots is made too when the script's Python has matplotlib; its absence is reported,
+not failed.
+"""
+import argparse
+import shutil
+import sqlite3
+import subprocess
+import sys
+from pathlib import Path
+
+TASKS = 2
+OBSTACLES = 16
+RUNS = 1
+SIPP_FAMILY = ["AATSIPP", "AA-SIPP", "SIPP", "AATSIPP inflate 0.2"]
+STOCK = ["RRTConnect", "RRT", "RRT relaxed"]
+PLANNERS = SIPP_FAMILY + STOCK
+REQUIRED_COLUMNS = ["time", "memory", "solved", "status", "correct_solution", "best_cost", "expansions",
+                    "generated_states", "verified", "arrival_time", "verifier_violations", "min_dynamic_clearance",
+                    "graph_states", "search_exhausted"]
+
+failures = []
+
+
+def check(condition, message):
+    print(("ok:   " if condition else "FAIL: ") + message)
+    if not condition:
+        failures.append(message)
+
+
+def run(cmd, **kwargs):
+    print("$ " + " ".join(str(c) for c in cmd), flush=True)
+    return subprocess.run([str(c) for c in cmd], text=True, capture_output=True, **kwargs)
+
+
+def interpreter_of(script):
+    """The interpreter named by a script's #! line (ompl_benchmark_statistics uses /usr/bin/python3)."""
+    first = Path(script).read_text(errors="replace").splitlines()[0]
+    return first[2:].strip().split() if first.startswith("#!") else [sys.executable]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--benchmark", required=True, help="ompl_aatsipp_benchmark executable")
+    parser.add_argument("--statistics", default="ompl_benchmark_statistics", help="OMPL's ompl_benchmark_statistics")
+    parser.add_argument("--work-dir", required=True, help="scratch folder (emptied first)")
+    args = parser.parse_args()
+
+    statistics = shutil.which(args.statistics)
+    if statistics is None:
+        print("FAIL: ompl_benchmark_statistics not found (Debian package ompl-demos)")
+        return 1
+
+    work = Path(args.work_dir)
+    shutil.rmtree(work, ignore_errors=True)
+    logs_dir = work / "logs"
+    # Short time limit: the stock planners use all of it when they fail; AAt-SIPP needs milliseconds.
+    r = run([args.benchmark, "--tasks", TASKS, "--obstacles", OBSTACLES, "--runs", RUNS, "--time-limit", 0.5,
+             "--planners", ",".join(PLANNERS), "--output", logs_dir])
+    print(r.stdout)
+    check(r.returncode == 0, "benchmark exits 0 (stderr: %s)" % r.stderr.strip()[-500:])
+    logs = sorted(logs_dir.glob("task_*.log"))
+    check(len(logs) == TASKS, "one .log per task (%d found)" % len(logs))
+    if failures:
+        return 1
+
+    db = work / "benchmark.db"
+    r = run([statistics] + logs + ["-d", db])
+    check(r.returncode == 0 and db.exists(), "ompl_benchmark_statistics builds the database (%s)" % r.stderr.strip()[-500:])
+    if failures:
+        return 1
+
+    con = sqlite3.connect(str(db))
+    cur = con.cursor()
+    check(cur.execute("SELECT COUNT(*) FROM experiments").fetchone()[0] == TASKS, "one experiment per task")
+    experiments = cur.execute("SELECT name, version, task, obstacles FROM experiments ORDER BY task").fetchall()
+    check([e[0] for e in experiments] == ["warehouse_seed1_%dobstacles_task_%03d" % (OBSTACLES, i) for i in range(TASKS)],
+          "experiment names name the task (%s)" % [e[0] for e in experiments])
+    check(all(e[1].startswith("OMPL 1.") for e in experiments), "OMPL version recorded (%s)" % experiments[0][1])
+    check([(e[2], e[3]) for e in experiments] == [(i, OBSTACLES) for i in range(TASKS)], "task and obstacles columns")
+    names = {n for (n,) in cur.execute("SELECT name FROM plannerConfigs")}
+    for p in PLANNERS:
+        check("geometric_" + p in names, "planner '%s' present" % p)
+    check(len(names) == len(PLANNERS), "no other planner configurations (%s)" % sorted(names))
+    columns = {row[1] for row in cur.execute("PRAGMA table_info(runs)")}
+    for c in REQUIRED_COLUMNS:
+        check(c in columns, "runs has column '%s'" % c)
+    exp_columns = {row[1] for row in cur.execute("PRAGMA table_info(experiments)")}
+    for c in ["seed", "obstacles", "task"]:
+        check(c in exp_columns, "experiments has column '%s'" % c)
+    total = cur.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
+    check(total == TASKS * len(PLANNERS) * RUNS, "runs has %d rows (expected %d)" % (total, TASKS * len(PLANNERS) * RUNS))
+    if failures:
+        return 1
+
+    def rows(planner):
+        return cur.execute("""SELECT solved, verified, expansions, generated_states, correct_solution, arrival_time,
+                              best_cost, time FROM runs JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid
+                              WHERE plannerConfigs.name = ?""", ("geometric_" + planner,)).fetchall()
+
+    for p in SIPP_FAMILY:
+        rs = rows(p)
+        check(len(rs) == TASKS * RUNS, "%s: %d rows" % (p, len(rs)))
+        check(all(r[0] == 1 for r in rs), "%s: every task solved" % p)
+        check(all(r[2] is not None and r[2] > 0 for r in rs), "%s: expansions populated" % p)
+        check(all(r[3] is not None and r[3] >= r[2] for r in rs), "%s: generated states populated, >= expansions" % p)
+        check(all(r[1] == 1 for r in rs), "%s: every path passes verifyPlan" % p)
+        check(all(r[4] == 1 for r in rs), "%s: every path passes PathGeometric::check (correct solution)" % p)
+        check(all(r[5] is not None and r[6] is not None and abs(r[5] - r[6]) < 1e-3 for r in rs),
+              "%s: best cost = arrival time" % p)
+        check(all(r[7] is not None and r[7] < 0.5 for r in rs), "%s: time recorded, under the limit" % p)
+    for p in STOCK:
+        rs = rows(p)
+        check(len(rs) == TASKS * RUNS, "%s: %d rows" % (p, len(rs)))
+        check(all(r[1] in (0, 1) for r in rs), "%s: verified populated" % p)
+        check(all(r[1] == 0 for r in rs), "%s: no path passes verifyPlan (none is expected to)" % p)
+    check(all(r[0] == 0 for r in rows("RRTConnect")), "RRTConnect solves nothing (its goal tree cannot grow backwards in time)")
+
+    status_names = {v: d for (v, d) in cur.execute("SELECT value, description FROM enums WHERE name = 'status'")}
+    check(status_names.get(6) == "Exact solution", "status enum stored")
+    con.close()
+
+    # Plots: needs matplotlib in the Python that runs ompl_benchmark_statistics.
+    have_mpl = run(interpreter_of(statistics) + ["-c", "import matplotlib"]).returncode == 0
+    if have_mpl:
+        r = run([statistics, "-d", db, "-p"])
+        pdf = db.with_suffix(".pdf")
+        check(r.returncode == 0 and pdf.exists() and pdf.stat().st_size > 0, "plots written to %s" % pdf)
+    else:
+        print("note: plots skipped, matplotlib is missing (apt-get install python3-matplotlib)")
+
+    print("%d failed" % len(failures) if failures else "all checks passed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

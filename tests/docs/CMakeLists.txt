@@ -1,0 +1,12 @@
+# Doxygen on the public headers must stay warning-free (the ompl_aatsipp_docs target's Doxyfile,
+# WARN_AS_ERROR = FAIL_ON_WARNINGS). Skips only when Doxygen is not installed.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/docs/api)
+  add_test(NAME docs_doxygen COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_BINARY_DIR}/Doxyfile.ompl_aatsipp_docs
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(docs_doxygen PROPERTIES LABELS docs TIMEOUT 120 FAIL_REGULAR_EXPRESSION "warning:|error:")
+else()
+  add_test(NAME docs_doxygen COMMAND ${CMAKE_COMMAND} -E echo "SKIP: doxygen is not installed (Debian's doxygen package)")
+  set_tests_properties(docs_doxygen PROPERTIES LABELS docs SKIP_REGULAR_EXPRESSION "SKIP:")
+endif()

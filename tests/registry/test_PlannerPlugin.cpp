@@ -1,0 +1,108 @@
+// The plugin as an application sees it: through plugin/PlannerPlugin.h and dlopen() only.
+#include <string>
+
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "plugin/PlannerPlugin.h"
+
+namespace ob = ompl::base;
+namespace plugin = ompl_aatsipp::plugin;
+
+namespace
+{
+    const std::string kPlugin = OMPL_AATSIPP_PLUGIN_PATH;
+
+    std::string loadError(const std::string &path, unsigned int omplVersion = OMPL_VERSION_VALUE)
+    {
+        try
+        {
+            plugin::LoadedPlannerPlugin p(path, omplVersion);
+        }
+        catch (const std::runtime_error &e)
+        {
+            return e.what();
+        }
+        ADD_FAILURE() << "the plugin loaded";
+        return {};
+    }
+}
+
+TEST(PlannerPlugin, LoadsAndListsThePlanners)
+{
+    const plugin::LoadedPlannerPlugin p(kPlugin);
+    EXPECT_EQ(p.omplVersion(), static_cast<unsigned int>(OMPL_VERSION_VALUE));
+    EXPECT_NE(p->description().find("ompl_aatsipp"), std::string::npos);
+    EXPECT_NE(p->description().find("OMPL " + plugin::omplVersionString(OMPL_VERSION_VALUE)), std::string::npos);
+    EXPECT_EQ(p->plannerNames(), (std::vector<std::string>{"geometric::AA-SIPP", "geometric::AATSIPP", "geometric::SIPP"}));
+}
+
+TEST(PlannerPlugin, RefusesAnotherOmplMinorVersion)
+{
+    const unsigned int other = (OMPL_MAJOR_VERSION * 1000 + OMPL_MINOR_VERSION + 1) * 1000;
+    const std::string msg = loadError(kPlugin, other);
+    EXPECT_NE(msg.find("refused to load"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("built against OMPL " + plugin::omplVersionString(OMPL_VERSION_VALUE)), std::string::npos) << msg;
+    EXPECT_NE(msg.find("the application uses OMPL " + plugin::omplVersionString(other)), std::string::npos) << msg;
+    // Another patch release of the same minor version is fine.
+    EXPECT_NO_THROW(plugin::LoadedPlannerPlugin(kPlugin, OMPL_VERSION_VALUE / 1000 * 1000 + 999));
+}
+
+TEST(PlannerPlugin, RefusesAnotherInterfaceVersionThroughTheCEntryPoint)
+{
+    void *handle = ::dlopen(kPlugin.c_str(), RTLD_NOW | RTLD_LOCAL);
+    ASSERT_NE(handle, nullptr) << ::dlerror();
+    const auto create = reinterpret_cast<plugin::CreateFunction>(::dlsym(handle, "ompl_planner_plugin_create"));
+    const auto lastError = reinterpret_cast<plugin::LastErrorFunction>(::dlsym(handle, "ompl_planner_plugin_last_error"));
+    ASSERT_NE(create, nullptr);
+    ASSERT_NE(lastError, nullptr);
+    EXPECT_EQ(create(plugin::kPluginAbiVersion + 1, OMPL_VERSION_VALUE), nullptr);
+    EXPECT_NE(std::string(lastError()).find("interface version 2"), std::string::npos) << lastError();
+    ::dlclose(handle);
+}
+
+TEST(PlannerPlugin, ExportsOnlyItsEntryPoints)
+{
+    void *handle = ::dlopen(kPlugin.c_str(), RTLD_NOW | RTLD_LOCAL);
+    ASSERT_NE(handle, nullptr) << ::dlerror();
+    for (const char *entry : {"ompl_planner_plugin_abi_version", "ompl_planner_plugin_ompl_version", "ompl_planner_plugin_create",
+                              "ompl_planner_plugin_destroy", "ompl_planner_plugin_last_error"})
+        EXPECT_NE(::dlsym(handle, entry), nullptr) << entry;
+    // ompl_aatsipp::defaultPlannerRegistry() and ompl_aatsipp::io::loadScenario(...) stay inside.
+    EXPECT_EQ(::dlsym(handle, "_ZN12ompl_aatsipp22defaultPlannerRegistryEv"), nullptr);
+    EXPECT_EQ(::dlsym(handle, "_ZN12ompl_aatsipp2io12loadScenarioERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEERKNS0_11LoadOptionsE"),
+              nullptr);
+    ::dlclose(handle);
+}
+
+TEST(PlannerPlugin, MissingFilesAndEntryPointsAreNamed)
+{
+    EXPECT_NE(loadError("/nonexistent/libplugin.so").find("cannot load planner plugin /nonexistent/libplugin.so"), std::string::npos);
+    // libm is a shared library without the entry points.
+    EXPECT_NE(loadError("libm.so.6").find("has no entry point ompl_planner_plugin_abi_version"), std::string::npos);
+}
+
+TEST(PlannerPlugin, PlansAProblemItLoads)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const plugin::LoadedPlannerPlugin p(kPlugin);
+    ompl::geometric::SimpleSetupPtr setup = p->loadProblem(std::string(OMPL_AATSIPP_DATA_DIR) + "/aa-sipp-m/all_in_one_example.xml");
+    const auto configs = p->readPlannerConfigs(std::string(OMPL_AATSIPP_EXAMPLES_DIR) + "/planner_configs.yaml");
+    ASSERT_EQ(configs.size(), 4u);
+    ob::PlannerPtr planner = p->allocatePlanner(configs[1].type, setup->getSpaceInformation());
+    planner->setName(configs[1].name);
+    ASSERT_TRUE(planner->params().setParams(configs[1].params));
+    setup->setPlanner(planner);
+    ASSERT_EQ(setup->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GE(setup->getSolutionPath().getStateCount(), 2u);
+    EXPECT_TRUE(setup->getSolutionPath().check());
+    std::string inflate;
+    ASSERT_TRUE(planner->params().getParam("inflate", inflate));
+    EXPECT_DOUBLE_EQ(std::stod(inflate), 0.2);
+    EXPECT_THROW(p->allocatePlanner("geometric::Nope", setup->getSpaceInformation()), std::exception);
+    EXPECT_THROW(p->loadProblem("/nonexistent.json"), std::exception);
+    planner.reset();
+    setup.reset();  // before the plugin closes
+}
