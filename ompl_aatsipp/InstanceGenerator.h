@@ -2,6 +2,7 @@
 #define OMPL_AATSIPP_INSTANCE_GENERATOR_H
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "ompl_aatsipp/PrioritizedPlanner.h"
@@ -21,6 +22,8 @@ namespace ompl_aatsipp
         /** Settings the obstacles are planned with (they move like the robot: turns in place). */
         PlannerSettings obstacleSettings;
         double timeLimit = 60.0;  ///< s, for planning the obstacles
+        /** Called with the number of obstacles fixed so far and the number wanted, after each batch. */
+        std::function<void(std::size_t done, std::size_t total)> progress;
     };
 
     /** @brief Dynamic obstacles shared by all tasks, and the robot tasks. */

@@ -108,6 +108,7 @@ namespace ompl_aatsipp
         std::vector<Section> sections_;
         std::vector<std::vector<std::uint32_t>> buckets_;  // per cell: sections whose swept disk reaches it
         mutable std::vector<std::uint32_t> stamp_;
+        mutable std::vector<std::uint32_t> scratch_;  // sections near the query, reused to avoid allocations
         mutable std::uint32_t stampValue_ = 0;
         std::vector<std::vector<Interval>> cellCache_;
         std::vector<std::uint8_t> cellCached_;

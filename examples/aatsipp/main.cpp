@@ -22,6 +22,7 @@
 #include "ompl_aatsipp/io/AASippMWriter.h"
 #include "ompl_aatsipp/io/MovingAi.h"
 #include "ompl_aatsipp/io/ScenarioJson.h"
+#include "ompl_aatsipp/render/ProgressBar.h"
 #include "ompl_aatsipp/io/LoadScenario.h"
 #include "ompl_aatsipp/io/PlanJson.h"
 #include "ompl_aatsipp/render/Animation.h"
@@ -354,7 +355,10 @@ int main(int argc, char **argv)
         {
             const std::string ext = std::filesystem::path(genMap).extension().string();
             const Grid grid = ext == ".map" ? io::readMovingAiMap(genMap) : io::readAASippMMap(genMap);
+            render::ProgressBar bar(gen.numObstacles, "obstacles planned");
+            gen.progress = [&bar](std::size_t done, std::size_t) { bar.set(done); };
             const InstanceSet set = generateInstances(grid, gen);
+            bar.finish();
             std::filesystem::create_directories(genDir);
             for (std::size_t i = 0; i < set.tasks.size(); ++i)
             {

@@ -73,6 +73,8 @@ namespace ompl_aatsipp
             for (std::size_t k = 0; k < batch.size(); ++k)
                 if (r.plans[k])
                     set.obstacles.push_back(asObstacle(std::to_string(set.obstacles.size()), batch[k].robot.radius, *r.plans[k]));
+            if (options.progress)
+                options.progress(set.obstacles.size(), options.numObstacles);
         }
 
         // Robot tasks avoid the obstacles' start and goal cells; tasks are separate queries, so they may share cells.

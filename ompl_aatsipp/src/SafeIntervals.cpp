@@ -347,7 +347,7 @@ namespace ompl_aatsipp
 
     std::vector<Interval> SafeIntervalTable::unsafeAtRest(Point2 p) const
     {
-        std::vector<std::uint32_t> near;
+        std::vector<std::uint32_t> &near = scratch_;
         sectionsNear(p, p, near);
         std::vector<Interval> out;
         for (std::uint32_t i : near)
@@ -363,7 +363,7 @@ namespace ompl_aatsipp
         if (len == 0.0)
             return unsafeAtRest(a);
         const Point2 dir{(b.x - a.x) / len, (b.y - a.y) / len};
-        std::vector<std::uint32_t> near;
+        std::vector<std::uint32_t> &near = scratch_;
         sectionsNear(a, b, near);
         const MotionTiming::Phases ph = timing_.phases(len);
         if (ph.rampTime == 0.0)

@@ -17,19 +17,15 @@ namespace ompl_aatsipp::detail
 
     std::vector<std::pair<int, int>> neighbourhood(unsigned int k)
     {
-        std::vector<std::pair<int, int>> base = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-        std::vector<std::pair<int, int>> extra;
-        if (k >= 3)
-            extra.insert(extra.end(), {{1, 1}});
-        if (k >= 4)
-            extra.insert(extra.end(), {{1, 2}, {2, 1}});
-        if (k >= 5)
-            extra.insert(extra.end(), {{1, 3}, {3, 1}, {2, 3}, {3, 2}});
-        for (auto [a, b] : extra)
+        // Generators of the 2^k neighbourhood: each is mirrored into its four sign variants.
+        static const std::pair<int, int> generators[] = {{1, 1}, {1, 2}, {2, 1}, {1, 3}, {3, 1}, {2, 3}, {3, 2}};
+        const std::size_t count = k >= 5 ? 7 : k >= 4 ? 3 : k >= 3 ? 1 : 0;
+        std::vector<std::pair<int, int>> moves = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+        for (std::size_t g = 0; g < count; ++g)
             for (int sa : {1, -1})
                 for (int sb : {1, -1})
-                    base.emplace_back(sa * a, sb * b);
-        return base;
+                    moves.emplace_back(sa * generators[g].first, sb * generators[g].second);
+        return moves;
     }
 
     SippSearch::SippSearch(const Grid &grid, SafeIntervalTable &table, const SearchOptions &options)
