@@ -18,6 +18,8 @@ namespace ompl_aatsipp
 {
     namespace
     {
+        constexpr double kMaxStartTime = 1e9;
+
         void requireOverride(double v, const char *name)
         {
             if (!std::isfinite(v) || v < 0.0)
@@ -168,6 +170,12 @@ namespace ompl_aatsipp
             return ob::PlannerStatus::INVALID_START;
         }
         const auto *s = start->as<TimeAugmentedStateSpace::StateType>();
+        // Beyond ~1e9 s a double no longer resolves the microseconds a turn or a move lasts.
+        if (!(s->getTime() >= 0.0 && s->getTime() <= kMaxStartTime))
+        {
+            OMPL_ERROR("%s: start time %g s is outside [0, %g] s", getName().c_str(), s->getTime(), kMaxStartTime);
+            return ob::PlannerStatus::INVALID_START;
+        }
         const Grid &grid = scenario_->grid;
         const auto startCell = grid.cellCenteredAt({s->getX(), s->getY()});
         if (!startCell)

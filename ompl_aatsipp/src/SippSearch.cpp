@@ -11,6 +11,9 @@ namespace ompl_aatsipp::detail
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr double kTimeEps = 1e-9;
+        // Plans end before 1e9 s (about 31 years): beyond it a double no longer resolves the
+        // microseconds of a turn, so later departures are treated as unreachable.
+        constexpr double kMaxTime = 1e9;
 
         std::string cellText(Cell c) { return "(col " + std::to_string(c.col) + ", row " + std::to_string(c.row) + ")"; }
     }
@@ -200,7 +203,7 @@ namespace ompl_aatsipp::detail
             if (!unsafe)
                 unsafe = &table_.edgeUnsafeDepartures(fc, to);
             const double depart = SafeIntervalTable::earliestSafeDeparture(*unsafe, lo, hi);
-            if (!std::isfinite(depart))
+            if (!(depart + D <= kMaxTime))
                 continue;
             addSuccessor(toIdx, j, heading, depart + D, depart, fromId, !std::isfinite(J.end));
         }
