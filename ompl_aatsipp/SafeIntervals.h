@@ -79,6 +79,14 @@ namespace ompl_aatsipp
         /** @brief Unsafe departure times from a to b (arbitrary points); uncached, used by tests. */
         std::vector<Interval> unsafeDepartures(Point2 a, Point2 b) const;
 
+        /**
+         * @brief The unsafe departures of the move from `from` to `to` restricted to departures in
+         * [lo, hi]: only obstacle sections active during [lo, hi + duration] are examined, so a
+         * query within a short window costs a fraction of the whole timeline. Exact within the
+         * window (intervals outside it may be missing). Uncached; the result lives until the next call.
+         */
+        const std::vector<Interval> &edgeUnsafeDeparturesWithin(Cell from, Cell to, double lo, double hi);
+
         std::size_t numSections() const { return sections_.size(); }
         std::size_t numCachedEdges() const { return edges_.size(); }
 
@@ -99,6 +107,7 @@ namespace ompl_aatsipp
         static void moveUnsafe(const Section &s, Point2 p, Point2 u, double duration, std::vector<Interval> &out);
         static void capsuleUnsafe(const Section &s, Point2 A, Point2 B, double off0, double off1, std::vector<Interval> &out);
         static void mergeIntervals(std::vector<Interval> &v);
+        void departures(Point2 a, Point2 b, double tmin, double tmax, std::vector<Interval> &out) const;
 
         const Grid &grid_;
         double radius_;
@@ -113,6 +122,7 @@ namespace ompl_aatsipp
         std::vector<std::vector<Interval>> cellCache_;
         std::vector<std::uint8_t> cellCached_;
         std::unordered_map<std::uint64_t, std::vector<Interval>> edges_;
+        std::vector<Interval> window_;  // result of edgeUnsafeDeparturesWithin
     };
 }
 

@@ -10,7 +10,8 @@ namespace ompl_aatsipp::detail
 {
     inline double dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
     inline Point2 sub(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
-    inline double norm(Point2 a) { return std::hypot(a.x, a.y); }
+    // Hot path: hypot's care for overflow is not needed for distances in metres.
+    inline double norm(Point2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 
     /** Upper-right corner of a cell in the workspace frame. */
     inline Point2 cellMax(const Grid &grid, Cell c)
@@ -24,7 +25,7 @@ namespace ompl_aatsipp::detail
     {
         const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
         const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
-        return std::hypot(dx, dy);
+        return std::sqrt(dx * dx + dy * dy);
     }
 
     /** Distance from point p to the closed segment [a, b]. */

@@ -358,10 +358,30 @@ namespace ompl_aatsipp
 
     std::vector<Interval> SafeIntervalTable::unsafeDepartures(Point2 a, Point2 b) const
     {
-        const double len = detail::norm(detail::sub(b, a));
         std::vector<Interval> out;
+        departures(a, b, -kInf, kInf, out);
+        return out;
+    }
+
+    const std::vector<Interval> &SafeIntervalTable::edgeUnsafeDeparturesWithin(Cell from, Cell to, double lo, double hi)
+    {
+        const Point2 a = grid_.center(from), b = grid_.center(to);
+        const double D = timing_.moveDuration(detail::norm(detail::sub(b, a)));
+        departures(a, b, lo, hi + D, window_);
+        return window_;
+    }
+
+    void SafeIntervalTable::departures(Point2 a, Point2 b, double tmin, double tmax, std::vector<Interval> &out) const
+    {
+        // Only sections active at some time in [tmin, tmax] can make a departure in the window unsafe.
+        const auto active = [&](const Section &s) { return s.t1 >= tmin && s.t0 <= tmax; };
+        out.clear();
+        const double len = detail::norm(detail::sub(b, a));
         if (len == 0.0)
-            return unsafeAtRest(a);
+        {
+            out = unsafeAtRest(a);
+            return;
+        }
         const Point2 dir{(b.x - a.x) / len, (b.y - a.y) / len};
         std::vector<std::uint32_t> &near = scratch_;
         sectionsNear(a, b, near);
@@ -370,7 +390,8 @@ namespace ompl_aatsipp
         {
             const Point2 u = scale(dir, timing_.moveSpeed);
             for (std::uint32_t i : near)
-                moveUnsafe(sections_[i], a, u, len / timing_.moveSpeed, out);
+                if (active(sections_[i]))
+                    moveUnsafe(sections_[i], a, u, len / timing_.moveSpeed, out);
         }
         else
         {
@@ -381,6 +402,8 @@ namespace ompl_aatsipp
             for (std::uint32_t i : near)
             {
                 const Section &s = sections_[i];
+                if (!active(s))
+                    continue;
                 capsuleUnsafe(s, a, p1, 0.0, ph.rampTime, out);
                 capsuleUnsafe(s, p2, b, ph.rampTime + ph.cruiseTime, D, out);
                 if (ph.cruiseTime > 0.0)
@@ -393,7 +416,6 @@ namespace ompl_aatsipp
             }
         }
         mergeIntervals(out);
-        return out;
     }
 
     const std::vector<Interval> &SafeIntervalTable::cellIntervals(Cell c)

@@ -187,7 +187,13 @@ namespace ompl_aatsipp::detail
             return;
         const std::vector<Interval> &target = table_.cellIntervals(to);
         const auto toIdx = static_cast<std::uint32_t>(grid_.index(to));
-        const std::vector<Interval> *unsafe = nullptr;  // computed only for a successor that could survive
+        // The move's obstacles are examined once, over the window of departures every target
+        // interval allows, and only for a successor that could survive dominance.
+        double windowEnd = -kInf;
+        for (const Interval &J : target)
+            if (J.begin <= latest + D)
+                windowEnd = std::max(windowEnd, std::min(latest, J.end - D));
+        const std::vector<Interval> *unsafe = nullptr;
         for (std::uint32_t j = 0; j < target.size(); ++j)
         {
             const Interval &J = target[j];
@@ -201,7 +207,7 @@ namespace ompl_aatsipp::detail
             if (dominated(toIdx, j, heading, lo + D))
                 continue;  // even without waiting it would arrive no earlier than a known state
             if (!unsafe)
-                unsafe = &table_.edgeUnsafeDepartures(fc, to);
+                unsafe = &table_.edgeUnsafeDeparturesWithin(fc, to, lo, windowEnd);
             const double depart = SafeIntervalTable::earliestSafeDeparture(*unsafe, lo, hi);
             if (!(depart + D <= kMaxTime))
                 continue;
