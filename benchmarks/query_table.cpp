@@ -94,9 +94,10 @@ namespace
         std::vector<std::size_t> waived;  // obstacles the planner kept no inflated margin from
     };
 
-    // Where a query's CPU time goes: the table alone, the cold solve (what QueryResult times, less
-    // planner allocation), and the same query solved again by the same planner, whose table and
-    // interval caches are then warm: the search alone.
+    // Where a query's CPU time goes: the table alone (built by setup()), the first solve, and the
+    // same query solved again by the same planner. The planner caches the cells' safe intervals
+    // but examines each move's obstacles afresh within its departure window, so the second solve
+    // differs from the first only by the cell intervals it no longer computes.
     struct Breakdown
     {
         double table = 0.0, cold = 0.0, warm = 0.0;  // s, thread CPU, medians over the repetitions
@@ -289,26 +290,18 @@ int main(int argc, char **argv)
                         bench::quantile(kib, 1.0));
         }
 
-        std::printf("\n| configuration | environment | table construction median ms | cold solve median ms | warm solve median ms | "
-                    "share of CPU: table | share: interval computation | share: search |\n|---|---|---|---|---|---|---|---|\n");
+        std::printf("\n| configuration | environment | table construction median ms | first solve median ms | second solve median ms "
+                    "|\n|---|---|---|---|---|\n");
         for (const Run &run : runs)
         {
-            const auto part = [&](double Breakdown::*m) {
+            const auto median = [&](double Breakdown::*m) {
                 std::vector<double> v;
-                double sum = 0.0;
                 for (const Breakdown &b : run.breakdowns)
-                {
                     v.push_back(b.*m);
-                    sum += b.*m;
-                }
-                return std::make_pair(bench::quantile(v, 0.5), sum);
+                return bench::quantile(v, 0.5);
             };
-            const auto [tableMed, tableSum] = part(&Breakdown::table);
-            const auto [coldMed, coldSum] = part(&Breakdown::cold);
-            const auto [warmMed, warmSum] = part(&Breakdown::warm);
-            std::printf("| %s | %s | %.3f | %.3f | %.3f | %.0f %% | %.0f %% | %.0f %% |\n", run.config.c_str(), run.environment.c_str(),
-                        1e3 * tableMed, 1e3 * coldMed, 1e3 * warmMed, 100.0 * tableSum / coldSum,
-                        100.0 * (coldSum - tableSum - warmSum) / coldSum, 100.0 * warmSum / coldSum);
+            std::printf("| %s | %s | %.3f | %.3f | %.3f |\n", run.config.c_str(), run.environment.c_str(),
+                        1e3 * median(&Breakdown::table), 1e3 * median(&Breakdown::cold), 1e3 * median(&Breakdown::warm));
         }
 
         if (environments.size() == 2)
