@@ -16,6 +16,8 @@
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/io/PlanJson.h"
+#include "ompl_aatsipp/io/ScenarioJson.h"
 
 namespace ob = ompl::base;
 using namespace ompl_aatsipp;
@@ -108,6 +110,7 @@ namespace
     {
         ob::PlannerStatus status;
         Plan plan;
+        bool waived = false;  // some obstacle was checked without inflation (AATSIPP::setWaiveInflationAtEnds)
     };
 
     Outcome plan(const std::shared_ptr<const Scenario> &s)
@@ -119,6 +122,7 @@ namespace
         planner->setProblemDefinition(pdef);
         planner->setup();
         Outcome out{planner->solve(ob::timedPlannerTerminationCondition(5.0)), {}};
+        out.waived = !planner->getWaivedObstacles().empty();
         if (out.status == ob::PlannerStatus::EXACT_SOLUTION)
             out.plan = toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
         return out;
@@ -151,20 +155,32 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, std::size_t size)
     {
         return 0;
     }
+    // Triage: OMPL_AATSIPP_FUZZ_PRINT=1 fuzz_planner <input> prints the decoded scenario as JSON.
+    static const bool print = std::getenv("OMPL_AATSIPP_FUZZ_PRINT") != nullptr;
+    if (print)
+        std::fprintf(stderr, "%s", io::scenarioToJson(*s).c_str());
     const Outcome first = plan(s);
     if (first.status == ob::PlannerStatus::TIMEOUT)
         return 0;  // a slow input is reported by libFuzzer's -timeout, not here
     if (first.status == ob::PlannerStatus::EXACT_SOLUTION)
     {
-        VerifierOptions options;
-        options.inflate = s->settings.inflate;
-        options.instantaneousTurns = !s->settings.planForTurns;
-        const VerificationReport report = verifyPlan(*s, first.plan, options);
-        if (!report.valid)
+        if (print)
+            std::fprintf(stderr, "%s", io::planToJson(first.plan).c_str());
+        // Never a physical contact; the inflated margin too, unless the planner waived it for an
+        // obstacle at the start or the goal (the verifier takes one inflation for all obstacles).
+        for (const double inflate : {0.0, first.waived ? 0.0 : s->settings.inflate})
         {
-            for (const std::string &v : report.violations)
-                std::fprintf(stderr, "verifier: %s\n", v.c_str());
-            std::abort();
+            VerifierOptions options;
+            options.inflate = inflate;
+            options.instantaneousTurns = !s->settings.planForTurns;
+            const VerificationReport report = verifyPlan(*s, first.plan, options);
+            if (!report.valid)
+            {
+                std::fprintf(stderr, "verifier (inflate %g):\n", inflate);
+                for (const std::string &v : report.violations)
+                    std::fprintf(stderr, "  %s\n", v.c_str());
+                std::abort();
+            }
         }
     }
     const Outcome second = plan(s);

@@ -53,7 +53,7 @@ namespace
         const ob::PlannerStatus status = planner->solve(timeLimit);
         r.solveMs = (scale::now() - t) * 1e3;
         r.heapMiB = scale::heapInUseMiB() - heap0;  // table, search nodes and queue, still held by the planner
-        r.status = status.asString();
+        r.status = scale::statusName(status);
         r.expansions = planner->getExpansions();
         r.cost = planner->getSolutionCost();
         return r;
@@ -98,7 +98,7 @@ int main(int argc, char **argv)
             o.numObstacles = p.obstacles;
             o.seed = static_cast<std::uint32_t>(seed);
             const Row r = measure(o, timeLimit);
-            csv << p.sweep << ',' << p.width << ',' << p.height << ',' << p.obstacles << ',' << seed << ",\"" << r.status << "\","
+            csv << p.sweep << ',' << p.width << ',' << p.height << ',' << p.obstacles << ',' << seed << ',' << r.status << ','
                 << r.expansions << ',' << r.cost << ',' << r.setupMs << ',' << r.tableMs << ',' << r.solveMs << ',' << r.heapMiB
                 << '\n';
             csv.flush();
@@ -106,7 +106,7 @@ int main(int argc, char **argv)
             solve.push_back(r.solveMs);
             heap.push_back(r.heapMiB);
             exp.push_back(static_cast<double>(r.expansions));
-            solved += r.status == "Exact solution";
+            solved += r.status == "EXACT_SOLUTION";
         }
         std::printf("%-9s %4dx%-4d %9zu %3d/%-2d %10.1f %10.1f %10.1f %11.0f\n", p.sweep.c_str(), p.width, p.height, p.obstacles,
                     solved, seeds, scale::quantile(table, 0.5), scale::quantile(solve, 0.5), scale::quantile(heap, 0.5),

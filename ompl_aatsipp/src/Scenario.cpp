@@ -21,6 +21,13 @@ namespace ompl_aatsipp
 
         std::string str(Cell c) { return "(col " + std::to_string(c.col) + ", row " + std::to_string(c.row) + ")"; }
 
+        // Plans are timed in doubles from t = 0. Within this horizon a clock reading resolves
+        // 1.2e-7 s, finer than any duration the planner and the verifier compare; at 6.7e275 s a
+        // 0.4 s turn vanishes next to the clock.
+        constexpr double kHorizon = 1e9;   // s
+        constexpr double kShortest = 1e-6; // s, the shortest move or half turn
+        constexpr double kPi = 3.14159265358979323846;
+
         void requirePositive(double v, const std::string &field)
         {
             if (!std::isfinite(v) || v <= 0.0)
@@ -139,17 +146,34 @@ namespace ompl_aatsipp
         requirePositive(robot.radius, "robot.radius");
         requirePositive(robot.moveSpeed, "robot.moveSpeed");
         requirePositive(robot.rotationSpeed, "robot.rotationSpeed");
+        const double extentX = grid.width() * grid.cellSize(), extentY = grid.height() * grid.cellSize();
+        const double diagonal = std::hypot(extentX, extentY);
+        if (diagonal / robot.moveSpeed > kHorizon)
+            throw ScenarioError("robot.moveSpeed " + str(robot.moveSpeed) + " m/s is too slow: crossing the grid's " +
+                                str(diagonal) + " m diagonal takes longer than the 1e9 s time horizon");
+        if (kPi / robot.rotationSpeed > kHorizon)
+            throw ScenarioError("robot.rotationSpeed " + str(robot.rotationSpeed) +
+                                " rad/s is too slow: a half turn takes longer than the 1e9 s time horizon");
+        // And the other end: at 7e44 m/s a move lasts 1e-45 s, which vanishes next to a clock at 7 s.
+        if (grid.cellSize() / robot.moveSpeed < kShortest)
+            throw ScenarioError("robot.moveSpeed " + str(robot.moveSpeed) + " m/s is too fast: crossing a " +
+                                str(grid.cellSize()) + " m cell takes less than a microsecond");
+        if (kPi / robot.rotationSpeed < kShortest)
+            throw ScenarioError("robot.rotationSpeed " + str(robot.rotationSpeed) +
+                                " rad/s is too fast: a half turn takes less than a microsecond");
         requireHeading(robot.startHeading, "robot.startHeading");
         if (robot.goalHeading)
             requireHeading(*robot.goalHeading, "robot.goalHeading");
         if (!std::isfinite(settings.inflate) || settings.inflate < 0.0)
             throw ScenarioError("settings.inflate must be a non-negative finite number, got " + str(settings.inflate));
+        if (settings.inflate > diagonal)
+            throw ScenarioError("settings.inflate " + str(settings.inflate) + " m is larger than the grid's " + str(diagonal) +
+                                " m diagonal");
         if (settings.connectedness < 2 || settings.connectedness > 5)
             throw ScenarioError("settings.connectedness must be 2..5, got " + std::to_string(settings.connectedness));
 
         // A disk wider than the grid fits nowhere; saying so before the cell search also keeps
         // absurd radii (1e300 m) away from the search's integer cell arithmetic.
-        const double extentX = grid.width() * grid.cellSize(), extentY = grid.height() * grid.cellSize();
         const auto fitsNowhere = [&](double radius) { return 2.0 * radius > std::min(extentX, extentY); };
         const auto checkCell = [&](Cell c, const std::string &what) {
             if (!grid.contains(c))
@@ -182,18 +206,25 @@ namespace ompl_aatsipp
                 requireFinite(w.x, at + " x");
                 requireFinite(w.y, at + " y");
                 requireFinite(w.yaw, at + " yaw");
+                if (w.t > kHorizon)
+                    throw ScenarioError(at + " time " + str(w.t) + " s is beyond the 1e9 s time horizon");
                 if (k > 0 && w.t < o.waypoints[k - 1].t)
                     throw ScenarioError(at + " goes back in time: t = " + str(w.t) + " after t = " + str(o.waypoints[k - 1].t));
                 // Cells outside the grid are walls: a centre beyond them is a unit or frame error.
                 if (w.x < 0.0 || w.x > extentX || w.y < 0.0 || w.y > extentY)
                     throw ScenarioError(at + " (" + str(w.x) + ", " + str(w.y) + ") m is outside the grid's " + str(extentX) +
                                         " x " + str(extentY) + " m workspace");
-                // A move over a subnormal duration (1e-320 s) has an infinite speed, which the
-                // interval algebra cannot take.
-                if (const TimedPose *p = k > 0 ? &o.waypoints[k - 1] : nullptr;
-                    p != nullptr && w.t > p->t && !std::isfinite(std::hypot(w.x - p->x, w.y - p->y) / (w.t - p->t)))
-                    throw ScenarioError(at + " is reached from waypoint " + std::to_string(k - 1) +
-                                        " at an infinite speed (" + str(w.t - p->t) + " s for the move)");
+                // An obstacle that crosses its own diameter in less than a microsecond (1e100 m/s,
+                // or a move over 1e-320 s) would be unsafe for windows shorter than the planner's
+                // 1e-12 s resolution of time, which it takes for touches.
+                if (const TimedPose *p = k > 0 ? &o.waypoints[k - 1] : nullptr; p != nullptr && w.t > p->t)
+                {
+                    const double speed = std::hypot(w.x - p->x, w.y - p->y) / (w.t - p->t);
+                    if (!(speed <= 2.0 * o.radius / 1e-6))
+                        throw ScenarioError(at + " is reached from waypoint " + std::to_string(k - 1) + " at " + str(speed) +
+                                            " m/s, faster than the obstacle's diameter (" + str(2.0 * o.radius) +
+                                            " m) per microsecond");
+                }
             }
             const TimedPose &w0 = o.waypoints.front();
             if (fitsNowhere(o.radius) || detail::sweptDiskHitsBlocked(grid, {w0.x, w0.y}, {w0.x, w0.y}, o.radius))
