@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "Text.h"
 #include "ompl_aatsipp/io/FormatError.h"
 
 namespace ompl_aatsipp::io::detail
@@ -28,6 +29,13 @@ namespace ompl_aatsipp::io::detail
                 return "null";
             return std::string(v.is_number() ? "number" : v.type_name()) + " " + text;
         }
+    }
+
+    double finiteForJson(double v, const std::string &field)
+    {
+        if (!std::isfinite(v))
+            throw ScenarioError("cannot write " + field + " = " + formatNumber(v) + " to JSON: not finite");
+        return v;
     }
 
     Json parseJson(const std::string &text, const std::string &file)

@@ -16,6 +16,9 @@ namespace ompl_aatsipp::io::detail
     /** Parses text; malformed JSON is a FormatError at the line of the failure. */
     Json parseJson(const std::string &text, const std::string &file);
 
+    /** v, for writing; JSON has no NaN or infinity, so those are a ScenarioError naming the field. */
+    double finiteForJson(double v, const std::string &field);
+
     class JsonNode
     {
     public:

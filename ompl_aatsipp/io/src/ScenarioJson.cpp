@@ -15,12 +15,7 @@ namespace ompl_aatsipp::io
         using detail::Json;
         using detail::JsonNode;
 
-        double finite(double v, const std::string &field)
-        {
-            if (!std::isfinite(v))
-                throw ScenarioError("cannot write " + field + " = " + detail::formatNumber(v) + " to JSON: not finite");
-            return v;
-        }
+        double finite(double v, const std::string &field) { return detail::finiteForJson(v, field); }
 
         Json cellJson(Cell c) { return Json{{"col", c.col}, {"row", c.row}}; }
 
