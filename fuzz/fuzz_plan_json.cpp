@@ -44,16 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, std::size_t size)
     {
         return 0;
     }
-    // Open finding F6 (docs/hardening.md): a waypoint 1e42 m away makes verifyPlan's wall search
-    // cast the distance to int (detail::forEachCellNear), undefined behaviour. Until that is fixed
-    // where it lives, only plans within 1e6 m are verified; the reader itself sees every input.
-    bool near = true;
-    for (const TimedPose &w : r.plan.waypoints)
-        near = near && std::abs(w.x) < 1e6 && std::abs(w.y) < 1e6;
     for (bool instant : {false, true})
     {
-        if (!near)
-            break;
         VerifierOptions options;
         options.instantaneousTurns = instant;
         options.inflate = 0.05;

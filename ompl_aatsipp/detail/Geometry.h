@@ -87,8 +87,10 @@ namespace ompl_aatsipp::detail
         const double cs = grid.cellSize();
         const double H = grid.height();
         const double xmin = std::min(a.x, b.x) - range, xmax = std::max(a.x, b.x) + range;
-        const int c0 = std::max(-1, static_cast<int>(std::floor(xmin / cs)));
-        const int c1 = std::min(grid.width(), static_cast<int>(std::floor(xmax / cs)));
+        // Clamp in double before converting: a far-away point must not overflow the int cast.
+        const auto index = [](double v, double lo, double hi) { return static_cast<int>(std::clamp(std::floor(v), lo, hi)); };
+        const int c0 = index(xmin / cs, -1.0, grid.width() + 1.0);
+        const int c1 = index(xmax / cs, -2.0, static_cast<double>(grid.width()));
         const double dx = b.x - a.x, dy = b.y - a.y;
         for (int col = c0; col <= c1; ++col)
         {
@@ -106,8 +108,8 @@ namespace ompl_aatsipp::detail
             const double ya = a.y + u0 * dy, yb = a.y + u1 * dy;
             const double ylo = std::min(ya, yb) - range, yhi = std::max(ya, yb) + range;
             // y = (H - row - 1) * cs .. (H - row) * cs  =>  row = H - 1 - floor(y / cs)
-            const int rTop = std::max(-1, static_cast<int>(H - 1 - std::floor(yhi / cs)));
-            const int rBot = std::min(grid.height(), static_cast<int>(H - 1 - std::floor(ylo / cs)));
+            const int rTop = index(H - 1 - std::floor(yhi / cs), -1.0, H + 1.0);
+            const int rBot = index(H - 1 - std::floor(ylo / cs), -2.0, H);
             for (int row = rTop; row <= rBot; ++row)
                 if (f(Cell{col, row}))
                     return true;

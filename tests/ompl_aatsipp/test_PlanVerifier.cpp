@@ -190,3 +190,13 @@ TEST(PlanVerifier, RefusesBadOptionsAndScenarios)
     s.grid.setBlocked(s.robot.start, true);
     expectThrowWith<ScenarioError>([&] { verifyPlan(s, straightPlan()); }, {"robot.start"});
 }
+
+// Regression (fuzz finding F6): a waypoint 1.8e42 m away reached an out-of-range float-to-int
+// cast in the cell search; it must be an ordinary violation (UBSan checks this in CI).
+TEST(PlanVerifier, AFarAwayWaypointIsAViolationNotUndefinedBehaviour)
+{
+    const Plan plan{{{0.0, 0.5, 0.5, 0.0}, {10.0, 1.8e42, 0.5, 0.0}, {15.0, 5.5, 0.5, 0.0}}};
+    const VerificationReport r = verifyPlan(bottomRow(), plan);
+    EXPECT_FALSE(r.valid);
+    EXPECT_TRUE(hasViolation(r, {"waypoint 1", "outside the grid"}));
+}
