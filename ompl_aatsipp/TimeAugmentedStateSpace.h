@@ -79,7 +79,6 @@ namespace ompl_aatsipp
 
     private:
         double vMax_;
-        double timeWeight_;
     };
 }
 

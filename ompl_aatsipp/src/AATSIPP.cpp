@@ -20,10 +20,13 @@ namespace ompl_aatsipp
     {
         constexpr double kMaxStartTime = 1e9;
 
+        // Beyond this the geometry's cell arithmetic leaves the range of int (see detail::forEachCellNear).
+        constexpr double kMaxMetres = 1e6;
+
         void requireOverride(double v, const char *name)
         {
-            if (!std::isfinite(v) || v < 0.0)
-                throw ompl::Exception("AATSIPP: " + std::string(name) + " must be positive (or 0 for the scenario's value), got " +
+            if (!std::isfinite(v) || v < 0.0 || v > kMaxMetres)
+                throw ompl::Exception("AATSIPP: " + std::string(name) + " must be positive and at most 1e6 (or 0 for the scenario's value), got " +
                                       std::to_string(v));
         }
     }
@@ -72,8 +75,9 @@ namespace ompl_aatsipp
 
     void AATSIPP::setInflate(double metres)
     {
-        if (!std::isfinite(metres) || metres < 0.0)
-            throw ompl::Exception("AATSIPP: inflate must be a non-negative number of metres, got " + std::to_string(metres));
+        if (!std::isfinite(metres) || metres < 0.0 || metres > kMaxMetres)
+            throw ompl::Exception("AATSIPP: inflate must be a non-negative number of metres, at most 1e6, got " +
+                                  std::to_string(metres));
         inflate_ = metres;
         tableStale_ = true;
     }
@@ -163,6 +167,8 @@ namespace ompl_aatsipp
         exhausted_ = false;
         solutionCost_ = std::numeric_limits<double>::infinity();
 
+        // Every solve() plans afresh from the first start, also without clear() in between.
+        pis_.restart();
         const ob::State *start = pis_.nextStart();
         if (start == nullptr)
         {

@@ -24,7 +24,7 @@ namespace ompl_aatsipp
         }
     }
 
-    TimeAugmentedStateSpace::TimeAugmentedStateSpace(double vMax, double timeWeight) : vMax_(1.0), timeWeight_(timeWeight)
+    TimeAugmentedStateSpace::TimeAugmentedStateSpace(double vMax, double timeWeight) : vMax_(1.0)
     {
         if (!(timeWeight >= 0.0 && timeWeight <= 1.0))
             throw ompl::Exception("TimeAugmentedStateSpace: time weight must be in [0, 1], got " + str(timeWeight));

@@ -251,9 +251,9 @@ TEST(BadInputCatalogue, ParametersSetInCodeAreRefusedByName)
     auto planner = std::make_shared<AATSIPP>(createSpaceInformation(std::make_shared<Scenario>(s)));
     EXPECT_EQ(messageOf([&] { planner->setConnectedness(1); }), "AATSIPP: connectedness must be 2..5 (2^k neighbourhood), got 1");
     EXPECT_EQ(messageOf([&] { planner->params().setParam("inflate", "-1"); }),
-              "AATSIPP: inflate must be a non-negative number of metres, got -1.000000");
+              "AATSIPP: inflate must be a non-negative number of metres, at most 1e6, got -1.000000");
     EXPECT_EQ(planner->getInflate(), 0.0);  // refused, not stored
     EXPECT_EQ(messageOf([&] { planner->setRotationSpeed(-2.0); }),
-              "AATSIPP: rotation_speed must be positive (or 0 for the scenario's value), got -2.000000");
+              "AATSIPP: rotation_speed must be positive and at most 1e6 (or 0 for the scenario's value), got -2.000000");
     EXPECT_EQ(messageOf([] { Grid(0, 5); }), "grid size must be positive, got width 0 and height 5");
 }

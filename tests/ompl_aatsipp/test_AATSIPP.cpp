@@ -230,3 +230,20 @@ TEST(AATSIPP, RandomScenariosPassTheVerifier)
     }
     EXPECT_GE(solved, 20);
 }
+
+TEST(AATSIPP, SolveTwiceWithoutClearPlansAgainAndHugeValuesAreRefused)
+{
+    Scenario s = open(10, 10, {0, 0}, {9, 9});
+    auto si = createSpaceInformation(std::make_shared<Scenario>(s));
+    auto pdef = createProblemDefinition(si);
+    AATSIPP planner(si);
+    planner.setProblemDefinition(pdef);
+    ASSERT_EQ(planner.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const double first = planner.getSolutionCost();
+    ASSERT_EQ(planner.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner.getSolutionCost(), first);
+    EXPECT_THROW(planner.setInflate(1e300), ompl::Exception);
+    EXPECT_THROW(planner.setRobotRadius(1e300), ompl::Exception);
+    EXPECT_THROW(planner.setMoveSpeed(1e7), ompl::Exception);
+    EXPECT_EQ(planner.getInflate(), 0.0);
+}

@@ -207,8 +207,9 @@ TEST_F(RenderBrowser, MarksCollisionsWhileTheyLast)
 
 TEST_F(RenderBrowser, PlayAdvancesTheClock)
 {
-    // Virtual time: 2 s of page time pass without waiting for them.
-    const std::string dom = dumpAt("play", "--virtual-time-budget=2000");
+    // Virtual time: up to 5 s of page time pass without waiting for them (a loaded machine may
+    // let fewer pass before the budget ends, hence the loose bounds below).
+    const std::string dom = dumpAt("play", "--virtual-time-budget=5000");
     EXPECT_NE(dom.find("<button id=\"play\" type=\"button\">Pause</button>"), std::string::npos);
     std::smatch m;
     const std::string clock = between(dom, "<span id=\"clock\">", "</span>");
@@ -216,7 +217,7 @@ TEST_F(RenderBrowser, PlayAdvancesTheClock)
     const double t = std::stod(m[1]);
     // How far it gets within the budget depends on the machine's load; that it moves does not.
     EXPECT_GT(t, 0.0);
-    EXPECT_LT(t, 10.0);
+    EXPECT_LE(t, 56.95);  // the demo plan's end
     // The clock shows the time to 0.01 s; obstacles move at most 1 m/s.
     expectObstaclesAt(obstacles(dom), *test::warehouseDemo().scenario, t, 0.011);
 }
