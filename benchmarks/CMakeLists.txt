@@ -11,7 +11,7 @@ add_executable(ompl_aatsipp_benchmark ompl_benchmark.cpp)
 target_link_libraries(ompl_aatsipp_benchmark PRIVATE ompl_aatsipp_benchmark_support CLI11::CLI11 Threads::Threads)
 
 add_executable(ompl_aatsipp_query_table query_table.cpp)
-target_link_libraries(ompl_aatsipp_query_table PRIVATE ompl_aatsipp_benchmark_support CLI11::CLI11)
+target_link_libraries(ompl_aatsipp_query_table PRIVATE ompl_aatsipp_benchmark_support ompl_aatsipp::io CLI11::CLI11)
 
 add_executable(ompl_aatsipp_micro_benchmarks micro_benchmarks.cpp)
 target_link_libraries(ompl_aatsipp_micro_benchmarks PRIVATE ompl_aatsipp_benchmark_support ompl_aatsipp::control

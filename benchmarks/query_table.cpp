@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <new>
@@ -25,6 +26,7 @@
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/SafeIntervals.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/io/LoadScenario.h"
 
 // Heap accounting: every operator new/delete of the process goes through these counters, so the
 // peak of bytes in use during a query is measured exactly (usable sizes, allocator overhead excluded).
@@ -80,6 +82,7 @@ namespace
         std::vector<std::string> configs = {"AATSIPP", "AA-SIPP", "SIPP"};
         std::string environment = "both";  // dynamic, static or both
         std::string csv;
+        std::string instances;  // folder of task_NNN.json scenarios; empty: generate
     };
 
     struct QueryResult
@@ -224,6 +227,10 @@ int main(int argc, char **argv)
         ->check(CLI::IsMember({"dynamic", "static", "both"}))
         ->capture_default_str();
     app.add_option("--csv", opt.csv, "also write every query's numbers to this CSV file");
+    app.add_option("--instances", opt.instances,
+                   "read the tasks from this folder's task_NNN.json scenarios (as `aatsipp generate` writes them) "
+                   "instead of generating them; --map, --seed, --obstacles and --tasks are then ignored")
+        ->check(CLI::ExistingDirectory);
     CLI11_PARSE(app, argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
@@ -231,7 +238,25 @@ int main(int argc, char **argv)
     {
         const auto g0 = std::chrono::steady_clock::now();
         const double rssStart = maxRssMiB();
-        const InstanceSet set = bench::warehouseInstances(opt.map, opt.seed, opt.obstacles, opt.tasks);
+        std::vector<Scenario> scenarios;
+        if (opt.instances.empty())
+        {
+            const InstanceSet set = bench::warehouseInstances(opt.map, opt.seed, opt.obstacles, opt.tasks);
+            for (std::size_t task = 0; task < set.tasks.size(); ++task)
+                scenarios.push_back(set.scenario(task));
+        }
+        else
+        {
+            std::vector<std::filesystem::path> files;
+            for (const auto &e : std::filesystem::directory_iterator(opt.instances))
+                if (e.path().extension() == ".json" && e.path().filename().string().rfind("task_", 0) == 0)
+                    files.push_back(e.path());
+            std::sort(files.begin(), files.end());
+            if (files.empty())
+                throw std::runtime_error("--instances " + opt.instances + ": no task_NNN.json scenario in the folder");
+            for (const auto &f : files)
+                scenarios.push_back(io::loadScenario(f.string()));
+        }
         const double genSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
         const double rssAfterGeneration = maxRssMiB();
 
@@ -246,10 +271,10 @@ int main(int argc, char **argv)
         for (const std::string &config : opt.configs)
             for (const std::string &env : environments)
                 runs.push_back({bench::sippConfig(config).name, env, {}, {}});
-        for (std::size_t task = 0; task < set.tasks.size(); ++task)
+        for (std::size_t task = 0; task < scenarios.size(); ++task)
             for (const std::string &env : environments)
             {
-                Scenario s = set.scenario(task);
+                Scenario s = scenarios[task];
                 if (env == "static")
                     s.obstacles.clear();
                 auto scenario = std::make_shared<const Scenario>(std::move(s));
@@ -265,9 +290,12 @@ int main(int argc, char **argv)
                     }
             }
 
-        std::printf("instances: seed %u, %zu obstacles, %zu tasks, generated in %.2f s; createSpaceInformation median %.3f ms\n",
-                    opt.seed, set.obstacles.size(), set.tasks.size(), genSeconds,
-                    1e3 * bench::quantile(setupSeconds, 0.5));
+        if (opt.instances.empty())
+            std::printf("instances: seed %u, %zu obstacles, %zu tasks, generated in %.2f s; ", opt.seed,
+                        scenarios.front().obstacles.size(), scenarios.size(), genSeconds);
+        else
+            std::printf("instances: %zu tasks read from %s in %.2f s; ", scenarios.size(), opt.instances.c_str(), genSeconds);
+        std::printf("createSpaceInformation median %.3f ms\n", 1e3 * bench::quantile(setupSeconds, 0.5));
         std::printf("repetitions per query: %u (median kept); peak RSS: %.1f MiB at start, %.1f MiB after generation, %.1f MiB at the end\n\n",
                     opt.repeat, rssStart, rssAfterGeneration, maxRssMiB());
 

@@ -78,6 +78,15 @@ namespace ompl_aatsipp
          */
         void setWaiveInflationAtEnds(bool on) { waiveAtEnds_ = on; }
         bool getWaiveInflationAtEnds() const { return waiveAtEnds_; }
+        /**
+         * @brief Heuristic: on (default), the larger of the straight-line distance and the grid
+         * distance to the goal around blocked cells (a lower bound, computed on demand); off,
+         * the straight line alone, as in the paper. Plans are equally early either way for SIPP;
+         * with any-angle shortcuts, which are not optimal, the order of expansion can pick a
+         * slightly different plan.
+         */
+        void setGridHeuristic(bool on) { gridHeuristic_ = on; }
+        bool getGridHeuristic() const { return gridHeuristic_; }
         /** @brief Translation speed override, m/s (> 0); 0 means the scenario's. */
         void setMoveSpeed(double v);
         double getMoveSpeed() const;
@@ -94,6 +103,8 @@ namespace ompl_aatsipp
         /** @brief Counters of the last solve(). */
         unsigned long long getExpansions() const { return expansions_; }
         unsigned long long getGeneratedStates() const { return generated_; }
+        /** @brief Successor moves of the last solve() checked against the dynamic obstacles (the rest were never reached). */
+        unsigned long long getEvaluatedMoves() const { return evaluatedMoves_; }
         bool searchExhausted() const { return exhausted_; }
         /** @brief Obstacles the last solve() checked without inflation (see setWaiveInflationAtEnds). */
         const std::vector<std::size_t> &getWaivedObstacles() const { return waived_; }
@@ -111,6 +122,7 @@ namespace ompl_aatsipp
         double inflate_ = 0.0;
         double acceleration_ = 0.0;
         bool waiveAtEnds_ = true;
+        bool gridHeuristic_ = true;
         double moveSpeed_ = 0.0;
         double rotationSpeed_ = 0.0;
         double robotRadius_ = 0.0;
@@ -123,6 +135,7 @@ namespace ompl_aatsipp
 
         unsigned long long expansions_ = 0;
         unsigned long long generated_ = 0;
+        unsigned long long evaluatedMoves_ = 0;
         bool exhausted_ = false;
         std::vector<std::size_t> waived_;
         double solutionCost_ = std::numeric_limits<double>::infinity();

@@ -11,6 +11,7 @@ add_library(ompl_aatsipp
   src/PlanVerifier.cpp
   src/SafeIntervals.cpp
   src/SippSearch.cpp
+  src/GoalDistance.cpp
   src/AATSIPP.cpp
   src/PrioritizedPlanner.cpp
   src/InstanceGenerator.cpp

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "ompl_aatsipp/MotionTiming.h"
@@ -31,7 +31,7 @@ namespace ompl_aatsipp
      *   convex sets (the obstacle section's time window and the collision ellipse) in
      *   (departure, elapsed) coordinates, whose extremes are among a few closed-form candidates.
      * Obstacle sections are bucketed by the cells they come near, so a query only looks at
-     * sections that can matter. Results are cached; the table is not thread-safe.
+     * sections that can matter. Cell intervals are cached; the table is not thread-safe.
      */
     class SafeIntervalTable
     {
@@ -67,12 +67,22 @@ namespace ompl_aatsipp
 
         /**
          * @brief Unsafe departure times (sorted, disjoint, open) for a translation from the
-         * centre of `from` to the centre of `to` at the move speed.
+         * centre of `from` to the centre of `to` at the move speed, over the whole timeline.
          */
-        const std::vector<Interval> &edgeUnsafeDepartures(Cell from, Cell to);
+        std::vector<Interval> edgeUnsafeDepartures(Cell from, Cell to) const;
 
         /** @brief Earliest departure in [lo, hi] that is not inside an unsafe interval; +inf if none. */
         static double earliestSafeDeparture(const std::vector<Interval> &unsafe, double lo, double hi);
+
+        /**
+         * @brief Earliest safe departure in [lo, hi] for the translation from the centre of `from`
+         * to the centre of `to`; +inf if none. The search's query: the obstacle sections near the
+         * move are examined in time order, only as far as the answer needs (a window from `lo`
+         * that grows until the departure found and its arrival lie inside it), so a move that is
+         * free soon after `lo` costs a few section tests whatever the length of the timeline.
+         * Equal to earliestSafeDeparture(edgeUnsafeDepartures(from, to), lo, hi).
+         */
+        double earliestSafeDeparture(Cell from, Cell to, double lo, double hi);
 
         /** @brief Unsafe times (open intervals) of a robot resting at point p; uncached, used by tests. */
         std::vector<Interval> unsafeAtRest(Point2 p) const;
@@ -80,15 +90,13 @@ namespace ompl_aatsipp
         std::vector<Interval> unsafeDepartures(Point2 a, Point2 b) const;
 
         /**
-         * @brief The unsafe departures of the move from `from` to `to` restricted to departures in
-         * [lo, hi]: only obstacle sections active during [lo, hi + duration] are examined, so a
-         * query within a short window costs a fraction of the whole timeline. Exact within the
-         * window (intervals outside it may be missing). Uncached; the result lives until the next call.
+         * @brief Cells that an obstacle resting for ever covers entirely (a robot anywhere in the
+         * cell would touch it, even without inflation), each with the time from which it does:
+         * (cell index, time). The search's heuristic treats them as walls from then on.
          */
-        const std::vector<Interval> &edgeUnsafeDeparturesWithin(Cell from, Cell to, double lo, double hi);
+        const std::vector<std::pair<std::uint32_t, double>> &permanentlyCoveredCells() const;
 
         std::size_t numSections() const { return sections_.size(); }
-        std::size_t numCachedEdges() const { return edges_.size(); }
 
     private:
         /** One linear piece of an obstacle's motion: position a + v (t - t0) for t in [t0, t1]. */
@@ -100,14 +108,37 @@ namespace ompl_aatsipp
             double Rplain;  // the same without inflate
             std::uint32_t obstacle;
         };
+        /** A section's entry in a cell's bucket, with its time window inline for the time filter. */
+        struct BucketEntry
+        {
+            double t0, t1;
+            std::uint32_t section;
+        };
+        /** A translation from a to b and its timing, shared by every section test of one query. */
+        struct Move
+        {
+            Point2 a, b, dir;
+            double length;
+            MotionTiming::Phases phases;
+            double duration;
+        };
 
         void addSection(const Section &s);
+        Move makeMove(Point2 a, Point2 b) const;
+        /** Calls f(cell index) for every grid cell the closed segment [a, b] touches. */
+        template <typename F>
+        void forEachTouchedCell(Point2 a, Point2 b, F &&f) const;
+        /** The same for the segment between two cell centres, from the precomputed patterns when short. */
+        template <typename F>
+        void forEachTouchedCell(Cell from, Cell to, F &&f) const;
+        void nextStamp() const;
         void sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const;
         static void restUnsafe(const Section &s, Point2 p, std::vector<Interval> &out);
         static void moveUnsafe(const Section &s, Point2 p, Point2 u, double duration, std::vector<Interval> &out);
         static void capsuleUnsafe(const Section &s, Point2 A, Point2 B, double off0, double off1, std::vector<Interval> &out);
+        /** Appends the unsafe departures of move m that section s causes. */
+        void sectionDepartures(const Section &s, const Move &m, std::vector<Interval> &out) const;
         static void mergeIntervals(std::vector<Interval> &v);
-        void departures(Point2 a, Point2 b, double tmin, double tmax, std::vector<Interval> &out) const;
 
         const Grid &grid_;
         double radius_;
@@ -115,14 +146,21 @@ namespace ompl_aatsipp
         double inflate_;
         std::uint32_t obstacleCount_ = 0;
         std::vector<Section> sections_;
-        std::vector<std::vector<std::uint32_t>> buckets_;  // per cell: sections whose swept disk reaches it
+        std::vector<std::vector<BucketEntry>> buckets_;  // per cell: sections whose swept disk reaches it
+        // Cells a move between two cell centres touches, as (dcol, drow) offsets from its start,
+        // for every offset up to kPatternReach in each axis (the neighbourhoods and short shortcuts).
+        static constexpr int kPatternReach = 3;
+        std::vector<std::vector<std::pair<int, int>>> patterns_;
         mutable std::vector<std::uint32_t> stamp_;
         mutable std::vector<std::uint32_t> scratch_;  // sections near the query, reused to avoid allocations
         mutable std::uint32_t stampValue_ = 0;
         std::vector<std::vector<Interval>> cellCache_;
         std::vector<std::uint8_t> cellCached_;
-        std::unordered_map<std::uint64_t, std::vector<Interval>> edges_;
-        std::vector<Interval> window_;  // result of edgeUnsafeDeparturesWithin
+        mutable std::vector<std::pair<std::uint32_t, double>> covered_;  // permanentlyCoveredCells, cached
+        mutable bool coveredValid_ = false;
+        std::vector<BucketEntry> pending_;  // earliestSafeDeparture: sections not yet examined
+        std::vector<Interval> unsafe_;      // earliestSafeDeparture: unsafe departures found so far
+        mutable std::vector<Interval> tmp_; // ramp queries: the cruise's intervals before shifting
     };
 }
 

@@ -79,7 +79,33 @@ namespace ompl_aatsipp::detail
         return d;
     }
 
-// Calls f(cell) for every cell (in or out of the grid) whose box may lie within `range`
+    /** Squared distance from p to the closed segment [a, b]. */
+    inline double pointSegmentDistance2(Point2 p, Point2 a, Point2 b)
+    {
+        const Point2 ab = sub(b, a), ap = sub(p, a);
+        const double len2 = dot(ab, ab);
+        const double u = len2 > 0.0 ? std::clamp(dot(ap, ab) / len2, 0.0, 1.0) : 0.0;
+        const Point2 d{ap.x - u * ab.x, ap.y - u * ab.y};
+        return dot(d, d);
+    }
+
+    /** Squared distance between the closed segment [a, b] and the closed box [lo, hi], without square roots. */
+    inline double segmentBoxDistance2(Point2 a, Point2 b, Point2 lo, Point2 hi)
+    {
+        const auto pointBox2 = [&](Point2 p) {
+            const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
+            const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
+            return dx * dx + dy * dy;
+        };
+        if (a.x == b.x && a.y == b.y)
+            return pointBox2(a);
+        if (segmentHitsBox(a, b, lo, hi))
+            return 0.0;
+        return std::min({pointBox2(a), pointBox2(b), pointSegmentDistance2(lo, a, b), pointSegmentDistance2(hi, a, b),
+                         pointSegmentDistance2({lo.x, hi.y}, a, b), pointSegmentDistance2({hi.x, lo.y}, a, b)});
+    }
+
+    // Calls f(cell) for every cell (in or out of the grid) whose box may lie within `range`
     // of the segment [a, b]; stops early when f returns true.
     template <typename F>
     bool forEachCellNear(const Grid &grid, Point2 a, Point2 b, double range, F &&f)

@@ -12,6 +12,7 @@
 
 #include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/SafeIntervals.h"
+#include "ompl_aatsipp/detail/GoalDistance.h"
 #include "ompl_aatsipp/Scenario.h"
 
 namespace ompl_aatsipp::detail
@@ -26,6 +27,8 @@ namespace ompl_aatsipp::detail
         double rotationSpeed = M_PI; // rad/s
         double radius = 0.5;         // m
         double acceleration = 0.0;   // m/s^2; 0 = instantaneous (uniform motion), see MotionTiming
+        // Heuristic: the larger of the straight-line distance and the grid distance (GoalDistance).
+        bool gridHeuristic = true;
 
         MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
     };
@@ -55,6 +58,8 @@ namespace ompl_aatsipp::detail
         Plan plan;
         std::uint64_t expansions = 0;
         std::uint64_t generated = 0;
+        std::uint64_t evaluatedMoves = 0;  // successor moves checked against the dynamic obstacles
+        std::size_t heuristicCells = 0;    // cells whose grid distance to the goal was settled
     };
 
     /** The 2^k neighbourhood of AA-SIPP-m's connectedness k in 2..5, as (dcol, drow) pairs. */
@@ -89,22 +94,55 @@ namespace ompl_aatsipp::detail
             double heading;  // rad, heading on arrival
             double depart;   // departure time from the parent's cell
             int parent;
+            int nextInCell;  // the previous node of the same cell (any interval), -1 at the end
             bool open;
+            bool removed;    // dominated by a later node of its state: it no longer dominates others
             bool terminal;   // reached the goal in its last safe interval (cost includes the final turn)
             double cost;     // g of a terminal node plus the final turn
         };
+        /**
+         * A successor whose move has not been checked against the dynamic obstacles yet (lazy
+         * evaluation): queued with the arrival it would have without them, a lower bound, and
+         * checked only when it reaches the top of the queue.
+         */
+        struct Candidate
+        {
+            int from;
+            std::uint32_t cell, interval;
+            double heading, lo, hi, duration;  // departures in [lo, hi], move duration
+            bool lastInterval;
+        };
+        /**
+         * Queue order: f, the lower bound on the arrival, max(g + h, goalFree_); among equal f
+         * (all states below the goal's last free time tie there), states at the goal first, so a
+         * plan that arrives as soon as the goal is free ends the search; then g + h, A*'s own
+         * order, which expands every state with its earliest arrival first; then nearer the goal.
+         */
         struct QueueItem
         {
-            double f, g;
-            int id;
-            bool operator<(const QueueItem &o) const { return f != o.f ? f > o.f : g < o.g; }
+            double f;
+            double order;  // g + h, -inf for states at the goal
+            double toGo;   // h
+            int id;        // >= 0: node; < 0: candidate -id - 1
+            bool operator<(const QueueItem &o) const
+            {
+                if (f != o.f)
+                    return f > o.f;
+                if (order != o.order)
+                    return order > o.order;
+                return toGo > o.toGo;
+            }
         };
 
         double turnTime(double from, double to) const;
-        double heuristic(std::uint32_t cell) const;
+        /** Lower bound on the duration of the way from the cell to the goal. */
+        double heuristic(std::uint32_t cell);
+        /** Queues a state reached at time g with heuristic duration h (finite). */
+        void push(double g, double h, int id);
         bool moveClear(std::uint32_t cell, std::size_t move);
         bool lineOfSight(std::uint32_t a, std::uint32_t b);
         void generate(int fromId, Cell to);
+        void evaluate(const Candidate &c);
         void addSuccessor(std::uint32_t cell, std::uint32_t interval, double heading, double g, double depart, int parent,
                           bool lastInterval);
         bool dominated(std::uint32_t cell, std::uint32_t interval, double heading, double g) const;
@@ -117,13 +155,18 @@ namespace ompl_aatsipp::detail
         std::vector<std::pair<int, int>> moves_;
         std::vector<std::int8_t> moveClear_;                 // per cell and move: -1 unknown, 0 blocked, 1 clear
         std::unordered_map<std::uint64_t, bool> sightCache_; // parent shortcuts
+        GoalDistance goalDistance_;
         Point2 goalPoint_;
         std::uint32_t goalCell_ = 0;
+        double goalFree_ = 0.0;  // start of the goal's last safe interval: no plan arrives earlier
         std::optional<double> goalHeading_;
         std::vector<Node> nodes_;
+        std::vector<Candidate> candidates_;
         std::priority_queue<QueueItem> open_;
-        std::unordered_map<std::uint64_t, std::vector<int>> states_;  // (cell, interval) -> nodes
+        std::vector<int> cellNodes_;              // per cell: its latest node, -1 if none (list via nextInCell)
+        std::vector<std::uint32_t> touchedCells_; // cells with nodes, reset at the next run
         std::uint64_t generated_ = 0;
+        std::uint64_t evaluated_ = 0;
     };
 }
 

@@ -45,12 +45,14 @@ namespace ompl_aatsipp
         declareParam<double>("acceleration", this, &AATSIPP::setAcceleration, &AATSIPP::getAcceleration, "0.:0.5:50.");
         declareParam<bool>("waive_inflation_at_ends", this, &AATSIPP::setWaiveInflationAtEnds, &AATSIPP::getWaiveInflationAtEnds,
                            "0,1");
+        declareParam<bool>("grid_heuristic", this, &AATSIPP::setGridHeuristic, &AATSIPP::getGridHeuristic, "0,1");
         declareParam<double>("move_speed", this, &AATSIPP::setMoveSpeed, &AATSIPP::getMoveSpeed, "0.:0.1:10.");
         declareParam<double>("rotation_speed", this, &AATSIPP::setRotationSpeed, &AATSIPP::getRotationSpeed, "0.:0.1:20.");
         declareParam<double>("robot_radius", this, &AATSIPP::setRobotRadius, &AATSIPP::getRobotRadius, "0.:0.05:5.");
 
         addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
         addPlannerProgressProperty("generated states INTEGER", [this] { return std::to_string(generated_); });
+        addPlannerProgressProperty("evaluated moves INTEGER", [this] { return std::to_string(evaluatedMoves_); });
         addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(solutionCost_); });
     }
 
@@ -145,7 +147,7 @@ namespace ompl_aatsipp
         ob::Planner::clear();
         search_.reset();
         freeDataStates();
-        expansions_ = generated_ = 0;
+        expansions_ = generated_ = evaluatedMoves_ = 0;
         exhausted_ = false;
         solutionCost_ = std::numeric_limits<double>::infinity();
     }
@@ -163,7 +165,7 @@ namespace ompl_aatsipp
     ob::PlannerStatus AATSIPP::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        expansions_ = generated_ = 0;
+        expansions_ = generated_ = evaluatedMoves_ = 0;
         exhausted_ = false;
         solutionCost_ = std::numeric_limits<double>::infinity();
 
@@ -234,12 +236,14 @@ namespace ompl_aatsipp
         options.rotationSpeed = getRotationSpeed();
         options.radius = getRobotRadius();
         options.acceleration = acceleration_;
+        options.gridHeuristic = gridHeuristic_;
         search_ = std::make_unique<detail::SippSearch>(grid, *table_, options);
 
         detail::SearchQuery query{*startCell, s->getTime(), s->getYaw(), *goalCell, goalHeading};
         const detail::SearchResult r = search_->run(query, [&ptc] { return ptc.eval(); });
         expansions_ = r.expansions;
         generated_ = r.generated;
+        evaluatedMoves_ = r.evaluatedMoves;
 
         switch (r.outcome)
         {
@@ -276,6 +280,7 @@ namespace ompl_aatsipp
         ob::Planner::getPlannerData(data);
         data.properties["expansions INTEGER"] = std::to_string(expansions_);
         data.properties["generated states INTEGER"] = std::to_string(generated_);
+        data.properties["evaluated moves INTEGER"] = std::to_string(evaluatedMoves_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["waived obstacles INTEGER"] = std::to_string(waived_.size());
         if (!search_)

@@ -13,6 +13,7 @@ namespace ompl_aatsipp
         constexpr double kMinLength = 1e-12;  // shorter unsafe or safe intervals are touches, not overlaps
 
         using detail::dot;
+        using detail::pointSegmentDistance2;
 
         inline Point2 add(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
         inline Point2 scale(Point2 a, double k) { return {a.x * k, a.y * k}; }
@@ -35,16 +36,6 @@ namespace ompl_aatsipp
             x2 = x0 + w;
             return true;
         }
-        // Squared distance from p to the closed segment [a, b].
-        double pointSegmentDistance2(Point2 p, Point2 a, Point2 b)
-        {
-            const Point2 ab = detail::sub(b, a), ap = detail::sub(p, a);
-            const double len2 = dot(ab, ab);
-            const double u = len2 > 0.0 ? std::clamp(dot(ap, ab) / len2, 0.0, 1.0) : 0.0;
-            const Point2 d = detail::sub(ap, scale(ab, u));
-            return dot(d, d);
-        }
-
         // Squared distance between the closed segments [a, b] and [c, d].
         double segmentDistance2(Point2 a, Point2 b, Point2 c, Point2 d)
         {
@@ -80,6 +71,21 @@ namespace ompl_aatsipp
             throw ScenarioError("SafeIntervalTable: inflate must be non-negative and finite, got " + std::to_string(inflate));
 
         buckets_.resize(grid_.numCells());
+        // Cells touched by the segment between the centres of cell (0, 0) and cell (dc, dr), in
+        // cell units with rows as y (a reflection of the metric frame, which keeps distances).
+        const int n = 2 * kPatternReach + 1;
+        patterns_.resize(static_cast<std::size_t>(n * n));
+        for (int dc = -kPatternReach; dc <= kPatternReach; ++dc)
+            for (int dr = -kPatternReach; dr <= kPatternReach; ++dr)
+            {
+                auto &cells = patterns_[static_cast<std::size_t>((dc + kPatternReach) * n + dr + kPatternReach)];
+                const Point2 a{0.5, 0.5}, b{0.5 + dc, 0.5 + dr};
+                for (int c = std::min(0, dc) - 1; c <= std::max(0, dc) + 1; ++c)
+                    for (int r = std::min(0, dr) - 1; r <= std::max(0, dr) + 1; ++r)
+                        if (detail::segmentBoxDistance2(a, b, {double(c), double(r)}, {c + 1.0, r + 1.0}) <=
+                            1e-18 / (grid_.cellSize() * grid_.cellSize()))
+                            cells.emplace_back(c, r);
+            }
         cellCache_.resize(grid_.numCells());
         cellCached_.assign(grid_.numCells(), 0);
         for (const DynamicObstacle &o : scenario.obstacles)
@@ -110,13 +116,11 @@ namespace ompl_aatsipp
                 continue;  // an instantaneous change of heading
             addSection({{w.x, w.y}, {(n.x - w.x) / dt, (n.y - w.y) / dt}, w.t, n.t, R, Rplain, id});
         }
-        edges_.clear();
     }
 
     void SafeIntervalTable::addReservation(Point2 p, double radius, double t0, double t1)
     {
         addSection({p, {0.0, 0.0}, t0, t1, radius_ + radius + inflate_, radius_ + radius, obstacleCount_++});
-        edges_.clear();
     }
 
     void SafeIntervalTable::waiveInflation(const std::vector<std::size_t> &obstacles)
@@ -130,7 +134,6 @@ namespace ompl_aatsipp
         std::fill(cellCached_.begin(), cellCached_.end(), 0);
         for (auto &c : cellCache_)
             c.clear();
-        edges_.clear();
     }
 
     void SafeIntervalTable::capsuleUnsafe(const Section &s, Point2 A, Point2 B, double off0, double off1, std::vector<Interval> &out)
@@ -194,17 +197,19 @@ namespace ompl_aatsipp
 
     void SafeIntervalTable::addSection(const Section &s)
     {
+        coveredValid_ = false;
         const auto id = static_cast<std::uint32_t>(sections_.size());
         sections_.push_back(s);
         stamp_.push_back(0);
         const bool rests = s.v.x == 0.0 && s.v.y == 0.0;
         const Point2 b = rests ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
+        const double reach2 = (s.R + 1e-9) * (s.R + 1e-9);
         detail::forEachCellNear(grid_, s.a, b, s.R, [&](Cell c) {
             if (grid_.contains(c) &&
-                detail::segmentBoxDistance(s.a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) < s.R + 1e-9)
+                detail::segmentBoxDistance2(s.a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) < reach2)
             {
                 const std::size_t idx = grid_.index(c);
-                buckets_[idx].push_back(id);
+                buckets_[idx].push_back({s.t0, s.t1, id});
                 if (cellCached_[idx])
                 {
                     cellCached_[idx] = 0;
@@ -215,27 +220,87 @@ namespace ompl_aatsipp
         });
     }
 
-    void SafeIntervalTable::sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const
+    const std::vector<std::pair<std::uint32_t, double>> &SafeIntervalTable::permanentlyCoveredCells() const
     {
-        out.clear();
+        if (coveredValid_)
+            return covered_;
+        covered_.clear();
+        std::vector<double> since(grid_.numCells(), kInf);
+        for (const Section &s : sections_)
+        {
+            if (std::isfinite(s.t1) || s.v.x != 0.0 || s.v.y != 0.0)
+                continue;
+            // The box is convex: it lies inside the open disk when its farthest corner does.
+            const double r2 = (s.Rplain - 1e-9) * (s.Rplain - 1e-9);
+            detail::forEachCellNear(grid_, s.a, s.a, s.Rplain, [&](Cell c) {
+                if (!grid_.contains(c))
+                    return false;
+                const Point2 lo = grid_.cellMin(c), hi = detail::cellMax(grid_, c);
+                const double dx = std::max(std::abs(lo.x - s.a.x), std::abs(hi.x - s.a.x));
+                const double dy = std::max(std::abs(lo.y - s.a.y), std::abs(hi.y - s.a.y));
+                if (dx * dx + dy * dy < r2)
+                {
+                    double &t = since[grid_.index(c)];
+                    t = std::min(t, s.t0);
+                }
+                return false;
+            });
+        }
+        for (std::size_t i = 0; i < since.size(); ++i)
+            if (since[i] < kInf)
+                covered_.emplace_back(static_cast<std::uint32_t>(i), since[i]);
+        coveredValid_ = true;
+        return covered_;
+    }
+
+    void SafeIntervalTable::nextStamp() const
+    {
         if (++stampValue_ == 0)
         {
             std::fill(stamp_.begin(), stamp_.end(), 0);
             stampValue_ = 1;
         }
+    }
+
+    template <typename F>
+    void SafeIntervalTable::forEachTouchedCell(Point2 a, Point2 b, F &&f) const
+    {
         // Any point of the robot's path lies in a cell the segment touches; a section that comes
         // within R of that point is registered in that cell.
         detail::forEachCellNear(grid_, a, b, 0.0, [&](Cell c) {
-            if (!grid_.contains(c) ||
-                detail::segmentBoxDistance(a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) > 1e-9)
-                return false;
-            for (std::uint32_t i : buckets_[grid_.index(c)])
-                if (stamp_[i] != stampValue_)
-                {
-                    stamp_[i] = stampValue_;
-                    out.push_back(i);
-                }
+            if (grid_.contains(c) &&
+                detail::segmentBoxDistance2(a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) <= 1e-18)
+                f(grid_.index(c));
             return false;
+        });
+    }
+
+    template <typename F>
+    void SafeIntervalTable::forEachTouchedCell(Cell from, Cell to, F &&f) const
+    {
+        const int dc = to.col - from.col, dr = to.row - from.row;
+        if (std::abs(dc) > kPatternReach || std::abs(dr) > kPatternReach)
+            return forEachTouchedCell(grid_.center(from), grid_.center(to), f);
+        const int n = 2 * kPatternReach + 1;
+        for (const auto &[oc, orow] : patterns_[static_cast<std::size_t>((dc + kPatternReach) * n + dr + kPatternReach)])
+        {
+            const Cell c{from.col + oc, from.row + orow};
+            if (grid_.contains(c))
+                f(grid_.index(c));
+        }
+    }
+
+    void SafeIntervalTable::sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const
+    {
+        out.clear();
+        nextStamp();
+        forEachTouchedCell(a, b, [&](std::size_t idx) {
+            for (const BucketEntry &e : buckets_[idx])
+                if (stamp_[e.section] != stampValue_)
+                {
+                    stamp_[e.section] = stampValue_;
+                    out.push_back(e.section);
+                }
         });
     }
 
@@ -356,66 +421,102 @@ namespace ompl_aatsipp
         return out;
     }
 
+    SafeIntervalTable::Move SafeIntervalTable::makeMove(Point2 a, Point2 b) const
+    {
+        Move m;
+        m.a = a;
+        m.b = b;
+        m.length = detail::norm(detail::sub(b, a));
+        m.dir = m.length > 0.0 ? Point2{(b.x - a.x) / m.length, (b.y - a.y) / m.length} : Point2{0.0, 0.0};
+        m.phases = timing_.phases(m.length);
+        m.duration = timing_.moveDuration(m.length);
+        return m;
+    }
+
+    void SafeIntervalTable::sectionDepartures(const Section &s, const Move &m, std::vector<Interval> &out) const
+    {
+        const MotionTiming::Phases &ph = m.phases;
+        if (ph.rampTime == 0.0)
+        {
+            moveUnsafe(s, m.a, scale(m.dir, timing_.moveSpeed), m.length / timing_.moveSpeed, out);
+            return;
+        }
+        const Point2 p1 = add(m.a, scale(m.dir, ph.rampDistance)), p2 = detail::sub(m.b, scale(m.dir, ph.rampDistance));
+        const double D = 2.0 * ph.rampTime + ph.cruiseTime;
+        capsuleUnsafe(s, m.a, p1, 0.0, ph.rampTime, out);
+        capsuleUnsafe(s, p2, m.b, ph.rampTime + ph.cruiseTime, D, out);
+        if (ph.cruiseTime > 0.0)
+        {
+            tmp_.clear();
+            moveUnsafe(s, p1, scale(m.dir, ph.peakSpeed), ph.cruiseTime, tmp_);
+            for (const Interval &c : tmp_)
+                out.push_back({c.begin - ph.rampTime, c.end - ph.rampTime});
+        }
+    }
+
     std::vector<Interval> SafeIntervalTable::unsafeDepartures(Point2 a, Point2 b) const
     {
+        if (a.x == b.x && a.y == b.y)
+            return unsafeAtRest(a);
+        const Move m = makeMove(a, b);
+        std::vector<std::uint32_t> near;
+        sectionsNear(a, b, near);
         std::vector<Interval> out;
-        departures(a, b, -kInf, kInf, out);
+        for (std::uint32_t i : near)
+            sectionDepartures(sections_[i], m, out);
+        mergeIntervals(out);
         return out;
     }
 
-    const std::vector<Interval> &SafeIntervalTable::edgeUnsafeDeparturesWithin(Cell from, Cell to, double lo, double hi)
+    std::vector<Interval> SafeIntervalTable::edgeUnsafeDepartures(Cell from, Cell to) const
     {
-        const Point2 a = grid_.center(from), b = grid_.center(to);
-        const double D = timing_.moveDuration(detail::norm(detail::sub(b, a)));
-        departures(a, b, lo, hi + D, window_);
-        return window_;
+        return unsafeDepartures(grid_.center(from), grid_.center(to));
     }
 
-    void SafeIntervalTable::departures(Point2 a, Point2 b, double tmin, double tmax, std::vector<Interval> &out) const
+    double SafeIntervalTable::earliestSafeDeparture(Cell from, Cell to, double lo, double hi)
     {
-        // Only sections active at some time in [tmin, tmax] can make a departure in the window unsafe.
-        const auto active = [&](const Section &s) { return s.t1 >= tmin && s.t0 <= tmax; };
-        out.clear();
-        const double len = detail::norm(detail::sub(b, a));
-        if (len == 0.0)
-        {
-            out = unsafeAtRest(a);
-            return;
-        }
-        const Point2 dir{(b.x - a.x) / len, (b.y - a.y) / len};
-        std::vector<std::uint32_t> &near = scratch_;
-        sectionsNear(a, b, near);
-        const MotionTiming::Phases ph = timing_.phases(len);
-        if (ph.rampTime == 0.0)
-        {
-            const Point2 u = scale(dir, timing_.moveSpeed);
-            for (std::uint32_t i : near)
-                if (active(sections_[i]))
-                    moveUnsafe(sections_[i], a, u, len / timing_.moveSpeed, out);
-        }
-        else
-        {
-            const Point2 p1 = add(a, scale(dir, ph.rampDistance)), p2 = detail::sub(b, scale(dir, ph.rampDistance));
-            const double D = 2.0 * ph.rampTime + ph.cruiseTime;
-            const Point2 u = scale(dir, ph.peakSpeed);
-            std::vector<Interval> cruise;
-            for (std::uint32_t i : near)
-            {
-                const Section &s = sections_[i];
-                if (!active(s))
-                    continue;
-                capsuleUnsafe(s, a, p1, 0.0, ph.rampTime, out);
-                capsuleUnsafe(s, p2, b, ph.rampTime + ph.cruiseTime, D, out);
-                if (ph.cruiseTime > 0.0)
+        if (!(lo <= hi))
+            return kInf;
+        const Point2 a = grid_.center(from), b = grid_.center(to);
+        if (from == to)
+            return earliestSafeDeparture(unsafeAtRest(a), lo, hi);
+        const Move m = makeMove(a, b);
+        // The sections near the move that are still active at lo, each once.
+        pending_.clear();
+        nextStamp();
+        forEachTouchedCell(from, to, [&](std::size_t idx) {
+            for (const BucketEntry &e : buckets_[idx])
+                if (e.t1 >= lo && stamp_[e.section] != stampValue_)
                 {
-                    cruise.clear();
-                    moveUnsafe(s, p1, u, ph.cruiseTime, cruise);
-                    for (const Interval &c : cruise)
-                        out.push_back({c.begin - ph.rampTime, c.end - ph.rampTime});
+                    stamp_[e.section] = stampValue_;
+                    pending_.push_back(e);
                 }
-            }
+        });
+        // A departure tau is decided by the sections active during [tau, tau + D]: once every
+        // section starting by X is examined, any departure with tau + D <= X is known exactly.
+        // Departures before the current candidate lie inside unsafe intervals already found.
+        unsafe_.clear();
+        double t = lo;
+        double X = lo + m.duration + std::max(m.duration, 1.0);
+        for (;;)
+        {
+            std::size_t keep = 0;
+            const std::size_t before = unsafe_.size();
+            for (const BucketEntry &e : pending_)
+                if (e.t0 <= X)
+                    sectionDepartures(sections_[e.section], m, unsafe_);
+                else
+                    pending_[keep++] = e;
+            pending_.resize(keep);
+            if (unsafe_.size() != before)
+                mergeIntervals(unsafe_);
+            t = earliestSafeDeparture(unsafe_, t, hi);
+            if (!(t <= hi))
+                return kInf;
+            if (pending_.empty() || t + m.duration <= X)
+                return t;
+            X = std::max(X, t + m.duration) + (X - lo);
         }
-        mergeIntervals(out);
     }
 
     const std::vector<Interval> &SafeIntervalTable::cellIntervals(Cell c)
@@ -435,15 +536,6 @@ namespace ompl_aatsipp
             safe.push_back({cur, kInf});
         cellCached_[idx] = 1;
         return safe;
-    }
-
-    const std::vector<Interval> &SafeIntervalTable::edgeUnsafeDepartures(Cell from, Cell to)
-    {
-        const std::uint64_t key = static_cast<std::uint64_t>(grid_.index(from)) * grid_.numCells() + grid_.index(to);
-        auto it = edges_.find(key);
-        if (it != edges_.end())
-            return it->second;
-        return edges_.emplace(key, unsafeDepartures(grid_.center(from), grid_.center(to))).first->second;
     }
 
     double SafeIntervalTable::earliestSafeDeparture(const std::vector<Interval> &unsafe, double lo, double hi)

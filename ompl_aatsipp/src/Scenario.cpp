@@ -237,6 +237,13 @@ namespace ompl_aatsipp
     double wrapAngle(double a)
     {
         // [-pi, pi), the range of OMPL's SO2StateSpace.
+        if (a >= -M_PI && a < M_PI)
+            return a;
+        // One turn off, the common case: a -+ 2 pi is exact there (Sterbenz), as is fmod's result.
+        if (a >= M_PI && a < 3.0 * M_PI)
+            return a - 2.0 * M_PI;
+        if (a < -M_PI && a > -3.0 * M_PI)
+            return a + 2.0 * M_PI;
         a = std::fmod(a, 2.0 * M_PI);
         if (a < -M_PI)
             a += 2.0 * M_PI;

@@ -32,9 +32,11 @@ namespace ompl_aatsipp::detail
     }
 
     SippSearch::SippSearch(const Grid &grid, SafeIntervalTable &table, const SearchOptions &options)
-      : grid_(grid), table_(table), options_(options), timing_(options.timing()), moves_(neighbourhood(options.connectedness))
+      : grid_(grid), table_(table), options_(options), timing_(options.timing()), moves_(neighbourhood(options.connectedness)),
+        goalDistance_(grid)
     {
         moveClear_.assign(grid_.numCells() * moves_.size(), -1);
+        cellNodes_.assign(grid_.numCells(), -1);
     }
 
     double SippSearch::turnTime(double from, double to) const
@@ -42,10 +44,20 @@ namespace ompl_aatsipp::detail
         return options_.planForTurns ? timing_.turnDuration(angularDistance(from, to)) : 0.0;
     }
 
-    double SippSearch::heuristic(std::uint32_t cell) const
+    double SippSearch::heuristic(std::uint32_t cell)
     {
-        // Rest-to-rest durations are subadditive, so the straight line's is a lower bound.
-        return timing_.moveDuration(norm(sub(grid_.center(grid_.cellOf(cell)), goalPoint_)));
+        // Rest-to-rest durations are subadditive and increasing, so the duration of one move as
+        // long as a lower bound on the path's length is a lower bound on the time.
+        double d = norm(sub(grid_.center(grid_.cellOf(cell)), goalPoint_));
+        if (options_.gridHeuristic)
+            d = std::max(d, goalDistance_.distance(cell));
+        return std::isfinite(d) ? timing_.moveDuration(d) : d;
+    }
+
+    void SippSearch::push(double g, double h, int id)
+    {
+        const bool atGoal = id >= 0 ? nodes_[id].cell == goalCell_ : candidates_[-id - 1].cell == goalCell_;
+        open_.push({std::max(g + h, goalFree_), atGoal ? -kInf : g + h, h, id});
     }
 
     bool SippSearch::moveClear(std::uint32_t cell, std::size_t move)
@@ -77,14 +89,20 @@ namespace ompl_aatsipp::detail
     {
         SearchResult result;
         nodes_.clear();
-        states_.clear();
+        candidates_.clear();
+        for (std::uint32_t c : touchedCells_)
+            cellNodes_[c] = -1;
+        touchedCells_.clear();
         open_ = {};
         generated_ = 0;
+        evaluated_ = 0;
 
         const auto fail = [&](SearchOutcome o, std::string msg) {
             result.outcome = o;
             result.message = std::move(msg);
             result.generated = generated_;
+            result.evaluatedMoves = evaluated_;
+            result.heuristicCells = goalDistance_.settled();
             return result;
         };
 
@@ -116,14 +134,32 @@ namespace ompl_aatsipp::detail
             return fail(SearchOutcome::InvalidStart, "start cell " + cellText(q.start) + " is in collision with a dynamic obstacle at t = " +
                                                          std::to_string(q.startTime) + " s");
         const auto startInterval = static_cast<std::uint32_t>(si - startIntervals.begin());
-        nodes_.push_back({startCell, startInterval, q.startTime, q.startHeading, q.startTime, -1, true, false, q.startTime});
-        states_[static_cast<std::uint64_t>(startCell) << 32 | startInterval].push_back(0);
-        open_.push({q.startTime + heuristic(startCell), q.startTime, 0});
+        nodes_.push_back({startCell, startInterval, q.startTime, q.startHeading, q.startTime, -1, -1, true, false, false,
+                          q.startTime});
+        cellNodes_[startCell] = 0;
+        touchedCells_.push_back(startCell);
+        if (options_.gridHeuristic)
+        {
+            std::vector<std::uint32_t> covered;  // by a resting obstacle from the start on, for ever
+            for (const auto &[cell, since] : table_.permanentlyCoveredCells())
+                if (since <= q.startTime)
+                    covered.push_back(cell);
+            goalDistance_.reset(q.start, q.goal, covered, stop);
+        }
+        // The plan must end at rest in the goal's last safe interval, so no arrival is earlier
+        // than its start: with the heuristic, f = max(g + h, goalFree_), both lower bounds.
+        goalFree_ = goalIntervals.back().begin;
+        const double h0 = heuristic(startCell);
+        if (!std::isfinite(h0))
+            return fail(SearchOutcome::NoPath, "no path: blocked cells (or obstacles resting for ever) separate the start cell " +
+                                                   cellText(q.start) + " from the goal cell " + cellText(q.goal));
+        push(q.startTime, h0, 0);
         if (startCell == goalCell_ && !std::isfinite(si->end))
         {
             const double cost = q.startTime + (goalHeading_ ? turnTime(q.startHeading, *goalHeading_) : 0.0);
-            nodes_.push_back({startCell, startInterval, q.startTime, q.startHeading, q.startTime, -1, false, true, cost});
-            open_.push({cost, cost, 1});
+            nodes_.push_back({startCell, startInterval, q.startTime, q.startHeading, q.startTime, -1, -1, false, false, true,
+                              cost});
+            open_.push({cost, -kInf, 0.0, 1});
         }
 
         std::uint64_t expansions = 0;
@@ -137,6 +173,11 @@ namespace ompl_aatsipp::detail
             }
             const QueueItem top = open_.top();
             open_.pop();
+            if (top.id < 0)
+            {
+                evaluate(candidates_[static_cast<std::size_t>(-top.id - 1)]);
+                continue;
+            }
             Node &n = nodes_[top.id];
             if (n.terminal)
             {
@@ -144,6 +185,9 @@ namespace ompl_aatsipp::detail
                 result.plan = extract(top.id);
                 result.expansions = expansions;
                 result.generated = generated_;
+                result.evaluatedMoves = evaluated_;
+                result.heuristicCells = goalDistance_.settled();
+            result.heuristicCells = goalDistance_.settled();
                 return result;
             }
             if (!n.open)
@@ -176,7 +220,7 @@ namespace ompl_aatsipp::detail
 
     void SippSearch::generate(int fromId, Cell to)
     {
-        const Node from = nodes_[fromId];
+        const Node &from = nodes_[fromId];
         const Cell fc = grid_.cellOf(from.cell);
         const Point2 a = grid_.center(fc), b = grid_.center(to);
         const double D = timing_.moveDuration(norm(sub(b, a)));
@@ -187,13 +231,6 @@ namespace ompl_aatsipp::detail
             return;
         const std::vector<Interval> &target = table_.cellIntervals(to);
         const auto toIdx = static_cast<std::uint32_t>(grid_.index(to));
-        // The move's obstacles are examined once, over the window of departures every target
-        // interval allows, and only for a successor that could survive dominance.
-        double windowEnd = -kInf;
-        for (const Interval &J : target)
-            if (J.begin <= latest + D)
-                windowEnd = std::max(windowEnd, std::min(latest, J.end - D));
-        const std::vector<Interval> *unsafe = nullptr;
         for (std::uint32_t j = 0; j < target.size(); ++j)
         {
             const Interval &J = target[j];
@@ -202,17 +239,32 @@ namespace ompl_aatsipp::detail
             if (J.begin > latest + D)
                 break;
             const double lo = std::max(earliest, J.begin - D), hi = std::min(latest, J.end - D);
-            if (lo > hi)
+            if (lo > hi || !(lo + D <= kMaxTime))
                 continue;
             if (dominated(toIdx, j, heading, lo + D))
                 continue;  // even without waiting it would arrive no earlier than a known state
-            if (!unsafe)
-                unsafe = &table_.edgeUnsafeDeparturesWithin(fc, to, lo, windowEnd);
-            const double depart = SafeIntervalTable::earliestSafeDeparture(*unsafe, lo, hi);
-            if (!(depart + D <= kMaxTime))
-                continue;
-            addSuccessor(toIdx, j, heading, depart + D, depart, fromId, !std::isfinite(J.end));
+            // Queued with its arrival if no obstacle were in the way; the move is checked when it
+            // comes to the top (evaluate), so successors the search never reaches cost nothing.
+            const double h = heuristic(toIdx);
+            if (!std::isfinite(h))
+                continue;  // the goal cannot be reached from there any more
+            const int id = -static_cast<int>(candidates_.size()) - 1;
+            candidates_.push_back({fromId, toIdx, j, heading, lo, hi, D, !std::isfinite(J.end)});
+            push(lo + D, h, id);
         }
+    }
+
+    void SippSearch::evaluate(const Candidate &c)
+    {
+        // Another state may have reached the target since the candidate was queued.
+        if (dominated(c.cell, c.interval, c.heading, c.lo + c.duration))
+            return;
+        ++evaluated_;
+        const Node &from = nodes_[c.from];
+        const double depart = table_.earliestSafeDeparture(grid_.cellOf(from.cell), grid_.cellOf(c.cell), c.lo, c.hi);
+        if (!(depart + c.duration <= kMaxTime))
+            return;
+        addSuccessor(c.cell, c.interval, c.heading, depart + c.duration, depart, c.from, c.lastInterval);
     }
 
     void SippSearch::addSuccessor(std::uint32_t cell, std::uint32_t interval, double heading, double g, double depart,
@@ -222,39 +274,42 @@ namespace ompl_aatsipp::detail
         if (cell == goalCell_ && lastInterval)
         {
             const double cost = g + (goalHeading_ ? turnTime(heading, *goalHeading_) : 0.0);
-            nodes_.push_back({cell, interval, g, heading, depart, parent, false, true, cost});
-            open_.push({cost, cost, static_cast<int>(nodes_.size() - 1)});
+            nodes_.push_back({cell, interval, g, heading, depart, parent, -1, false, false, true, cost});
+            open_.push({cost, -kInf, 0.0, static_cast<int>(nodes_.size() - 1)});
             return;
         }
         if (dominated(cell, interval, heading, g))
             return;
-        std::vector<int> &same = states_[static_cast<std::uint64_t>(cell) << 32 | interval];
-        same.erase(std::remove_if(same.begin(), same.end(),
-                                  [&](int id) {
-                                      Node &o = nodes_[id];
-                                      if (o.open && o.g > g + turnTime(heading, o.heading) + kTimeEps)
-                                      {
-                                          o.open = false;
-                                          return true;
-                                      }
-                                      return false;
-                                  }),
-                   same.end());
+        const double h = heuristic(cell);
+        if (!std::isfinite(h))
+            return;  // the goal cannot be reached from there any more
+        // Open states of the same (cell, interval) that this one dominates are dropped.
+        for (int id = cellNodes_[cell]; id >= 0; id = nodes_[id].nextInCell)
+        {
+            Node &o = nodes_[id];
+            if (o.interval == interval && !o.removed && o.open && o.g > g + turnTime(heading, o.heading) + kTimeEps)
+            {
+                o.open = false;
+                o.removed = true;
+            }
+        }
         const int id = static_cast<int>(nodes_.size());
-        nodes_.push_back({cell, interval, g, heading, depart, parent, true, false, g});
-        same.push_back(id);
-        open_.push({g + heuristic(cell), g, id});
+        if (cellNodes_[cell] < 0)
+            touchedCells_.push_back(cell);
+        nodes_.push_back({cell, interval, g, heading, depart, parent, cellNodes_[cell], true, false, false, g});
+        cellNodes_[cell] = id;
+        push(g, h, id);
     }
 
     bool SippSearch::dominated(std::uint32_t cell, std::uint32_t interval, double heading, double g) const
     {
-        const auto it = states_.find(static_cast<std::uint64_t>(cell) << 32 | interval);
-        if (it == states_.end())
-            return false;
         // Lines 13-18 of Algorithm 1: a state is dominated by one that can turn to its heading and still be earlier.
-        for (int id : it->second)
-            if (g >= nodes_[id].g + turnTime(nodes_[id].heading, heading) - kTimeEps)
+        for (int id = cellNodes_[cell]; id >= 0; id = nodes_[id].nextInCell)
+        {
+            const Node &o = nodes_[id];
+            if (o.interval == interval && !o.removed && g >= o.g + turnTime(o.heading, heading) - kTimeEps)
                 return true;
+        }
         return false;
     }
 

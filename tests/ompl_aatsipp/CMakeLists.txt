@@ -11,3 +11,4 @@ add_aatsipp_test(test_prioritized_planner SOURCES test_PrioritizedPlanner.cpp LI
 add_aatsipp_test(test_aasippm_comparison SOURCES test_AASippMComparison.cpp LIBS ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io)
 add_aatsipp_test(test_termination SOURCES test_Termination.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_determinism SOURCES test_Determinism.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+add_aatsipp_test(test_search_shortcuts SOURCES test_SearchShortcuts.cpp LIBS ompl_aatsipp::ompl_aatsipp)

@@ -122,9 +122,19 @@ TEST(SippSearch, InvalidStartAndGoalAndNoPath)
     s.grid.setBlocked({4, 4}, false);
     for (int r = 0; r < 5; ++r)
         s.grid.setBlocked({2, r}, true);
+    // The grid heuristic sees the wall before the search starts; the straight line finds out by search.
     const SearchResult res = plan(s, {});
     EXPECT_EQ(res.outcome, SearchOutcome::NoPath);
-    EXPECT_NE(res.message.find("exhausted"), std::string::npos);
+    EXPECT_NE(res.message.find("blocked cells (or obstacles resting for ever) separate the start cell (col 0, row 0) "
+                               "from the goal cell (col 4, row 4)"),
+              std::string::npos)
+        << res.message;
+    EXPECT_EQ(res.expansions, 0u);
+    SearchOptions straight;
+    straight.gridHeuristic = false;
+    const SearchResult searched = plan(s, straight);
+    EXPECT_EQ(searched.outcome, SearchOutcome::NoPath);
+    EXPECT_NE(searched.message.find("exhausted"), std::string::npos);
 }
 
 TEST(SippSearch, InflationChangesThePlan)

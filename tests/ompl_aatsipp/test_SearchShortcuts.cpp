@@ -1,0 +1,217 @@
+// The search's shortcuts keep its answers: the windowed earliest-departure query equals the
+// whole-timeline one, the grid-distance heuristic is a lower bound, cells covered for ever are
+// found, and lazy evaluation with the heuristic plans what the straight-line search plans.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "ScenarioFixtures.h"
+#include "ompl_aatsipp/SafeIntervals.h"
+#include "ompl_aatsipp/detail/GoalDistance.h"
+#include "ompl_aatsipp/detail/SippSearch.h"
+
+using namespace ompl_aatsipp;
+using namespace ompl_aatsipp::detail;
+
+namespace
+{
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+
+    SearchResult plan(const Scenario &s, SearchOptions o, SafeIntervalTable &table)
+    {
+        o.moveSpeed = s.robot.moveSpeed;
+        o.rotationSpeed = s.robot.rotationSpeed;
+        o.radius = s.robot.radius;
+        SippSearch search(s.grid, table, o);
+        return search.run({s.robot.start, 0.0, s.robot.startHeading, s.robot.goal, s.robot.goalHeading}, {});
+    }
+}
+
+TEST(SearchShortcuts, WindowedEarliestDepartureEqualsTheWholeTimeline)
+{
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::size_t checked = 0, waited = 0, never = 0;
+    for (int sc = 0; sc < 12; ++sc)
+    {
+        const Scenario s = test::randomScenario(rng, 12, 9, 1.0, 0.35, 8);
+        for (double acceleration : {0.0, 2.0})
+        {
+            SafeIntervalTable table(s, s.robot.radius, MotionTiming{1.0, M_PI, acceleration}, 0.1 * (sc % 3));
+            for (int k = 0; k < 300; ++k)
+            {
+                const Cell a{static_cast<int>(unit(rng) * 12), static_cast<int>(unit(rng) * 9)};
+                // Neighbours and short shortcuts use the precomputed cell patterns, longer ones the general walk.
+                const int reach = k % 3 == 0 ? 6 : 3;
+                const Cell b{std::clamp(a.col + static_cast<int>(unit(rng) * (2 * reach + 1)) - reach, 0, 11),
+                             std::clamp(a.row + static_cast<int>(unit(rng) * (2 * reach + 1)) - reach, 0, 8)};
+                if (a == b)
+                    continue;
+                const double lo = unit(rng) * 18.0, hi = k % 4 == 0 ? kInf : lo + unit(rng) * 6.0;
+                const double expected = SafeIntervalTable::earliestSafeDeparture(table.edgeUnsafeDepartures(a, b), lo, hi);
+                const double actual = table.earliestSafeDeparture(a, b, lo, hi);
+                EXPECT_EQ(actual, expected) << "scenario " << sc << " a " << a.col << "," << a.row << " b " << b.col << ","
+                                            << b.row << " lo " << lo << " hi " << hi;
+                ++checked;
+                waited += std::isfinite(expected) && expected > lo;
+                never += !std::isfinite(expected);
+            }
+        }
+    }
+    // The sample must exercise waiting and refusal, not only free departures.
+    EXPECT_GT(checked, 6000u);
+    EXPECT_GT(waited, 300u);
+    EXPECT_GT(never, 100u);
+}
+
+TEST(SearchShortcuts, GridDistanceIsTheWeightedOctileDistanceOnAnOpenGrid)
+{
+    const Grid g(9, 7);
+    GoalDistance d(g);
+    d.reset({0, 0}, {8, 6}, {}, {});
+    const double orth = std::cos(M_PI / 8.0), diag = std::cos(M_PI / 8.0) + std::sin(M_PI / 8.0);
+    for (int col = 0; col < 9; ++col)
+        for (int row = 0; row < 7; ++row)
+        {
+            const int dc = 8 - col, dr = 6 - row;
+            const double expected = orth * std::abs(dc - dr) + diag * std::min(dc, dr);
+            const double actual = d.distance(static_cast<std::uint32_t>(g.index({col, row})));
+            EXPECT_NEAR(actual, expected, 1e-6) << col << "," << row;
+            // Never above the straight line between the centres.
+            EXPECT_LE(actual, std::hypot(dc, dr) + 1e-12);
+        }
+}
+
+TEST(SearchShortcuts, GridDistanceBoundsEveryStaticPlanAndSeesWalls)
+{
+    std::mt19937 rng(11);
+    std::size_t compared = 0, unreachable = 0, detours = 0;
+    for (int sc = 0; sc < 30; ++sc)
+    {
+        Scenario s = test::randomScenario(rng, 14, 10, 1.0, 0.35, 0);
+        s.robot.rotationSpeed = 1e6;  // turns cost nothing: the plan's duration is its length
+        SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
+        GoalDistance d(s.grid);
+        for (int col = 0; col < 14; ++col)
+            for (int row = 0; row < 10; row += 3)
+            {
+                Scenario q = s;
+                q.robot.start = {col, row};
+                if (q.grid.isBlocked(q.robot.start) || q.robot.start == q.robot.goal)
+                    continue;
+                d.reset(q.robot.start, q.robot.goal, {}, {});
+                const double bound = d.distance(static_cast<std::uint32_t>(q.grid.index(q.robot.start)));
+                SearchOptions o;
+                o.gridHeuristic = false;  // the plain search, whose plans the bound must not exceed
+                o.connectedness = 3;
+                const SearchResult r = plan(q, o, table);
+                if (r.outcome != SearchOutcome::Solved)
+                {
+                    // Where the grid says unreachable, no plan exists either.
+                    if (!std::isfinite(bound))
+                        ++unreachable;
+                    continue;
+                }
+                ASSERT_TRUE(std::isfinite(bound)) << "scenario " << sc << " start " << col << "," << row;
+                EXPECT_LE(bound, r.plan.cost() + 1e-9) << "scenario " << sc << " start " << col << "," << row;
+                const Point2 a = q.grid.center(q.robot.start), b = q.grid.center(q.robot.goal);
+                detours += bound > std::hypot(b.x - a.x, b.y - a.y) + 1e-6;
+                ++compared;
+            }
+    }
+    EXPECT_GT(compared, 300u);
+    EXPECT_GT(unreachable, 10u);
+    EXPECT_GT(detours, 100u);  // the bound is stronger than the straight line around walls
+}
+
+TEST(SearchShortcuts, RemovedCellsAreWallsAndTheStopConditionIsHonoured)
+{
+    const Grid g(5, 3);
+    GoalDistance d(g);
+    // A wall of removed cells in column 2 separates the two sides.
+    d.reset({0, 1}, {4, 1}, {static_cast<std::uint32_t>(g.index({2, 0})), static_cast<std::uint32_t>(g.index({2, 1})),
+                             static_cast<std::uint32_t>(g.index({2, 2}))},
+            {});
+    EXPECT_EQ(d.distance(static_cast<std::uint32_t>(g.index({0, 1}))), kInf);
+    EXPECT_LT(d.distance(static_cast<std::uint32_t>(g.index({3, 1}))), 1.0);
+    // Stopped at once: the answer falls back to 0, still a lower bound.
+    // The far corner off the line from goal to start needs thousands of cells settled.
+    const Grid big(200, 200);
+    GoalDistance e(big);
+    e.reset({0, 0}, {199, 199}, {}, [] { return true; });
+    EXPECT_EQ(e.distance(static_cast<std::uint32_t>(big.index({0, 199}))), 0.0);
+    EXPECT_EQ(e.settled(), 1024u);
+    GoalDistance f(big);
+    f.reset({0, 0}, {199, 199}, {}, {});
+    EXPECT_NEAR(f.distance(static_cast<std::uint32_t>(big.index({0, 199}))), 199.0 * std::cos(M_PI / 8.0), 1e-6);
+}
+
+TEST(SearchShortcuts, AnObstacleParkedForEverCoversItsCellFromItsArrival)
+{
+    Scenario s = test::openRoom(6, 3, 0.5);
+    s.obstacles.push_back(test::obstacle("o", 0.5, {{0.0, 0.5, 1.5, 0.0}, {3.0, 3.5, 1.5, 0.0}}));
+    const SafeIntervalTable table(s, 0.5, 1.0, 0.0);
+    const auto &covered = table.permanentlyCoveredCells();
+    // Only the cell it rests in: the corners of the neighbours are farther than 1 m.
+    ASSERT_EQ(covered.size(), 1u);
+    EXPECT_EQ(covered[0].first, s.grid.index(s.grid.cellAt({3.5, 1.5})));
+    EXPECT_DOUBLE_EQ(covered[0].second, 3.0);
+    // A smaller disk does not cover a whole cell.
+    Scenario small = s;
+    small.obstacles[0].radius = 0.1;
+    small.robot.radius = 0.1;
+    EXPECT_TRUE(SafeIntervalTable(small, 0.1, 1.0, 0.0).permanentlyCoveredCells().empty());
+}
+
+TEST(SearchShortcuts, HeuristicAndGoalFreeTimeKeepSippOptimal)
+{
+    // SIPP is optimal: with the grid heuristic and the goal's free time as bounds it must find
+    // plans exactly as early as with the straight line alone, and no less often.
+    std::mt19937 rng(3);
+    std::size_t solved = 0;
+    for (int sc = 0; sc < 120; ++sc)
+    {
+        const Scenario s = test::randomScenario(rng, 12, 9, 1.0, 0.35, 6);
+        SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
+        SearchOptions o;
+        o.anyAngle = false;
+        o.connectedness = 3;
+        o.gridHeuristic = false;
+        const SearchResult plain = plan(s, o, table);
+        o.gridHeuristic = true;
+        const SearchResult fast = plan(s, o, table);
+        ASSERT_EQ(plain.outcome == SearchOutcome::Solved, fast.outcome == SearchOutcome::Solved)
+            << "scenario " << sc << ": " << plain.message << " / " << fast.message;
+        if (plain.outcome != SearchOutcome::Solved)
+            continue;
+        ++solved;
+        EXPECT_NEAR(fast.plan.cost(), plain.plan.cost(), 1e-9) << "scenario " << sc;
+        EXPECT_LE(fast.expansions, plain.expansions) << "scenario " << sc;
+    }
+    EXPECT_GT(solved, 40u);
+}
+
+TEST(SearchShortcuts, PlanArrivesWhenTheGoalBecomesFreeForGood)
+{
+    // An obstacle rests on the goal until t = 20 s, then leaves to the right at 1 m/s: the goal is
+    // free for good from t = 21 s, the robot waits on the left and arrives then, exactly.
+    Scenario s = test::openRoom(9, 3, 0.5);
+    s.robot.start = {0, 1};
+    s.robot.goal = {5, 1};
+    s.obstacles.push_back(test::obstacle("o", 0.5, {{0.0, 5.5, 1.5, 0.0}, {20.0, 5.5, 1.5, 0.0}, {23.0, 8.5, 1.5, 0.0}}));
+    SafeIntervalTable table(s, 0.5, 1.0, 0.0);
+    ASSERT_DOUBLE_EQ(table.cellIntervals(s.robot.goal).back().begin, 21.0);
+    for (bool anyAngle : {false, true})
+    {
+        SearchOptions o;
+        o.anyAngle = anyAngle;
+        const SearchResult r = plan(s, o, table);
+        ASSERT_EQ(r.outcome, SearchOutcome::Solved) << r.message;
+        EXPECT_NEAR(r.plan.cost(), 21.0, 1e-9);
+        // Found as soon as the first state next to the goal was expanded: a handful of states.
+        EXPECT_LT(r.expansions, 12u) << "any-angle " << anyAngle;
+    }
+}
