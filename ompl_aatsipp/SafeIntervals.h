@@ -124,6 +124,13 @@ namespace ompl_aatsipp
         };
 
         void addSection(const Section &s);
+        static Point2 sectionEnd(const Section &s);
+        /** Calls f(cell index) for every cell whose bucket holds the section. */
+        template <typename F>
+        void forEachBucketOf(const Section &s, F &&f) const;
+        /** Calls f(entry) for every entry of a cell's bucket. */
+        template <typename F>
+        void forEachEntry(std::size_t idx, F &&f) const;
         Move makeMove(Point2 a, Point2 b) const;
         /** Calls f(cell index) for every grid cell the closed segment [a, b] touches. */
         template <typename F>
@@ -146,7 +153,12 @@ namespace ompl_aatsipp
         double inflate_;
         std::uint32_t obstacleCount_ = 0;
         std::vector<Section> sections_;
-        std::vector<std::vector<BucketEntry>> buckets_;  // per cell: sections whose swept disk reaches it
+        // Per cell, the sections whose swept disk's bounding box meets it: the scenario's in one
+        // array (cell i's at [bucketStart_[i], bucketStart_[i + 1])), later additions in extra_.
+        std::vector<std::uint32_t> bucketStart_;
+        std::vector<BucketEntry> bucketEntries_;
+        std::vector<std::vector<BucketEntry>> extra_;
+        bool bulk_ = false;
         // Cells a move between two cell centres touches, as (dcol, drow) offsets from its start,
         // for every offset up to kPatternReach in each axis (the neighbourhoods and short shortcuts).
         static constexpr int kPatternReach = 3;

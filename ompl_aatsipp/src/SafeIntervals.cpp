@@ -70,7 +70,6 @@ namespace ompl_aatsipp
         if (!(inflate >= 0.0) || !std::isfinite(inflate))
             throw ScenarioError("SafeIntervalTable: inflate must be non-negative and finite, got " + std::to_string(inflate));
 
-        buckets_.resize(grid_.numCells());
         // Cells touched by the segment between the centres of cell (0, 0) and cell (dc, dr), in
         // cell units with rows as y (a reflection of the metric frame, which keeps distances).
         const int n = 2 * kPatternReach + 1;
@@ -88,8 +87,25 @@ namespace ompl_aatsipp
             }
         cellCache_.resize(grid_.numCells());
         cellCached_.assign(grid_.numCells(), 0);
+        // The scenario's obstacles are bucketed in one go (counting, then filling one array);
+        // obstacles added later go to per-cell lists.
+        extra_.resize(grid_.numCells());
+        bulk_ = true;
         for (const DynamicObstacle &o : scenario.obstacles)
             addObstacle(o);
+        bulk_ = false;
+        std::vector<std::uint32_t> count(grid_.numCells() + 1, 0);
+        for (const Section &sec : sections_)
+            forEachBucketOf(sec, [&](std::size_t idx) { ++count[idx + 1]; });
+        for (std::size_t i = 1; i < count.size(); ++i)
+            count[i] += count[i - 1];
+        bucketStart_ = count;
+        bucketEntries_.resize(count.back());
+        for (std::uint32_t id = 0; id < sections_.size(); ++id)
+        {
+            const Section &sec = sections_[id];
+            forEachBucketOf(sec, [&](std::size_t idx) { bucketEntries_[count[idx]++] = {sec.t0, sec.t1, id}; });
+        }
     }
 
     void SafeIntervalTable::addObstacle(const DynamicObstacle &o)
@@ -195,28 +211,54 @@ namespace ompl_aatsipp
             out.push_back({b - off1, e - off0});
     }
 
+    Point2 SafeIntervalTable::sectionEnd(const Section &s)
+    {
+        return s.v.x == 0.0 && s.v.y == 0.0 ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
+    }
+
+    template <typename F>
+    void SafeIntervalTable::forEachBucketOf(const Section &s, F &&f) const
+    {
+        // Every cell the bounding box of the section's swept disk meets (with the full inflation,
+        // whatever waiveInflation does later): a conservative candidate list, the section tests
+        // themselves are exact.
+        const Point2 b = sectionEnd(s);
+        const double R = s.Rplain + inflate_, cs = grid_.cellSize();
+        const double W = grid_.width(), H = grid_.height();
+        // Clamp in double before converting: a far-away point must not overflow the int cast.
+        const auto clampIndex = [](double v, double hi) { return static_cast<int>(std::clamp(std::floor(v), 0.0, hi)); };
+        const int c0 = clampIndex((std::min(s.a.x, b.x) - R) / cs, W - 1), c1 = clampIndex((std::max(s.a.x, b.x) + R) / cs, W - 1);
+        const int r0 = clampIndex(H - 1 - std::floor((std::max(s.a.y, b.y) + R) / cs), H - 1);
+        const int r1 = clampIndex(H - 1 - std::floor((std::min(s.a.y, b.y) - R) / cs), H - 1);
+        for (int row = r0; row <= r1; ++row)
+            for (int col = c0; col <= c1; ++col)
+                f(grid_.index(Cell{col, row}));
+    }
+
+    template <typename F>
+    void SafeIntervalTable::forEachEntry(std::size_t idx, F &&f) const
+    {
+        for (std::uint32_t k = bucketStart_[idx]; k < bucketStart_[idx + 1]; ++k)
+            f(bucketEntries_[k]);
+        for (const BucketEntry &e : extra_[idx])
+            f(e);
+    }
+
     void SafeIntervalTable::addSection(const Section &s)
     {
         coveredValid_ = false;
         const auto id = static_cast<std::uint32_t>(sections_.size());
         sections_.push_back(s);
         stamp_.push_back(0);
-        const bool rests = s.v.x == 0.0 && s.v.y == 0.0;
-        const Point2 b = rests ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
-        const double reach2 = (s.R + 1e-9) * (s.R + 1e-9);
-        detail::forEachCellNear(grid_, s.a, b, s.R, [&](Cell c) {
-            if (grid_.contains(c) &&
-                detail::segmentBoxDistance2(s.a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) < reach2)
+        if (bulk_)
+            return;  // bucketed by the constructor
+        forEachBucketOf(s, [&](std::size_t idx) {
+            extra_[idx].push_back({s.t0, s.t1, id});
+            if (cellCached_[idx])
             {
-                const std::size_t idx = grid_.index(c);
-                buckets_[idx].push_back({s.t0, s.t1, id});
-                if (cellCached_[idx])
-                {
-                    cellCached_[idx] = 0;
-                    cellCache_[idx].clear();
-                }
+                cellCached_[idx] = 0;
+                cellCache_[idx].clear();
             }
-            return false;
         });
     }
 
@@ -295,12 +337,13 @@ namespace ompl_aatsipp
         out.clear();
         nextStamp();
         forEachTouchedCell(a, b, [&](std::size_t idx) {
-            for (const BucketEntry &e : buckets_[idx])
+            forEachEntry(idx, [&](const BucketEntry &e) {
                 if (stamp_[e.section] != stampValue_)
                 {
                     stamp_[e.section] = stampValue_;
                     out.push_back(e.section);
                 }
+            });
         });
     }
 
@@ -485,12 +528,13 @@ namespace ompl_aatsipp
         pending_.clear();
         nextStamp();
         forEachTouchedCell(from, to, [&](std::size_t idx) {
-            for (const BucketEntry &e : buckets_[idx])
+            forEachEntry(idx, [&](const BucketEntry &e) {
                 if (e.t1 >= lo && stamp_[e.section] != stampValue_)
                 {
                     stamp_[e.section] = stampValue_;
                     pending_.push_back(e);
                 }
+            });
         });
         // A departure tau is decided by the sections active during [tau, tau + D]: once every
         // section starting by X is examined, any departure with tau + D <= X is known exactly.
