@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -170,6 +171,12 @@ namespace ompl_aatsipp
         std::vector<std::uint8_t> cellCached_;
         mutable std::vector<std::pair<std::uint32_t, double>> covered_;  // permanentlyCoveredCells, cached
         mutable bool coveredValid_ = false;
+        struct EdgeWindow
+        {
+            double A = 1.0, B = 0.0;  // examined span of time (empty while A > B)
+            std::vector<Interval> unsafe;
+        };
+        std::unordered_map<std::uint64_t, EdgeWindow> windows_;  // earliestSafeDeparture, per move
         std::vector<BucketEntry> pending_;  // earliestSafeDeparture: sections not yet examined
         std::vector<Interval> unsafe_;      // earliestSafeDeparture: unsafe departures found so far
         mutable std::vector<Interval> tmp_; // ramp queries: the cruise's intervals before shifting

@@ -148,6 +148,7 @@ namespace ompl_aatsipp
         for (Section &s : sections_)
             s.R = waived[s.obstacle] ? s.Rplain : s.Rplain + inflate_;
         std::fill(cellCached_.begin(), cellCached_.end(), 0);
+        windows_.clear();
         for (auto &c : cellCache_)
             c.clear();
     }
@@ -247,6 +248,8 @@ namespace ompl_aatsipp
     void SafeIntervalTable::addSection(const Section &s)
     {
         coveredValid_ = false;
+        if (!windows_.empty())
+            windows_.clear();
         const auto id = static_cast<std::uint32_t>(sections_.size());
         sections_.push_back(s);
         stamp_.push_back(0);
@@ -524,42 +527,53 @@ namespace ompl_aatsipp
         if (from == to)
             return earliestSafeDeparture(unsafeAtRest(a), lo, hi);
         const Move m = makeMove(a, b);
-        // The sections near the move that are still active at lo, each once.
-        pending_.clear();
-        nextStamp();
-        forEachTouchedCell(from, to, [&](std::size_t idx) {
-            forEachEntry(idx, [&](const BucketEntry &e) {
-                if (e.t1 >= lo && stamp_[e.section] != stampValue_)
-                {
+        // The move's unsafe departures are kept per move, exact for every departure tau whose
+        // whole motion [tau, tau + D] lies in the examined span [A, B] of time: the sections
+        // active at some time of the span are all in.
+        EdgeWindow &w = windows_[static_cast<std::uint64_t>(grid_.index(from)) << 32 | grid_.index(to)];
+        const auto extend = [&](double A, double B) {
+            // Grows the span to cover [A, B] (and any gap to the old span): adds the sections
+            // active in the new span that were not active in the old one.
+            if (B < w.A || A > w.B)
+            {
+                // Disjoint from the old span: start afresh rather than examine the gap.
+                w.unsafe.clear();
+                w.A = 1.0;
+                w.B = 0.0;
+            }
+            const bool had = w.A <= w.B;
+            if (had)
+            {
+                A = std::min(A, w.A);
+                B = std::max(B, w.B);
+            }
+            nextStamp();
+            const std::size_t before = w.unsafe.size();
+            forEachTouchedCell(from, to, [&](std::size_t idx) {
+                forEachEntry(idx, [&](const BucketEntry &e) {
+                    if (e.t1 < A || e.t0 > B || stamp_[e.section] == stampValue_)
+                        return;
                     stamp_[e.section] = stampValue_;
-                    pending_.push_back(e);
-                }
+                    if (!had || e.t1 < w.A || e.t0 > w.B)
+                        sectionDepartures(sections_[e.section], m, w.unsafe);
+                });
             });
-        });
-        // A departure tau is decided by the sections active during [tau, tau + D]: once every
-        // section starting by X is examined, any departure with tau + D <= X is known exactly.
-        // Departures before the current candidate lie inside unsafe intervals already found.
-        unsafe_.clear();
+            if (w.unsafe.size() != before)
+                mergeIntervals(w.unsafe);
+            w.A = A;
+            w.B = B;
+        };
         double t = lo;
-        double X = lo + m.duration + std::max(m.duration, 1.0);
+        if (!(w.A <= lo && lo + m.duration <= w.B))
+            extend(lo, lo + m.duration + std::max(m.duration, 1.0));
         for (;;)
         {
-            std::size_t keep = 0;
-            const std::size_t before = unsafe_.size();
-            for (const BucketEntry &e : pending_)
-                if (e.t0 <= X)
-                    sectionDepartures(sections_[e.section], m, unsafe_);
-                else
-                    pending_[keep++] = e;
-            pending_.resize(keep);
-            if (unsafe_.size() != before)
-                mergeIntervals(unsafe_);
-            t = earliestSafeDeparture(unsafe_, t, hi);
+            t = earliestSafeDeparture(w.unsafe, t, hi);
             if (!(t <= hi))
                 return kInf;
-            if (pending_.empty() || t + m.duration <= X)
+            if (t + m.duration <= w.B)
                 return t;
-            X = std::max(X, t + m.duration) + (X - lo);
+            extend(w.A, std::max(w.B, t + m.duration) + (w.B - w.A));
         }
     }
 
