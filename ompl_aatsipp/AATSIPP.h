@@ -14,6 +14,7 @@
 namespace ompl_aatsipp::detail
 {
     class SippSearch;
+    struct SearchOptions;
 }
 
 namespace ompl_aatsipp
@@ -114,6 +115,8 @@ namespace ompl_aatsipp
     private:
 
         void ensureTable();
+        /** (Re)creates the search when its options or the table changed. */
+        void ensureSearch();
         void freeDataStates();
 
         bool anyAngle_ = true;
@@ -130,7 +133,10 @@ namespace ompl_aatsipp
         std::shared_ptr<const Scenario> scenario_;
         std::unique_ptr<SafeIntervalTable> table_;
         bool tableStale_ = true;
-        std::unique_ptr<detail::SippSearch> search_;
+        std::unique_ptr<detail::SippSearch> search_;  // reused while its options and table stay
+        std::unique_ptr<detail::SearchOptions> searchOptions_;
+        const SafeIntervalTable *searchTable_ = nullptr;
+        bool searchHasData_ = false;  // search_ holds the last solve()'s states (for getPlannerData)
         std::vector<ompl::base::State *> dataStates_;  // states handed to PlannerData
 
         unsigned long long expansions_ = 0;

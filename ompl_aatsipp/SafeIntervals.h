@@ -32,7 +32,8 @@ namespace ompl_aatsipp
      *   convex sets (the obstacle section's time window and the collision ellipse) in
      *   (departure, elapsed) coordinates, whose extremes are among a few closed-form candidates.
      * Obstacle sections are bucketed by the cells they come near, so a query only looks at
-     * sections that can matter. Cell intervals are cached; the table is not thread-safe.
+     * sections that can matter. Cell intervals and each move's examined span are cached; the
+     * table is not thread-safe.
      */
     class SafeIntervalTable
     {
@@ -77,10 +78,11 @@ namespace ompl_aatsipp
 
         /**
          * @brief Earliest safe departure in [lo, hi] for the translation from the centre of `from`
-         * to the centre of `to`; +inf if none. The search's query: the obstacle sections near the
-         * move are examined in time order, only as far as the answer needs (a window from `lo`
-         * that grows until the departure found and its arrival lie inside it), so a move that is
-         * free soon after `lo` costs a few section tests whatever the length of the timeline.
+         * to the centre of `to`; +inf if none. The search's query: only the obstacle sections
+         * active in a span of time around `lo` are examined (the span grows until the departure
+         * found and its arrival lie inside it), so a move that is free soon after `lo` costs a few
+         * section tests whatever the length of the timeline; each move keeps its span and the
+         * unsafe departures found in it for the next query (cleared when obstacles change).
          * Equal to earliestSafeDeparture(edgeUnsafeDepartures(from, to), lo, hi).
          */
         double earliestSafeDeparture(Cell from, Cell to, double lo, double hi);
@@ -177,8 +179,6 @@ namespace ompl_aatsipp
             std::vector<Interval> unsafe;
         };
         std::unordered_map<std::uint64_t, EdgeWindow> windows_;  // earliestSafeDeparture, per move
-        std::vector<BucketEntry> pending_;  // earliestSafeDeparture: sections not yet examined
-        std::vector<Interval> unsafe_;      // earliestSafeDeparture: unsafe departures found so far
         mutable std::vector<Interval> tmp_; // ramp queries: the cruise's intervals before shifting
     };
 }

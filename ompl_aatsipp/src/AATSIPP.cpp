@@ -137,15 +137,16 @@ namespace ompl_aatsipp
             scenario_ = std::move(scenario);
             tableStale_ = true;
         }
-        // The obstacles are bucketed here, outside any termination condition; solve() only
-        // rebuilds the table when a parameter it depends on changed since.
+        // The obstacles are bucketed and the search's per-cell arrays allocated here, outside
+        // any termination condition; solve() only rebuilds them when a parameter changed since.
         ensureTable();
+        ensureSearch();
     }
 
     void AATSIPP::clear()
     {
         ob::Planner::clear();
-        search_.reset();
+        searchHasData_ = false;  // the search object and its caches stay for the next solve()
         freeDataStates();
         expansions_ = generated_ = evaluatedMoves_ = 0;
         exhausted_ = false;
@@ -160,6 +161,29 @@ namespace ompl_aatsipp
         table_ = std::make_unique<SafeIntervalTable>(
             *scenario_, getRobotRadius(), MotionTiming{getMoveSpeed(), getRotationSpeed(), acceleration_}, inflate_);
         tableStale_ = false;
+    }
+
+    void AATSIPP::ensureSearch()
+    {
+        detail::SearchOptions options;
+        options.anyAngle = anyAngle_;
+        options.planForTurns = planForTurns_;
+        options.connectedness = connectedness_;
+        options.moveSpeed = getMoveSpeed();
+        options.rotationSpeed = getRotationSpeed();
+        options.radius = getRobotRadius();
+        options.acceleration = acceleration_;
+        options.gridHeuristic = gridHeuristic_;
+        const auto same = [](const detail::SearchOptions &a, const detail::SearchOptions &b) {
+            return a.anyAngle == b.anyAngle && a.planForTurns == b.planForTurns && a.connectedness == b.connectedness &&
+                   a.moveSpeed == b.moveSpeed && a.rotationSpeed == b.rotationSpeed && a.radius == b.radius &&
+                   a.acceleration == b.acceleration && a.gridHeuristic == b.gridHeuristic;
+        };
+        if (search_ && searchTable_ == table_.get() && same(*searchOptions_, options))
+            return;
+        search_ = std::make_unique<detail::SippSearch>(scenario_->grid, *table_, options);
+        searchOptions_ = std::make_unique<detail::SearchOptions>(options);
+        searchTable_ = table_.get();
     }
 
     ob::PlannerStatus AATSIPP::solve(const ob::PlannerTerminationCondition &ptc)
@@ -228,16 +252,8 @@ namespace ompl_aatsipp
             table_->waiveInflation(waived);
             waived_ = std::move(waived);
         }
-        detail::SearchOptions options;
-        options.anyAngle = anyAngle_;
-        options.planForTurns = planForTurns_;
-        options.connectedness = connectedness_;
-        options.moveSpeed = getMoveSpeed();
-        options.rotationSpeed = getRotationSpeed();
-        options.radius = getRobotRadius();
-        options.acceleration = acceleration_;
-        options.gridHeuristic = gridHeuristic_;
-        search_ = std::make_unique<detail::SippSearch>(grid, *table_, options);
+        ensureSearch();
+        searchHasData_ = true;
 
         detail::SearchQuery query{*startCell, s->getTime(), s->getYaw(), *goalCell, goalHeading};
         const detail::SearchResult r = search_->run(query, [&ptc] { return ptc.eval(); });
@@ -283,7 +299,7 @@ namespace ompl_aatsipp
         data.properties["evaluated moves INTEGER"] = std::to_string(evaluatedMoves_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["waived obstacles INTEGER"] = std::to_string(waived_.size());
-        if (!search_)
+        if (!search_ || !searchHasData_)
             return;
         const auto visited = search_->visited();
         auto &states = const_cast<std::vector<ob::State *> &>(dataStates_);

@@ -89,7 +89,6 @@ namespace ompl_aatsipp
         cellCached_.assign(grid_.numCells(), 0);
         // The scenario's obstacles are bucketed in one go (counting, then filling one array);
         // obstacles added later go to per-cell lists.
-        extra_.resize(grid_.numCells());
         bulk_ = true;
         for (const DynamicObstacle &o : scenario.obstacles)
             addObstacle(o);
@@ -220,20 +219,14 @@ namespace ompl_aatsipp
     template <typename F>
     void SafeIntervalTable::forEachBucketOf(const Section &s, F &&f) const
     {
-        // Every cell the bounding box of the section's swept disk meets (with the full inflation,
-        // whatever waiveInflation does later): a conservative candidate list, the section tests
-        // themselves are exact.
-        const Point2 b = sectionEnd(s);
-        const double R = s.Rplain + inflate_, cs = grid_.cellSize();
-        const double W = grid_.width(), H = grid_.height();
-        // Clamp in double before converting: a far-away point must not overflow the int cast.
-        const auto clampIndex = [](double v, double hi) { return static_cast<int>(std::clamp(std::floor(v), 0.0, hi)); };
-        const int c0 = clampIndex((std::min(s.a.x, b.x) - R) / cs, W - 1), c1 = clampIndex((std::max(s.a.x, b.x) + R) / cs, W - 1);
-        const int r0 = clampIndex(H - 1 - std::floor((std::max(s.a.y, b.y) + R) / cs), H - 1);
-        const int r1 = clampIndex(H - 1 - std::floor((std::min(s.a.y, b.y) - R) / cs), H - 1);
-        for (int row = r0; row <= r1; ++row)
-            for (int col = c0; col <= c1; ++col)
-                f(grid_.index(Cell{col, row}));
+        // The cells of the band forEachCellNear walks around the section's path, with the full
+        // inflation whatever waiveInflation does later: a conservative candidate list (the
+        // section tests themselves are exact), and narrow around long diagonal moves.
+        detail::forEachCellNear(grid_, s.a, sectionEnd(s), s.Rplain + inflate_, [&](Cell c) {
+            if (grid_.contains(c))
+                f(grid_.index(c));
+            return false;
+        });
     }
 
     template <typename F>
@@ -241,8 +234,9 @@ namespace ompl_aatsipp
     {
         for (std::uint32_t k = bucketStart_[idx]; k < bucketStart_[idx + 1]; ++k)
             f(bucketEntries_[k]);
-        for (const BucketEntry &e : extra_[idx])
-            f(e);
+        if (!extra_.empty())
+            for (const BucketEntry &e : extra_[idx])
+                f(e);
     }
 
     void SafeIntervalTable::addSection(const Section &s)
@@ -255,6 +249,8 @@ namespace ompl_aatsipp
         stamp_.push_back(0);
         if (bulk_)
             return;  // bucketed by the constructor
+        if (extra_.empty())
+            extra_.resize(grid_.numCells());  // first addition after construction
         forEachBucketOf(s, [&](std::size_t idx) {
             extra_[idx].push_back({s.t0, s.t1, id});
             if (cellCached_[idx])
@@ -270,7 +266,6 @@ namespace ompl_aatsipp
         if (coveredValid_)
             return covered_;
         covered_.clear();
-        std::vector<double> since(grid_.numCells(), kInf);
         for (const Section &s : sections_)
         {
             if (std::isfinite(s.t1) || s.v.x != 0.0 || s.v.y != 0.0)
@@ -284,16 +279,15 @@ namespace ompl_aatsipp
                 const double dx = std::max(std::abs(lo.x - s.a.x), std::abs(hi.x - s.a.x));
                 const double dy = std::max(std::abs(lo.y - s.a.y), std::abs(hi.y - s.a.y));
                 if (dx * dx + dy * dy < r2)
-                {
-                    double &t = since[grid_.index(c)];
-                    t = std::min(t, s.t0);
-                }
+                    covered_.emplace_back(static_cast<std::uint32_t>(grid_.index(c)), s.t0);
                 return false;
             });
         }
-        for (std::size_t i = 0; i < since.size(); ++i)
-            if (since[i] < kInf)
-                covered_.emplace_back(static_cast<std::uint32_t>(i), since[i]);
+        // One entry per cell, with the earliest time.
+        std::sort(covered_.begin(), covered_.end());
+        covered_.erase(std::unique(covered_.begin(), covered_.end(),
+                                   [](const auto &x, const auto &y) { return x.first == y.first; }),
+                       covered_.end());
         coveredValid_ = true;
         return covered_;
     }
