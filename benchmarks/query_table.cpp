@@ -83,6 +83,7 @@ namespace
         std::string environment = "both";  // dynamic, static or both
         std::string csv;
         std::string instances;  // folder of task_NNN.json scenarios; empty: generate
+        bool onePlanner = false;  // also: one SpaceInformation and one planner per configuration for all tasks
     };
 
     struct QueryResult
@@ -212,6 +213,59 @@ namespace
     }
 }
 
+namespace
+{
+    /**
+     * One SpaceInformation (the first task's map and obstacles) and one planner answer every task in
+     * turn, as an application with fixed obstacles would: setup() once, then per task clear(), a new
+     * problem definition and solve(). Each query's CPU time is its solve(); the first also includes setup().
+     */
+    void onePlannerTable(const std::vector<Scenario> &scenarios, const std::vector<std::string> &configs, const Options &opt)
+    {
+        std::printf("\nOne planner per configuration for all %zu tasks (same SpaceInformation, clear() between queries; "
+                    "CPU time of each solve(), the first query also with setup()):\n\n",
+                    scenarios.size());
+        std::printf("| configuration | solved | verified | CPU median ms | CPU p90 ms | CPU max ms | first query ms | expansions median |\n");
+        std::printf("|---|---|---|---|---|---|---|---|\n");
+        auto shared = std::make_shared<const Scenario>(scenarios.front());
+        const ob::SpaceInformationPtr si = createSpaceInformation(shared);
+        for (const std::string &name : configs)
+        {
+            const bench::SippConfig cfg = bench::sippConfig(name);
+            auto planner = bench::makePlanner(si, cfg);
+            std::vector<double> ms, expansions;
+            double first = 0.0;
+            std::size_t solved = 0, verified = 0;
+            for (std::size_t task = 0; task < scenarios.size(); ++task)
+            {
+                const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si, scenarios[task].robot);
+                planner->clear();
+                planner->setProblemDefinition(pdef);
+                const double c0 = threadCpuSeconds();
+                if (task == 0)
+                    planner->setup();
+                const ob::PlannerStatus status = planner->solve(opt.timeLimit);
+                const double seconds = threadCpuSeconds() - c0;
+                if (task == 0)
+                    first = seconds;
+                ms.push_back(seconds * 1e3);
+                expansions.push_back(static_cast<double>(planner->getExpansions()));
+                if (status == ob::PlannerStatus::EXACT_SOLUTION)
+                {
+                    ++solved;
+                    const Plan plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
+                    verified += bench::verifyAsPromised(scenarios[task], plan, cfg.inflate, cfg.planForTurns,
+                                                        planner->getWaivedObstacles())
+                                    .valid;
+                }
+            }
+            std::printf("| %s | %zu/%zu | %zu | %.3f | %.3f | %.3f | %.3f | %.0f |\n", cfg.name.c_str(), solved, scenarios.size(),
+                        verified, bench::quantile(ms, 0.5), bench::quantile(ms, 0.9), bench::quantile(ms, 1.0), first * 1e3,
+                        bench::quantile(expansions, 0.5));
+        }
+    }
+}
+
 int main(int argc, char **argv)
 {
     Options opt;
@@ -231,6 +285,9 @@ int main(int argc, char **argv)
                    "read the tasks from this folder's task_NNN.json scenarios (as `aatsipp generate` writes them) "
                    "instead of generating them; --map, --seed, --obstacles and --tasks are then ignored")
         ->check(CLI::ExistingDirectory);
+    app.add_flag("--one-planner", opt.onePlanner,
+                 "also run every configuration as one planner on one SpaceInformation serving all tasks in turn "
+                 "(clear() between queries): its safe-interval table and cached move windows carry over");
     CLI11_PARSE(app, argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
@@ -353,6 +410,9 @@ int main(int argc, char **argv)
                             bench::quantile(ratio, 0.9), bench::quantile(ratio, 1.0), bench::quantile(costRatio, 0.5));
             }
         }
+
+        if (opt.onePlanner)
+            onePlannerTable(scenarios, opt.configs, opt);
 
         if (!opt.csv.empty())
         {

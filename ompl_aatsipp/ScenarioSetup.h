@@ -38,6 +38,12 @@ namespace ompl_aatsipp
 
     /** @brief Start (start cell, start heading, t = 0) and SpaceTimeGoal (goal cell, goal heading or any). */
     ompl::base::ProblemDefinitionPtr createProblemDefinition(const ompl::base::SpaceInformationPtr &si);
+    /**
+     * @brief The same for another robot task on si's map and obstacles (its start and goal cells and
+     * headings; speeds and radius stay si's scenario's): one SpaceInformation, and one planner
+     * keeping its safe-interval work, serve many queries. Throws ompl::Exception for a blocked cell.
+     */
+    ompl::base::ProblemDefinitionPtr createProblemDefinition(const ompl::base::SpaceInformationPtr &si, const RobotSpec &robot);
 
     /** @brief The scenario owned by si's FclValidityChecker; throws ompl::Exception when si has none. */
     std::shared_ptr<const Scenario> scenarioOf(const ompl::base::SpaceInformation &si);

@@ -62,20 +62,30 @@ namespace ompl_aatsipp
     {
         if (!si)
             throw ompl::Exception("createProblemDefinition: the space information is null");
-        const std::shared_ptr<const Scenario> scenario = scenarioOf(*si);
+        return createProblemDefinition(si, scenarioOf(*si)->robot);
+    }
+
+    ompl::base::ProblemDefinitionPtr createProblemDefinition(const ompl::base::SpaceInformationPtr &si, const RobotSpec &robot)
+    {
+        if (!si)
+            throw ompl::Exception("createProblemDefinition: the space information is null");
+        const Grid &grid = scenarioOf(*si)->grid;
+        if (grid.isBlocked(robot.start) || grid.isBlocked(robot.goal))
+            throw ompl::Exception("createProblemDefinition: the " + std::string(grid.isBlocked(robot.start) ? "start" : "goal") +
+                                  " cell is outside the grid or blocked");
         auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
 
         ompl::base::State *state = si->allocState();
-        const Point2 start = scenario->startPoint();
-        state->as<StateType>()->set(start.x, start.y, wrapAngle(scenario->robot.startHeading), 0.0);
+        const Point2 start = grid.center(robot.start);
+        state->as<StateType>()->set(start.x, start.y, wrapAngle(robot.startHeading), 0.0);
         pdef->addStartState(state);
 
         // Time is free at the goal; the goal state's t = 0 only matters to planners that sample it.
-        const Point2 goal = scenario->goalPoint();
-        state->as<StateType>()->set(goal.x, goal.y, wrapAngle(scenario->robot.goalHeading.value_or(0.0)), 0.0);
+        const Point2 goal = grid.center(robot.goal);
+        state->as<StateType>()->set(goal.x, goal.y, wrapAngle(robot.goalHeading.value_or(0.0)), 0.0);
         auto spaceTimeGoal = std::make_shared<SpaceTimeGoal>(si);
         spaceTimeGoal->setState(state);
-        spaceTimeGoal->setHeading(scenario->robot.goalHeading);
+        spaceTimeGoal->setHeading(robot.goalHeading);
         spaceTimeGoal->setThreshold(kGoalThreshold);
         pdef->setGoal(spaceTimeGoal);
         si->freeState(state);
