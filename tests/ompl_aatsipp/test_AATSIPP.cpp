@@ -11,6 +11,7 @@
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
+#include "ScenarioFixtures.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -246,4 +247,53 @@ TEST(AATSIPP, SolveTwiceWithoutClearPlansAgainAndHugeValuesAreRefused)
     EXPECT_THROW(planner.setRobotRadius(1e300), ompl::Exception);
     EXPECT_THROW(planner.setMoveSpeed(1e7), ompl::Exception);
     EXPECT_EQ(planner.getInflate(), 0.0);
+}
+
+TEST(AATSIPP, OnePlannerServesManyTasksAsFreshPlannersDo)
+{
+    // Tasks on one SpaceInformation, answered in turn by one planner (clear() between them, its
+    // table and cached move windows kept), plan as early as a fresh planner on each task's own
+    // scenario, and every plan verifies.
+    std::mt19937 rng(5);
+    Scenario base = test::randomScenario(rng, 12, 9, 1.0, 0.35, 6);
+    const auto si = createSpaceInformation(std::make_shared<const Scenario>(base));
+    auto shared = std::make_shared<AATSIPP>(si);
+    std::uniform_int_distribution<int> col(0, 11), row(0, 8);
+    int compared = 0;
+    for (int k = 0; k < 300; ++k)
+    {
+        Scenario task = base;
+        task.robot.start = {col(rng), row(rng)};
+        task.robot.goal = {col(rng), row(rng)};
+        if (task.grid.isBlocked(task.robot.start) || task.grid.isBlocked(task.robot.goal))
+            continue;
+        try
+        {
+            task.validate();
+        }
+        catch (const ScenarioError &)
+        {
+            continue;  // e.g. the robot does not fit at that start
+        }
+        const auto pdef = createProblemDefinition(si, task.robot);
+        shared->clear();
+        shared->setProblemDefinition(pdef);
+        const ompl::base::PlannerStatus reused = shared->solve(5.0);
+
+        const auto own = createSpaceInformation(std::make_shared<const Scenario>(task));
+        const auto ownPdef = createProblemDefinition(own);
+        AATSIPP fresh(own);
+        fresh.setProblemDefinition(ownPdef);
+        const ompl::base::PlannerStatus alone = fresh.solve(5.0);
+        ASSERT_EQ(reused == ompl::base::PlannerStatus::EXACT_SOLUTION, alone == ompl::base::PlannerStatus::EXACT_SOLUTION)
+            << "task " << k;
+        if (alone != ompl::base::PlannerStatus::EXACT_SOLUTION)
+            continue;
+        const Plan a = toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+        const Plan b = toPlan(*ownPdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+        EXPECT_EQ(a.cost(), b.cost()) << "task " << k;
+        EXPECT_TRUE(verifyPlan(task, a).valid) << "task " << k;
+        ++compared;
+    }
+    EXPECT_GT(compared, 25);
 }

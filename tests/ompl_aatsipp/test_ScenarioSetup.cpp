@@ -170,3 +170,34 @@ TEST(ScenarioSetup, ConversionsNeedTheTimeAugmentedSpace)
     expectThrowWith<ompl::Exception>([&] { toPlan(path); }, {"TimeAugmentedStateSpace"});
     expectThrowWith<ompl::Exception>([&] { toPath(se2, Plan{}); }, {"TimeAugmentedStateSpace"});
 }
+
+TEST(ScenarioSetup, ProblemForAnotherTaskOnTheSameSpaceInformation)
+{
+    Scenario room = *smallRoom();
+    room.grid.setBlocked({2, 0}, true);
+    const auto si = createSpaceInformation(std::make_shared<const Scenario>(room));
+    RobotSpec other = room.robot;
+    other.start = {1, 1};
+    other.goal = {4, 2};
+    other.startHeading = kPi / 2.0;
+    other.goalHeading = -kPi / 2.0;
+    const auto pdef = createProblemDefinition(si, other);
+    const auto *s = pdef->getStartState(0)->as<TimeAugmentedStateSpace::StateType>();
+    EXPECT_DOUBLE_EQ(s->getX(), 0.75);  // col 1 of 0.5 m cells
+    EXPECT_DOUBLE_EQ(s->getY(), 1.25);  // row 1 of 4, rows counted from the top
+    EXPECT_DOUBLE_EQ(s->getYaw(), kPi / 2.0);
+    EXPECT_DOUBLE_EQ(s->getTime(), 0.0);
+    const auto *goal = dynamic_cast<const SpaceTimeGoal *>(pdef->getGoal().get());
+    ASSERT_NE(goal, nullptr);
+    ASSERT_TRUE(goal->getHeading().has_value());
+    EXPECT_DOUBLE_EQ(*goal->getHeading(), -kPi / 2.0);
+    const auto *g = goal->getState()->as<TimeAugmentedStateSpace::StateType>();
+    EXPECT_DOUBLE_EQ(g->getX(), 2.25);
+    EXPECT_DOUBLE_EQ(g->getY(), 0.75);
+    // A blocked or outside cell is refused by name.
+    other.goal = {2, 0};
+    expectThrowWith<ompl::Exception>([&] { createProblemDefinition(si, other); }, {"goal cell", "blocked"});
+    other.goal = {4, 2};
+    other.start = {9, 9};
+    expectThrowWith<ompl::Exception>([&] { createProblemDefinition(si, other); }, {"start cell", "outside the grid"});
+}
