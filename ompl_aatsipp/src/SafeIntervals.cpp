@@ -11,6 +11,7 @@ namespace ompl_aatsipp
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr double kMinLength = 1e-12;  // shorter unsafe or safe intervals are touches, not overlaps
+        constexpr std::size_t kMaxCachedMoves = std::size_t{1} << 20;  // moves whose examined span is kept
 
         using detail::dot;
         using detail::pointSegmentDistance2;
@@ -528,6 +529,8 @@ namespace ompl_aatsipp
         // The move's unsafe departures are kept per move, exact for every departure tau whose
         // whole motion [tau, tau + D] lies in the examined span [A, B] of time: the sections
         // active at some time of the span are all in.
+        if (windows_.size() > kMaxCachedMoves)
+            windows_.clear();  // bounded across many queries
         EdgeWindow &w = windows_[static_cast<std::uint64_t>(grid_.index(from)) << 32 | grid_.index(to)];
         const auto extend = [&](double A, double B) {
             // Grows the span to cover [A, B] (and any gap to the old span): adds the sections

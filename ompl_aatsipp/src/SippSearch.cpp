@@ -14,6 +14,7 @@ namespace ompl_aatsipp::detail
         // Plans end before 1e9 s (about 31 years): beyond it a double no longer resolves the
         // microseconds of a turn, so later departures are treated as unreachable.
         constexpr double kMaxTime = 1e9;
+        constexpr std::size_t kMaxCachedSights = std::size_t{1} << 22;
 
         std::string cellText(Cell c) { return "(col " + std::to_string(c.col) + ", row " + std::to_string(c.row) + ")"; }
     }
@@ -90,6 +91,9 @@ namespace ompl_aatsipp::detail
         SearchResult result;
         nodes_.clear();
         candidates_.clear();
+        // Line-of-sight answers stay valid across queries (the map does not change); bounded.
+        if (sightCache_.size() > kMaxCachedSights)
+            sightCache_.clear();
         for (std::uint32_t c : touchedCells_)
             cellNodes_[c] = -1;
         touchedCells_.clear();
@@ -187,7 +191,6 @@ namespace ompl_aatsipp::detail
                 result.generated = generated_;
                 result.evaluatedMoves = evaluated_;
                 result.heuristicCells = goalDistance_.settled();
-            result.heuristicCells = goalDistance_.settled();
                 return result;
             }
             if (!n.open)
