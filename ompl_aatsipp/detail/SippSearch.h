@@ -109,8 +109,8 @@ namespace ompl_aatsipp::detail
         {
             int from;
             std::uint32_t cell, interval;
-            double heading, lo, hi, duration;  // departures in [lo, hi], move duration
-            bool lastInterval;
+            double lo;  // earliest departure; the rest (heading, duration, latest departure) is
+                        // recomputed from the cells when the candidate is evaluated: 24 bytes each
         };
         /**
          * Queue order: f, the lower bound on the arrival, max(g + h, goalFree_); among equal f

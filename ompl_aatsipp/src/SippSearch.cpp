@@ -252,22 +252,29 @@ namespace ompl_aatsipp::detail
             if (!std::isfinite(h))
                 continue;  // the goal cannot be reached from there any more
             const int id = -static_cast<int>(candidates_.size()) - 1;
-            candidates_.push_back({fromId, toIdx, j, heading, lo, hi, D, !std::isfinite(J.end)});
+            candidates_.push_back({fromId, toIdx, j, lo});
             push(lo + D, h, id);
         }
     }
 
     void SippSearch::evaluate(const Candidate &c)
     {
+        // The same values generate() computed, from the same inputs.
+        const Node &from = nodes_[c.from];
+        const Cell fc = grid_.cellOf(from.cell), tc = grid_.cellOf(c.cell);
+        const Point2 a = grid_.center(fc), b = grid_.center(tc);
+        const double D = timing_.moveDuration(norm(sub(b, a)));
+        const double heading = std::atan2(b.y - a.y, b.x - a.x);
         // Another state may have reached the target since the candidate was queued.
-        if (dominated(c.cell, c.interval, c.heading, c.lo + c.duration))
+        if (dominated(c.cell, c.interval, heading, c.lo + D))
             return;
         ++evaluated_;
-        const Node &from = nodes_[c.from];
-        const double depart = table_.earliestSafeDeparture(grid_.cellOf(from.cell), grid_.cellOf(c.cell), c.lo, c.hi);
-        if (!(depart + c.duration <= kMaxTime))
+        const Interval &J = table_.cellIntervals(tc)[c.interval];
+        const double hi = std::min(table_.cellIntervals(fc)[from.interval].end, J.end - D);
+        const double depart = table_.earliestSafeDeparture(fc, tc, c.lo, hi);
+        if (!(depart + D <= kMaxTime))
             return;
-        addSuccessor(c.cell, c.interval, c.heading, depart + c.duration, depart, c.from, c.lastInterval);
+        addSuccessor(c.cell, c.interval, heading, depart + D, depart, c.from, !std::isfinite(J.end));
     }
 
     void SippSearch::addSuccessor(std::uint32_t cell, std::uint32_t interval, double heading, double g, double depart,
