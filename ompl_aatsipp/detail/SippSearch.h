@@ -31,6 +31,12 @@ namespace ompl_aatsipp::detail
         bool gridHeuristic = true;
 
         MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
+        bool operator==(const SearchOptions &o) const
+        {
+            return anyAngle == o.anyAngle && planForTurns == o.planForTurns && connectedness == o.connectedness &&
+                   moveSpeed == o.moveSpeed && rotationSpeed == o.rotationSpeed && radius == o.radius &&
+                   acceleration == o.acceleration && gridHeuristic == o.gridHeuristic;
+        }
     };
 
     struct SearchQuery
@@ -59,7 +65,6 @@ namespace ompl_aatsipp::detail
         std::uint64_t expansions = 0;
         std::uint64_t generated = 0;
         std::uint64_t evaluatedMoves = 0;  // successor moves checked against the dynamic obstacles
-        std::size_t heuristicCells = 0;    // cells whose grid distance to the goal was settled
     };
 
     /** The 2^k neighbourhood of AA-SIPP-m's connectedness k in 2..5, as (dcol, drow) pairs. */

@@ -174,12 +174,7 @@ namespace ompl_aatsipp
         options.radius = getRobotRadius();
         options.acceleration = acceleration_;
         options.gridHeuristic = gridHeuristic_;
-        const auto same = [](const detail::SearchOptions &a, const detail::SearchOptions &b) {
-            return a.anyAngle == b.anyAngle && a.planForTurns == b.planForTurns && a.connectedness == b.connectedness &&
-                   a.moveSpeed == b.moveSpeed && a.rotationSpeed == b.rotationSpeed && a.radius == b.radius &&
-                   a.acceleration == b.acceleration && a.gridHeuristic == b.gridHeuristic;
-        };
-        if (search_ && searchTable_ == table_.get() && same(*searchOptions_, options))
+        if (search_ && searchTable_ == table_.get() && *searchOptions_ == options)
             return;
         search_ = std::make_unique<detail::SippSearch>(scenario_->grid, *table_, options);
         searchOptions_ = std::make_unique<detail::SearchOptions>(options);

@@ -374,7 +374,7 @@ namespace ompl_aatsipp
         // Cheap rejection: if the two paths never come within R in space, they never do in time.
         const bool rests = s.v.x == 0.0 && s.v.y == 0.0;
         const Point2 q = add(p, scale(u, D));
-        const Point2 sEnd = rests ? s.a : add(s.a, scale(s.v, T));
+        const Point2 sEnd = sectionEnd(s);
         // Bounding boxes R or more apart on an axis: the segments are at least R apart.
         if (std::min(p.x, q.x) - std::max(s.a.x, sEnd.x) >= s.R || std::min(s.a.x, sEnd.x) - std::max(p.x, q.x) >= s.R ||
             std::min(p.y, q.y) - std::max(s.a.y, sEnd.y) >= s.R || std::min(s.a.y, sEnd.y) - std::max(p.y, q.y) >= s.R)

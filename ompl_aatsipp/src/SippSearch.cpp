@@ -106,7 +106,6 @@ namespace ompl_aatsipp::detail
             result.message = std::move(msg);
             result.generated = generated_;
             result.evaluatedMoves = evaluated_;
-            result.heuristicCells = goalDistance_.settled();
             return result;
         };
 
@@ -190,8 +189,7 @@ namespace ompl_aatsipp::detail
                 result.expansions = expansions;
                 result.generated = generated_;
                 result.evaluatedMoves = evaluated_;
-                result.heuristicCells = goalDistance_.settled();
-                return result;
+                    return result;
             }
             if (!n.open)
                 continue;
@@ -234,6 +232,7 @@ namespace ompl_aatsipp::detail
             return;
         const std::vector<Interval> &target = table_.cellIntervals(to);
         const auto toIdx = static_cast<std::uint32_t>(grid_.index(to));
+        double h = -1.0;  // the target's heuristic, computed once, for the first interval that needs it
         for (std::uint32_t j = 0; j < target.size(); ++j)
         {
             const Interval &J = target[j];
@@ -248,9 +247,10 @@ namespace ompl_aatsipp::detail
                 continue;  // even without waiting it would arrive no earlier than a known state
             // Queued with its arrival if no obstacle were in the way; the move is checked when it
             // comes to the top (evaluate), so successors the search never reaches cost nothing.
-            const double h = heuristic(toIdx);
+            if (h < 0.0)
+                h = heuristic(toIdx);
             if (!std::isfinite(h))
-                continue;  // the goal cannot be reached from there any more
+                return;  // the goal cannot be reached from there any more
             const int id = -static_cast<int>(candidates_.size()) - 1;
             candidates_.push_back({fromId, toIdx, j, lo});
             push(lo + D, h, id);
