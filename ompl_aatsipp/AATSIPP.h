@@ -88,6 +88,15 @@ namespace ompl_aatsipp
          */
         void setGridHeuristic(bool on) { gridHeuristic_ = on; }
         bool getGridHeuristic() const { return gridHeuristic_; }
+        /**
+         * @brief Order among states of equal queue key (they tie below the goal's last free
+         * time): for this many expansions (default 256) the state nearest the goal first, which
+         * quickly finds a plan arriving as soon as the goal is free when there is one, then
+         * A*'s order, which expands each state once. 0 = A*'s order from the start. Any value
+         * keeps SIPP's plans equally early; any-angle plans, not strictly optimal, can differ.
+         */
+        void setGreedyTieExpansions(unsigned int n) { greedyTieExpansions_ = n; }
+        unsigned int getGreedyTieExpansions() const { return greedyTieExpansions_; }
         /** @brief Translation speed override, m/s (> 0); 0 means the scenario's. */
         void setMoveSpeed(double v);
         double getMoveSpeed() const;
@@ -126,6 +135,7 @@ namespace ompl_aatsipp
         double acceleration_ = 0.0;
         bool waiveAtEnds_ = true;
         bool gridHeuristic_ = true;
+        unsigned int greedyTieExpansions_ = 256;
         double moveSpeed_ = 0.0;
         double rotationSpeed_ = 0.0;
         double robotRadius_ = 0.0;

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <queue>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -29,13 +28,17 @@ namespace ompl_aatsipp::detail
         double acceleration = 0.0;   // m/s^2; 0 = instantaneous (uniform motion), see MotionTiming
         // Heuristic: the larger of the straight-line distance and the grid distance (GoalDistance).
         bool gridHeuristic = true;
+        // Expansions during which states of equal queue key are taken nearest the goal first
+        // (greedy toward the goal) before A*'s order (earliest g + h first); 0 = A*'s order only.
+        unsigned int greedyTieExpansions = 256;
 
         MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
         bool operator==(const SearchOptions &o) const
         {
             return anyAngle == o.anyAngle && planForTurns == o.planForTurns && connectedness == o.connectedness &&
                    moveSpeed == o.moveSpeed && rotationSpeed == o.rotationSpeed && radius == o.radius &&
-                   acceleration == o.acceleration && gridHeuristic == o.gridHeuristic;
+                   acceleration == o.acceleration && gridHeuristic == o.gridHeuristic &&
+                   greedyTieExpansions == o.greedyTieExpansions;
         }
     };
 
@@ -120,22 +123,27 @@ namespace ompl_aatsipp::detail
         /**
          * Queue order: f, the lower bound on the arrival, max(g + h, goalFree_); among equal f
          * (all states below the goal's last free time tie there), states at the goal first, so a
-         * plan that arrives as soon as the goal is free ends the search; then g + h, A*'s own
-         * order, which expands every state with its earliest arrival first; then nearer the goal.
+         * plan that arrives as soon as the goal is free ends the search. Among the other ties
+         * the order is free (every order expands the states of lower f first, and a state
+         * reached earlier later is not dominated, so it is expanded again): for the first
+         * `greedyTieExpansions` expansions the state nearest the goal (least h) comes first,
+         * which finds a plan arriving as the goal frees in a few hundred expansions when there
+         * is one; then A*'s order (least g + h), which expands each state once at its earliest
+         * arrival, for the searches that must expand the whole tie.
          */
         struct QueueItem
         {
             double f;
-            double order;  // g + h, -inf for states at the goal
-            double toGo;   // h
-            int id;        // >= 0: node; < 0: candidate -id - 1
+            double order;   // -inf for states at the goal; else h (greedy) or g + h (A*)
+            double second;  // the other of h and g + h
+            int id;         // >= 0: node; < 0: candidate -id - 1
             bool operator<(const QueueItem &o) const
             {
                 if (f != o.f)
                     return f > o.f;
                 if (order != o.order)
                     return order > o.order;
-                return toGo > o.toGo;
+                return second > o.second;
             }
         };
 
@@ -144,6 +152,9 @@ namespace ompl_aatsipp::detail
         double heuristic(std::uint32_t cell);
         /** Queues a state reached at time g with heuristic duration h (finite). */
         void push(double g, double h, int id);
+        void pushItem(const QueueItem &item);
+        /** Ends the greedy phase: re-orders the queue by g + h. */
+        void useAStarOrder();
         bool moveClear(std::uint32_t cell, std::size_t move);
         bool lineOfSight(std::uint32_t a, std::uint32_t b);
         void generate(int fromId, Cell to);
@@ -167,7 +178,8 @@ namespace ompl_aatsipp::detail
         std::optional<double> goalHeading_;
         std::vector<Node> nodes_;
         std::vector<Candidate> candidates_;
-        std::priority_queue<QueueItem> open_;
+        std::vector<QueueItem> open_;  // a binary heap (std::push_heap), re-ordered once by useAStarOrder
+        bool greedy_ = true;
         std::vector<int> cellNodes_;              // per cell: its latest node, -1 if none (list via nextInCell)
         std::vector<std::uint32_t> touchedCells_; // cells with nodes, reset at the next run
         std::uint64_t generated_ = 0;

@@ -1,6 +1,7 @@
 #include "ompl_aatsipp/AATSIPP.h"
 
 #include <cmath>
+#include <limits>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
@@ -46,6 +47,18 @@ namespace ompl_aatsipp
         declareParam<bool>("waive_inflation_at_ends", this, &AATSIPP::setWaiveInflationAtEnds, &AATSIPP::getWaiveInflationAtEnds,
                            "0,1");
         declareParam<bool>("grid_heuristic", this, &AATSIPP::setGridHeuristic, &AATSIPP::getGridHeuristic, "0,1");
+        // Declared as a signed integer: a string "-5" must be refused, not wrapped to 2^32 - 5.
+        params().declareParam<long>(
+            "greedy_tie_expansions",
+            [this](long n) {
+                if (n < 0 || n > std::numeric_limits<unsigned int>::max())
+                    throw ompl::Exception("AATSIPP: greedy_tie_expansions must be a number of expansions, 0 to " +
+                                          std::to_string(std::numeric_limits<unsigned int>::max()) + ", got " +
+                                          std::to_string(n));
+                setGreedyTieExpansions(static_cast<unsigned int>(n));
+            },
+            [this] { return static_cast<long>(getGreedyTieExpansions()); });
+        params()["greedy_tie_expansions"].setRangeSuggestion("0:64:65536");
         declareParam<double>("move_speed", this, &AATSIPP::setMoveSpeed, &AATSIPP::getMoveSpeed, "0.:0.1:10.");
         declareParam<double>("rotation_speed", this, &AATSIPP::setRotationSpeed, &AATSIPP::getRotationSpeed, "0.:0.1:20.");
         declareParam<double>("robot_radius", this, &AATSIPP::setRobotRadius, &AATSIPP::getRobotRadius, "0.:0.05:5.");
@@ -174,6 +187,7 @@ namespace ompl_aatsipp
         options.radius = getRobotRadius();
         options.acceleration = acceleration_;
         options.gridHeuristic = gridHeuristic_;
+        options.greedyTieExpansions = greedyTieExpansions_;
         if (search_ && searchTable_ == table_.get() && *searchOptions_ == options)
             return;
         search_ = std::make_unique<detail::SippSearch>(scenario_->grid, *table_, options);

@@ -58,7 +58,27 @@ namespace ompl_aatsipp::detail
     void SippSearch::push(double g, double h, int id)
     {
         const bool atGoal = id >= 0 ? nodes_[id].cell == goalCell_ : candidates_[-id - 1].cell == goalCell_;
-        open_.push({std::max(g + h, goalFree_), atGoal ? -kInf : g + h, h, id});
+        if (atGoal)
+            pushItem({std::max(g + h, goalFree_), -kInf, h, id});
+        else if (greedy_)
+            pushItem({std::max(g + h, goalFree_), h, g + h, id});
+        else
+            pushItem({std::max(g + h, goalFree_), g + h, h, id});
+    }
+
+    void SippSearch::pushItem(const QueueItem &item)
+    {
+        open_.push_back(item);
+        std::push_heap(open_.begin(), open_.end(), std::less<QueueItem>());
+    }
+
+    void SippSearch::useAStarOrder()
+    {
+        greedy_ = false;
+        for (QueueItem &item : open_)
+            if (item.order != -kInf)
+                std::swap(item.order, item.second);
+        std::make_heap(open_.begin(), open_.end(), std::less<QueueItem>());
     }
 
     bool SippSearch::moveClear(std::uint32_t cell, std::size_t move)
@@ -97,7 +117,8 @@ namespace ompl_aatsipp::detail
         for (std::uint32_t c : touchedCells_)
             cellNodes_[c] = -1;
         touchedCells_.clear();
-        open_ = {};
+        open_.clear();
+        greedy_ = options_.greedyTieExpansions > 0;
         generated_ = 0;
         evaluated_ = 0;
 
@@ -162,7 +183,7 @@ namespace ompl_aatsipp::detail
             const double cost = q.startTime + (goalHeading_ ? turnTime(q.startHeading, *goalHeading_) : 0.0);
             nodes_.push_back({startCell, startInterval, q.startTime, q.startHeading, q.startTime, -1, -1, false, false, true,
                               cost});
-            open_.push({cost, -kInf, 0.0, 1});
+            pushItem({cost, -kInf, 0.0, 1});
         }
 
         std::uint64_t expansions = 0;
@@ -174,8 +195,11 @@ namespace ompl_aatsipp::detail
                 return fail(SearchOutcome::Timeout, "termination condition reached after " + std::to_string(expansions) +
                                                         " expansions");
             }
-            const QueueItem top = open_.top();
-            open_.pop();
+            if (greedy_ && expansions >= options_.greedyTieExpansions)
+                useAStarOrder();
+            std::pop_heap(open_.begin(), open_.end(), std::less<QueueItem>());
+            const QueueItem top = open_.back();
+            open_.pop_back();
             if (top.id < 0)
             {
                 evaluate(candidates_[static_cast<std::size_t>(-top.id - 1)]);
@@ -189,7 +213,7 @@ namespace ompl_aatsipp::detail
                 result.expansions = expansions;
                 result.generated = generated_;
                 result.evaluatedMoves = evaluated_;
-                    return result;
+                return result;
             }
             if (!n.open)
                 continue;
@@ -285,7 +309,7 @@ namespace ompl_aatsipp::detail
         {
             const double cost = g + (goalHeading_ ? turnTime(heading, *goalHeading_) : 0.0);
             nodes_.push_back({cell, interval, g, heading, depart, parent, -1, false, false, true, cost});
-            open_.push({cost, -kInf, 0.0, static_cast<int>(nodes_.size() - 1)});
+            pushItem({cost, -kInf, 0.0, static_cast<int>(nodes_.size() - 1)});
             return;
         }
         if (dominated(cell, interval, heading, g))

@@ -253,6 +253,9 @@ TEST(BadInputCatalogue, ParametersSetInCodeAreRefusedByName)
     EXPECT_EQ(messageOf([&] { planner->params().setParam("inflate", "-1"); }),
               "AATSIPP: inflate must be a non-negative number of metres, at most 1e6, got -1.000000");
     EXPECT_EQ(planner->getInflate(), 0.0);  // refused, not stored
+    EXPECT_EQ(messageOf([&] { planner->params().setParam("greedy_tie_expansions", "-5"); }),
+              "AATSIPP: greedy_tie_expansions must be a number of expansions, 0 to 4294967295, got -5");
+    EXPECT_EQ(planner->getGreedyTieExpansions(), 256u);
     EXPECT_EQ(messageOf([&] { planner->setRotationSpeed(-2.0); }),
               "AATSIPP: rotation_speed must be positive and at most 1e6 (or 0 for the scenario's value), got -2.000000");
     EXPECT_EQ(messageOf([] { Grid(0, 5); }), "grid size must be positive, got width 0 and height 5");

@@ -180,6 +180,7 @@ TEST(SearchShortcuts, HeuristicAndGoalFreeTimeKeepSippOptimal)
         o.anyAngle = false;
         o.connectedness = 3;
         o.gridHeuristic = false;
+        o.greedyTieExpansions = 0;
         const SearchResult plain = plan(s, o, table);
         o.gridHeuristic = true;
         const SearchResult fast = plan(s, o, table);
@@ -189,9 +190,80 @@ TEST(SearchShortcuts, HeuristicAndGoalFreeTimeKeepSippOptimal)
             continue;
         ++solved;
         EXPECT_NEAR(fast.plan.cost(), plain.plan.cost(), 1e-9) << "scenario " << sc;
-        EXPECT_LE(fast.expansions, plain.expansions) << "scenario " << sc;
+        o.greedyTieExpansions = 0;
+        EXPECT_LE(plan(s, o, table).expansions, plain.expansions) << "scenario " << sc;
     }
     EXPECT_GT(solved, 40u);
+}
+
+TEST(SearchShortcuts, GreedyOrderAmongTiesKeepsSippOptimal)
+{
+    // Among states of equal key any order is correct: SIPP finds equally early plans whether the
+    // greedy phase is off, switches to A*'s order at once or late, or lasts the whole search.
+    std::mt19937 rng(5);
+    std::size_t solved = 0, orderMattered = 0;
+    for (int sc = 0; sc < 120; ++sc)
+    {
+        // A random room, and an obstacle resting on the goal until a random time, then leaving
+        // (through walls if need be): keys tie at the goal's free time.
+        Scenario s = test::randomScenario(rng, 16, 11, 1.0, 0.35, 6);
+        const Point2 g = s.grid.center(s.robot.goal);
+        const double leave = std::uniform_real_distribution<double>(5.0, 30.0)(rng);
+        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
+                                                              {leave + 10.0, g.x, g.y + 10.0, 0.0}}));
+        SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
+        SearchOptions o;
+        o.anyAngle = false;
+        o.connectedness = 3;
+        o.greedyTieExpansions = 0;
+        const SearchResult astar = plan(s, o, table);
+        for (unsigned int budget : {1u, 16u, 256u, 1u << 30})
+        {
+            o.greedyTieExpansions = budget;
+            const SearchResult r = plan(s, o, table);
+            ASSERT_EQ(r.outcome, astar.outcome) << "scenario " << sc << " budget " << budget << ": " << r.message;
+            if (r.outcome != SearchOutcome::Solved)
+                continue;
+            EXPECT_NEAR(r.plan.cost(), astar.plan.cost(), 1e-9) << "scenario " << sc << " budget " << budget;
+            orderMattered += r.expansions != astar.expansions;
+        }
+        solved += astar.outcome == SearchOutcome::Solved;
+    }
+    EXPECT_GT(solved, 40u);
+    EXPECT_GT(orderMattered, 40u);  // the orders really differ on this sample
+}
+
+TEST(SearchShortcuts, GreedyOrderFindsTheArrivalAtTheGoalsFreeTimeSooner)
+{
+    // A large obstacle (radius 2 m) rests on the goal until t = 60 s, then leaves east at 1 m/s:
+    // the goal and the cells around it are busy until about 60 s, the goal is free for good from
+    // 62.5 s, and a robot trailing the obstacle along the row arrives then. Every state the robot
+    // can reach before that has the same key: A*'s order expands them all by g + h (the whole
+    // room), the greedy order heads for the goal and waits just outside the busy cells.
+    Scenario s = test::openRoom(30, 21, 0.5);
+    s.robot.start = {0, 10};
+    s.robot.goal = {20, 10};
+    const Point2 g = s.grid.center(s.robot.goal);
+    s.obstacles.push_back(test::obstacle("parked", 2.0, {{0.0, g.x, g.y, 0.0}, {60.0, g.x, g.y, 0.0}, {80.0, g.x + 20.0, g.y, 0.0}}));
+    SafeIntervalTable table(s, 0.5, 1.0, 0.0);
+    const double goalFree = table.cellIntervals(s.robot.goal).back().begin;
+    ASSERT_DOUBLE_EQ(goalFree, 62.5);
+    for (bool anyAngle : {false, true})
+    {
+        SearchOptions o;
+        o.anyAngle = anyAngle;
+        o.greedyTieExpansions = 0;
+        const SearchResult astar = plan(s, o, table);
+        o.greedyTieExpansions = 256;
+        const SearchResult greedy = plan(s, o, table);
+        ASSERT_EQ(astar.outcome, SearchOutcome::Solved) << astar.message;
+        ASSERT_EQ(greedy.outcome, SearchOutcome::Solved) << greedy.message;
+        EXPECT_NEAR(astar.plan.cost(), goalFree, 1e-9);
+        EXPECT_NEAR(greedy.plan.cost(), goalFree, 1e-9);
+        EXPECT_LT(greedy.expansions, 100u) << "any-angle " << anyAngle;
+        EXPECT_LT(4 * greedy.expansions, astar.expansions)
+            << "any-angle " << anyAngle << ": " << greedy.expansions << " vs " << astar.expansions;
+    }
 }
 
 TEST(SearchShortcuts, PlanArrivesWhenTheGoalBecomesFreeForGood)
