@@ -111,11 +111,16 @@ namespace ompl_aatsipp
             double Rplain;  // the same without inflate
             std::uint32_t obstacle;
         };
-        /** A section's entry in a cell's bucket, with its time window inline for the time filter. */
+        /**
+         * A section's entry in a cell's bucket, with its time window inline for the time filter,
+         * widened to floats (t0 rounded down, t1 up): a filter that keeps every section active
+         * in a span, and 12 bytes instead of 24.
+         */
         struct BucketEntry
         {
-            double t0, t1;
+            float t0, t1;
             std::uint32_t section;
+            static BucketEntry of(const Section &s, std::uint32_t id);
         };
         /** A translation from a to b and its timing, shared by every section test of one query. */
         struct Move

@@ -88,23 +88,38 @@ namespace ompl_aatsipp
             }
         cellCache_.resize(grid_.numCells());
         cellCached_.assign(grid_.numCells(), 0);
-        // The scenario's obstacles are bucketed in one go (counting, then filling one array);
-        // obstacles added later go to per-cell lists.
+        // The scenario's obstacles are bucketed in one go: each section's cells are listed once
+        // (with per-cell counts), then the entries are placed in one array by cell. Obstacles
+        // added later go to per-cell lists.
         bulk_ = true;
+        std::size_t pieces = 0;
+        for (const DynamicObstacle &o : scenario.obstacles)
+            pieces += o.waypoints.size() + 1;
+        sections_.reserve(pieces);
+        stamp_.reserve(pieces);
         for (const DynamicObstacle &o : scenario.obstacles)
             addObstacle(o);
         bulk_ = false;
         std::vector<std::uint32_t> count(grid_.numCells() + 1, 0);
-        for (const Section &sec : sections_)
-            forEachBucketOf(sec, [&](std::size_t idx) { ++count[idx + 1]; });
+        std::vector<std::uint32_t> cells, firstCell(sections_.size() + 1, 0);
+        cells.reserve(sections_.size() * 16);
+        for (std::uint32_t id = 0; id < sections_.size(); ++id)
+        {
+            forEachBucketOf(sections_[id], [&](std::size_t idx) {
+                ++count[idx + 1];
+                cells.push_back(static_cast<std::uint32_t>(idx));
+            });
+            firstCell[id + 1] = static_cast<std::uint32_t>(cells.size());
+        }
         for (std::size_t i = 1; i < count.size(); ++i)
             count[i] += count[i - 1];
         bucketStart_ = count;
         bucketEntries_.resize(count.back());
         for (std::uint32_t id = 0; id < sections_.size(); ++id)
         {
-            const Section &sec = sections_[id];
-            forEachBucketOf(sec, [&](std::size_t idx) { bucketEntries_[count[idx]++] = {sec.t0, sec.t1, id}; });
+            const BucketEntry entry = BucketEntry::of(sections_[id], id);
+            for (std::uint32_t k = firstCell[id]; k < firstCell[id + 1]; ++k)
+                bucketEntries_[count[cells[k]]++] = entry;
         }
     }
 
@@ -212,6 +227,16 @@ namespace ompl_aatsipp
             out.push_back({b - off1, e - off0});
     }
 
+    SafeIntervalTable::BucketEntry SafeIntervalTable::BucketEntry::of(const Section &s, std::uint32_t id)
+    {
+        float t0 = static_cast<float>(s.t0), t1 = static_cast<float>(s.t1);
+        if (static_cast<double>(t0) > s.t0)
+            t0 = std::nextafter(t0, -std::numeric_limits<float>::infinity());
+        if (static_cast<double>(t1) < s.t1)
+            t1 = std::nextafter(t1, std::numeric_limits<float>::infinity());
+        return {t0, t1, id};
+    }
+
     Point2 SafeIntervalTable::sectionEnd(const Section &s)
     {
         return s.v.x == 0.0 && s.v.y == 0.0 ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
@@ -252,8 +277,9 @@ namespace ompl_aatsipp
             return;  // bucketed by the constructor
         if (extra_.empty())
             extra_.resize(grid_.numCells());  // first addition after construction
+        const BucketEntry entry = BucketEntry::of(s, id);
         forEachBucketOf(s, [&](std::size_t idx) {
-            extra_[idx].push_back({s.t0, s.t1, id});
+            extra_[idx].push_back(entry);
             if (cellCached_[idx])
             {
                 cellCached_[idx] = 0;
