@@ -133,7 +133,8 @@ namespace
         Execution e;
         if (!pr.solved)
             return e;
-        const ScenarioWorkspace ws(truth ? truth : scenario);
+        // The robot is the task's; the obstacles are the truth's (a shared world, not copied per run).
+        const ScenarioWorkspace ws(truth ? truth : scenario, scenario->robot.radius);
         const ctl::PlannedPath path = toPlannedPath(pr.plan);
         ctl::MotionState initial;
         initial.position = {path.front().x, path.front().y, path.front().yaw};
@@ -390,13 +391,7 @@ int main(int argc, char **argv)
         }
         if (pr && pr->solved)
         {
-            std::shared_ptr<const Scenario> truth;
-            if (conditions[c].obstaclesExecuted)
-            {
-                auto t = std::make_shared<Scenario>(*executedWorld[a]);
-                t->robot = scenarios[i]->robot;
-                truth = t;
-            }
+            const std::shared_ptr<const Scenario> truth = conditions[c].obstaclesExecuted ? executedWorld[a] : nullptr;
             const Execution e = execute(scenarios[i], *pr, tp, truth, conditions[c].noise, static_cast<std::uint32_t>(1000 + i));
             std::lock_guard<std::mutex> lock(robustMutex);
             ++robustN[(pairing * C + c) * A + a];
