@@ -229,11 +229,16 @@ namespace ompl_aatsipp
 
     SafeIntervalTable::BucketEntry SafeIntervalTable::BucketEntry::of(const Section &s, std::uint32_t id)
     {
-        float t0 = static_cast<float>(s.t0), t1 = static_cast<float>(s.t1);
+        // Outside the float range (a conversion there is undefined) the bounds go to the
+        // largest float or to infinity, on the outer side.
+        constexpr double kMax = std::numeric_limits<float>::max();
+        constexpr float kInfF = std::numeric_limits<float>::infinity();
+        float t0 = s.t0 > kMax ? static_cast<float>(kMax) : s.t0 < -kMax ? -kInfF : static_cast<float>(s.t0);
+        float t1 = s.t1 > kMax ? kInfF : s.t1 < -kMax ? -static_cast<float>(kMax) : static_cast<float>(s.t1);
         if (static_cast<double>(t0) > s.t0)
-            t0 = std::nextafter(t0, -std::numeric_limits<float>::infinity());
+            t0 = std::nextafter(t0, -kInfF);
         if (static_cast<double>(t1) < s.t1)
-            t1 = std::nextafter(t1, std::numeric_limits<float>::infinity());
+            t1 = std::nextafter(t1, kInfF);
         return {t0, t1, id};
     }
 

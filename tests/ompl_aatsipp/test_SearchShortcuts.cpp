@@ -67,6 +67,22 @@ TEST(SearchShortcuts, WindowedEarliestDepartureEqualsTheWholeTimeline)
     EXPECT_GT(never, 100u);
 }
 
+TEST(SearchShortcuts, BucketTimesBeyondTheFloatRangeStayConservative)
+{
+    // Bucket entries keep their time windows as floats: times past the float range (valid in a
+    // scenario, any finite double is) must still find the section.
+    Scenario s = test::openRoom(6, 3, 0.5);
+    s.obstacles.push_back(test::obstacle("slow", 0.5, {{0.0, 2.5, 1.5, 0.0}, {1e39, 2.5, 1.5, 0.0}, {2e300, 5.5, 1.5, 0.0}}));
+    SafeIntervalTable table(s, 0.5, 1.0, 0.0);
+    const Cell a{1, 1}, b{2, 1};
+    for (double lo : {0.0, 1e30, 5e38, 1.5e39, 1e299})
+    {
+        const double expected = SafeIntervalTable::earliestSafeDeparture(table.edgeUnsafeDepartures(a, b), lo, kInf);
+        EXPECT_EQ(table.earliestSafeDeparture(a, b, lo, kInf), expected) << "lo " << lo;
+        EXPECT_GT(expected, lo) << "lo " << lo;  // the obstacle rests on b, then crawls away through it
+    }
+}
+
 TEST(SearchShortcuts, GridDistanceIsTheWeightedOctileDistanceOnAnOpenGrid)
 {
     const Grid g(9, 7);
