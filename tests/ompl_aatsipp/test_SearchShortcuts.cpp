@@ -199,6 +199,7 @@ TEST(SearchShortcuts, HeuristicAndGoalFreeTimeKeepSippOptimal)
         o.greedyTieExpansions = 0;
         const SearchResult plain = plan(s, o, table);
         o.gridHeuristic = true;
+        o.greedyTieExpansions = SearchOptions{}.greedyTieExpansions;  // the planner's defaults
         const SearchResult fast = plan(s, o, table);
         ASSERT_EQ(plain.outcome == SearchOutcome::Solved, fast.outcome == SearchOutcome::Solved)
             << "scenario " << sc << ": " << plain.message << " / " << fast.message;
@@ -206,6 +207,7 @@ TEST(SearchShortcuts, HeuristicAndGoalFreeTimeKeepSippOptimal)
             continue;
         ++solved;
         EXPECT_NEAR(fast.plan.cost(), plain.plan.cost(), 1e-9) << "scenario " << sc;
+        // The stronger heuristic alone, in the same order, never expands more.
         o.greedyTieExpansions = 0;
         EXPECT_LE(plan(s, o, table).expansions, plain.expansions) << "scenario " << sc;
     }
