@@ -1,6 +1,7 @@
 #include "ompl_aatsipp/AATSIPP.h"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <ompl/base/PlannerData.h>
@@ -30,6 +31,22 @@ namespace ompl_aatsipp
                 throw ompl::Exception("AATSIPP: " + std::string(name) + " must be positive and at most 1e6 (or 0 for the scenario's value), got " +
                                       std::to_string(v));
         }
+
+        // An unsigned parameter declared as a signed integer: a string "-5" is refused with its
+        // own value, not wrapped to 2^32 - 5 by the string conversion. `what` says what is valid.
+        void declareUnsignedParam(ob::ParamSet &params, const std::string &name, const std::string &what,
+                                  std::function<void(unsigned int)> set, std::function<unsigned int()> get, const std::string &range)
+        {
+            params.declareParam<long>(
+                name,
+                [name, what, set](long n) {
+                    if (n < 0 || n > static_cast<long>(std::numeric_limits<unsigned int>::max()))
+                        throw ompl::Exception("AATSIPP: " + name + " must be " + what + ", got " + std::to_string(n));
+                    set(static_cast<unsigned int>(n));
+                },
+                [get] { return static_cast<long>(get()); });
+            params[name].setRangeSuggestion(range);
+        }
     }
 
     AATSIPP::AATSIPP(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AATSIPP")
@@ -41,24 +58,17 @@ namespace ompl_aatsipp
 
         declareParam<bool>("any_angle", this, &AATSIPP::setAnyAngle, &AATSIPP::getAnyAngle, "0,1");
         declareParam<bool>("plan_for_turns", this, &AATSIPP::setPlanForTurns, &AATSIPP::getPlanForTurns, "0,1");
-        declareParam<unsigned int>("connectedness", this, &AATSIPP::setConnectedness, &AATSIPP::getConnectedness, "2:1:5");
+        declareUnsignedParam(
+            params(), "connectedness", "2..5 (2^k neighbourhood)", [this](unsigned int k) { setConnectedness(k); },
+            [this] { return getConnectedness(); }, "2:1:5");
         declareParam<double>("inflate", this, &AATSIPP::setInflate, &AATSIPP::getInflate, "0.:0.05:2.");
         declareParam<double>("acceleration", this, &AATSIPP::setAcceleration, &AATSIPP::getAcceleration, "0.:0.5:50.");
         declareParam<bool>("waive_inflation_at_ends", this, &AATSIPP::setWaiveInflationAtEnds, &AATSIPP::getWaiveInflationAtEnds,
                            "0,1");
         declareParam<bool>("grid_heuristic", this, &AATSIPP::setGridHeuristic, &AATSIPP::getGridHeuristic, "0,1");
-        // Declared as a signed integer: a string "-5" must be refused, not wrapped to 2^32 - 5.
-        params().declareParam<long>(
-            "greedy_tie_expansions",
-            [this](long n) {
-                if (n < 0 || n > std::numeric_limits<unsigned int>::max())
-                    throw ompl::Exception("AATSIPP: greedy_tie_expansions must be a number of expansions, 0 to " +
-                                          std::to_string(std::numeric_limits<unsigned int>::max()) + ", got " +
-                                          std::to_string(n));
-                setGreedyTieExpansions(static_cast<unsigned int>(n));
-            },
-            [this] { return static_cast<long>(getGreedyTieExpansions()); });
-        params()["greedy_tie_expansions"].setRangeSuggestion("0:64:65536");
+        declareUnsignedParam(
+            params(), "greedy_tie_expansions", "a number of expansions, 0 to " + std::to_string(std::numeric_limits<unsigned int>::max()),
+            [this](unsigned int n) { setGreedyTieExpansions(n); }, [this] { return getGreedyTieExpansions(); }, "0:64:65536");
         declareParam<double>("move_speed", this, &AATSIPP::setMoveSpeed, &AATSIPP::getMoveSpeed, "0.:0.1:10.");
         declareParam<double>("rotation_speed", this, &AATSIPP::setRotationSpeed, &AATSIPP::getRotationSpeed, "0.:0.1:20.");
         declareParam<double>("robot_radius", this, &AATSIPP::setRobotRadius, &AATSIPP::getRobotRadius, "0.:0.05:5.");

@@ -256,6 +256,11 @@ TEST(BadInputCatalogue, ParametersSetInCodeAreRefusedByName)
     EXPECT_EQ(messageOf([&] { planner->params().setParam("greedy_tie_expansions", "-5"); }),
               "AATSIPP: greedy_tie_expansions must be a number of expansions, 0 to 4294967295, got -5");
     EXPECT_EQ(planner->getGreedyTieExpansions(), 256u);
+    EXPECT_EQ(messageOf([&] { planner->params().setParam("connectedness", "-1"); }),
+              "AATSIPP: connectedness must be 2..5 (2^k neighbourhood), got -1");
+    EXPECT_EQ(messageOf([&] { planner->params().setParam("connectedness", "7"); }),
+              "AATSIPP: connectedness must be 2..5 (2^k neighbourhood), got 7");
+    EXPECT_EQ(planner->getConnectedness(), 2u);
     EXPECT_EQ(messageOf([&] { planner->setRotationSpeed(-2.0); }),
               "AATSIPP: rotation_speed must be positive and at most 1e6 (or 0 for the scenario's value), got -2.000000");
     EXPECT_EQ(messageOf([] { Grid(0, 5); }), "grid size must be positive, got width 0 and height 5");
