@@ -220,8 +220,36 @@ namespace
      * turn, as an application with fixed obstacles would: setup() once, then per task clear(), a new
      * problem definition and solve(). Each query's CPU time is its solve(); the first also includes setup().
      */
+    /** Same map and same obstacles (the robots may differ): one SpaceInformation serves both. */
+    bool sameWorld(const Scenario &a, const Scenario &b)
+    {
+        if (a.grid.width() != b.grid.width() || a.grid.height() != b.grid.height() || a.grid.cellSize() != b.grid.cellSize() ||
+            a.obstacles.size() != b.obstacles.size())
+            return false;
+        for (std::size_t i = 0; i < a.grid.numCells(); ++i)
+            if (a.grid.isBlocked(a.grid.cellOf(i)) != b.grid.isBlocked(b.grid.cellOf(i)))
+                return false;
+        for (std::size_t k = 0; k < a.obstacles.size(); ++k)
+        {
+            const DynamicObstacle &p = a.obstacles[k], &q = b.obstacles[k];
+            if (p.radius != q.radius || p.waypoints.size() != q.waypoints.size())
+                return false;
+            for (std::size_t w = 0; w < p.waypoints.size(); ++w)
+                if (p.waypoints[w].t != q.waypoints[w].t || p.waypoints[w].x != q.waypoints[w].x ||
+                    p.waypoints[w].y != q.waypoints[w].y)
+                    return false;
+        }
+        return true;
+    }
+
     void onePlannerTable(const std::vector<Scenario> &scenarios, const std::vector<std::string> &configs, const Options &opt)
     {
+        for (std::size_t task = 1; task < scenarios.size(); ++task)
+            if (!sameWorld(scenarios.front(), scenarios[task]))
+            {
+                std::printf("\nOne planner for all tasks: not run, task %zu has another map or other obstacles than task 0\n", task);
+                return;
+            }
         std::printf("\nOne planner per configuration for all %zu tasks (same SpaceInformation, clear() between queries; "
                     "CPU time of each solve(), the first query also with setup()):\n\n",
                     scenarios.size());
