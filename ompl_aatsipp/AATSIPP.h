@@ -97,6 +97,15 @@ namespace ompl_aatsipp
          */
         void setGreedyTieExpansions(unsigned int n) { greedyTieExpansions_ = n; }
         unsigned int getGreedyTieExpansions() const { return greedyTieExpansions_; }
+        /**
+         * @brief Seconds (>= 0, default 0.05) by which a plan may arrive later than the earliest
+         * arrival the search can still prove possible: the search ends once it holds a plan
+         * arriving no later than its least queue key plus this, so the plan arrives at most this
+         * much later than the best plan of the search space. Most searches whose goal frees only
+         * late end hundreds of expansions sooner; 0 keeps SIPP's plans exactly optimal.
+         */
+        void setArrivalTolerance(double seconds);
+        double getArrivalTolerance() const { return arrivalTolerance_; }
         /** @brief Translation speed override, m/s (> 0); 0 means the scenario's. */
         void setMoveSpeed(double v);
         double getMoveSpeed() const;
@@ -136,6 +145,7 @@ namespace ompl_aatsipp
         bool waiveAtEnds_ = true;
         bool gridHeuristic_ = true;
         unsigned int greedyTieExpansions_ = 256;
+        double arrivalTolerance_ = 0.05;
         double moveSpeed_ = 0.0;
         double rotationSpeed_ = 0.0;
         double robotRadius_ = 0.0;

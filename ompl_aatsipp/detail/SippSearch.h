@@ -31,6 +31,10 @@ namespace ompl_aatsipp::detail
         // Expansions during which states of equal queue key are taken nearest the goal first
         // (greedy toward the goal) before A*'s order (earliest g + h first); 0 = A*'s order only.
         unsigned int greedyTieExpansions = 256;
+        // Seconds by which the returned plan may arrive later than the earliest arrival the
+        // search can still prove possible: it ends once a plan arrives no later than the lowest
+        // queue key plus this (an additive bound on the plan's excess over the optimum); 0 = exact.
+        double arrivalTolerance = 0.05;
 
         MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
         bool operator==(const SearchOptions &o) const
@@ -38,7 +42,7 @@ namespace ompl_aatsipp::detail
             return anyAngle == o.anyAngle && planForTurns == o.planForTurns && connectedness == o.connectedness &&
                    moveSpeed == o.moveSpeed && rotationSpeed == o.rotationSpeed && radius == o.radius &&
                    acceleration == o.acceleration && gridHeuristic == o.gridHeuristic &&
-                   greedyTieExpansions == o.greedyTieExpansions;
+                   greedyTieExpansions == o.greedyTieExpansions && arrivalTolerance == o.arrivalTolerance;
         }
     };
 
@@ -179,6 +183,7 @@ namespace ompl_aatsipp::detail
         std::vector<Node> nodes_;
         std::vector<Candidate> candidates_;
         std::vector<QueueItem> open_;  // a binary heap (std::push_heap), re-ordered once by useAStarOrder
+        int incumbent_ = -1;           // the terminal node of least cost generated so far, -1 if none
         bool greedy_ = true;
         std::vector<int> cellNodes_;              // per cell: its latest node, -1 if none (list via nextInCell)
         std::vector<std::uint32_t> touchedCells_; // cells with nodes, reset at the next run

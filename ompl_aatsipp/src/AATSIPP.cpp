@@ -69,6 +69,8 @@ namespace ompl_aatsipp
         declareUnsignedParam(
             params(), "greedy_tie_expansions", "a number of expansions, 0 to " + std::to_string(std::numeric_limits<unsigned int>::max()),
             [this](unsigned int n) { setGreedyTieExpansions(n); }, [this] { return getGreedyTieExpansions(); }, "0:64:65536");
+        declareParam<double>("arrival_tolerance", this, &AATSIPP::setArrivalTolerance, &AATSIPP::getArrivalTolerance,
+                             "0.:0.01:1.");
         declareParam<double>("move_speed", this, &AATSIPP::setMoveSpeed, &AATSIPP::getMoveSpeed, "0.:0.1:10.");
         declareParam<double>("rotation_speed", this, &AATSIPP::setRotationSpeed, &AATSIPP::getRotationSpeed, "0.:0.1:20.");
         declareParam<double>("robot_radius", this, &AATSIPP::setRobotRadius, &AATSIPP::getRobotRadius, "0.:0.05:5.");
@@ -114,6 +116,14 @@ namespace ompl_aatsipp
                                   std::to_string(a));
         acceleration_ = a;
         tableStale_ = true;
+    }
+
+    void AATSIPP::setArrivalTolerance(double seconds)
+    {
+        if (!std::isfinite(seconds) || seconds < 0.0 || seconds > kMaxStartTime)
+            throw ompl::Exception("AATSIPP: arrival_tolerance must be a non-negative number of seconds, at most 1e9, got " +
+                                  std::to_string(seconds));
+        arrivalTolerance_ = seconds;
     }
 
     void AATSIPP::setMoveSpeed(double v)
@@ -198,6 +208,7 @@ namespace ompl_aatsipp
         options.acceleration = acceleration_;
         options.gridHeuristic = gridHeuristic_;
         options.greedyTieExpansions = greedyTieExpansions_;
+        options.arrivalTolerance = arrivalTolerance_;
         if (search_ && searchTable_ == table_.get() && *searchOptions_ == options)
             return;
         search_ = std::make_unique<detail::SippSearch>(scenario_->grid, *table_, options);

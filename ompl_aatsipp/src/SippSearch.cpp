@@ -118,6 +118,7 @@ namespace ompl_aatsipp::detail
             cellNodes_[c] = -1;
         touchedCells_.clear();
         open_.clear();
+        incumbent_ = -1;
         greedy_ = options_.greedyTieExpansions > 0;
         generated_ = 0;
         evaluated_ = 0;
@@ -184,6 +185,7 @@ namespace ompl_aatsipp::detail
             nodes_.push_back({startCell, startInterval, q.startTime, q.startHeading, q.startTime, -1, -1, false, false, true,
                               cost});
             pushItem({cost, -kInf, 0.0, 1});
+            incumbent_ = 1;
         }
 
         std::uint64_t expansions = 0;
@@ -198,8 +200,12 @@ namespace ompl_aatsipp::detail
             if (greedy_ && expansions >= options_.greedyTieExpansions)
                 useAStarOrder();
             std::pop_heap(open_.begin(), open_.end(), std::less<QueueItem>());
-            const QueueItem top = open_.back();
+            QueueItem top = open_.back();
             open_.pop_back();
+            // Every plan not found yet arrives no earlier than the least key, top.f: a plan
+            // already found within the tolerance of it is returned now.
+            if (incumbent_ >= 0 && nodes_[incumbent_].cost <= top.f + options_.arrivalTolerance + kTimeEps)
+                top.id = incumbent_;
             if (top.id < 0)
             {
                 evaluate(candidates_[static_cast<std::size_t>(-top.id - 1)]);
@@ -308,8 +314,11 @@ namespace ompl_aatsipp::detail
         if (cell == goalCell_ && lastInterval)
         {
             const double cost = g + (goalHeading_ ? turnTime(heading, *goalHeading_) : 0.0);
+            const int id = static_cast<int>(nodes_.size());
             nodes_.push_back({cell, interval, g, heading, depart, parent, -1, false, false, true, cost});
-            pushItem({cost, -kInf, 0.0, static_cast<int>(nodes_.size() - 1)});
+            pushItem({cost, -kInf, 0.0, id});
+            if (incumbent_ < 0 || cost < nodes_[incumbent_].cost)
+                incumbent_ = id;
             return;
         }
         if (dominated(cell, interval, heading, g))

@@ -256,6 +256,11 @@ TEST(BadInputCatalogue, ParametersSetInCodeAreRefusedByName)
     EXPECT_EQ(messageOf([&] { planner->params().setParam("greedy_tie_expansions", "-5"); }),
               "AATSIPP: greedy_tie_expansions must be a number of expansions, 0 to 4294967295, got -5");
     EXPECT_EQ(planner->getGreedyTieExpansions(), 256u);
+    EXPECT_EQ(messageOf([&] { planner->params().setParam("arrival_tolerance", "-0.5"); }),
+              "AATSIPP: arrival_tolerance must be a non-negative number of seconds, at most 1e9, got -0.500000");
+    EXPECT_EQ(messageOf([&] { planner->params().setParam("arrival_tolerance", "2e9"); }),
+              "AATSIPP: arrival_tolerance must be a non-negative number of seconds, at most 1e9, got 2000000000.000000");
+    EXPECT_EQ(planner->getArrivalTolerance(), 0.05);
     EXPECT_EQ(messageOf([&] { planner->params().setParam("connectedness", "-1"); }),
               "AATSIPP: connectedness must be 2..5 (2^k neighbourhood), got -1");
     EXPECT_EQ(messageOf([&] { planner->params().setParam("connectedness", "7"); }),

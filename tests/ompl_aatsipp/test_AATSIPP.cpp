@@ -58,11 +58,16 @@ TEST(AATSIPP, ParametersAreDeclaredAndRefuseBadValues)
     const Query q = solve(open(5, 5, {0, 0}, {4, 4}));
     const ob::ParamSet &p = q.planner->params();
     for (const char *name : {"any_angle", "plan_for_turns", "connectedness", "inflate", "acceleration", "waive_inflation_at_ends",
-                             "grid_heuristic", "greedy_tie_expansions", "move_speed", "rotation_speed", "robot_radius"})
+                             "grid_heuristic", "greedy_tie_expansions", "arrival_tolerance", "move_speed", "rotation_speed",
+                             "robot_radius"})
         EXPECT_TRUE(p.hasParam(name)) << name;
     EXPECT_EQ(p.getParam("greedy_tie_expansions")->getValue(), "256");
     EXPECT_TRUE(q.planner->params().setParam("greedy_tie_expansions", "0"));
     EXPECT_EQ(q.planner->getGreedyTieExpansions(), 0u);
+    EXPECT_EQ(p.getParam("arrival_tolerance")->getValue(), "0.05");
+    EXPECT_TRUE(q.planner->params().setParam("arrival_tolerance", "0"));
+    EXPECT_EQ(q.planner->getArrivalTolerance(), 0.0);
+    EXPECT_THROW(q.planner->setArrivalTolerance(std::nan("")), ompl::Exception);
     EXPECT_EQ(q.planner->getMoveSpeed(), 1.0);  // the scenario's
     EXPECT_THROW(q.planner->setConnectedness(6), ompl::Exception);
     EXPECT_THROW(q.planner->setInflate(-0.1), ompl::Exception);

@@ -197,6 +197,7 @@ TEST(SearchShortcuts, HeuristicAndGoalFreeTimeKeepSippOptimal)
         o.connectedness = 3;
         o.gridHeuristic = false;
         o.greedyTieExpansions = 0;
+        o.arrivalTolerance = 0.0;  // exact
         const SearchResult plain = plan(s, o, table);
         o.gridHeuristic = true;
         o.greedyTieExpansions = SearchOptions{}.greedyTieExpansions;  // the planner's defaults
@@ -234,6 +235,7 @@ TEST(SearchShortcuts, GreedyOrderAmongTiesKeepsSippOptimal)
         o.anyAngle = false;
         o.connectedness = 3;
         o.greedyTieExpansions = 0;
+        o.arrivalTolerance = 0.0;  // exact
         const SearchResult astar = plan(s, o, table);
         for (unsigned int budget : {1u, 16u, 256u, 1u << 30})
         {
@@ -249,6 +251,53 @@ TEST(SearchShortcuts, GreedyOrderAmongTiesKeepsSippOptimal)
     }
     EXPECT_GT(solved, 40u);
     EXPECT_GT(orderMattered, 40u);  // the orders really differ on this sample
+}
+
+TEST(SearchShortcuts, ArrivalToleranceBoundsTheDelayAndEndsTheSearchSooner)
+{
+    // The search ends once a plan arrives within the tolerance of its least queue key: the plan
+    // is at most that much later than SIPP's optimum, and the run is a prefix of the exact one
+    // (same order, earlier end), so it never expands more. Rooms as above, with an obstacle
+    // resting on the goal and leaving, so that plans often arrive just after the goal frees.
+    std::mt19937 rng(11);
+    std::size_t solved = 0, later = 0, shorter = 0;
+    for (int sc = 0; sc < 120; ++sc)
+    {
+        Scenario s = test::randomScenario(rng, 16, 11, 1.0, 0.35, 6);
+        const Point2 g = s.grid.center(s.robot.goal);
+        const double leave = std::uniform_real_distribution<double>(5.0, 30.0)(rng);
+        const double dx = std::uniform_real_distribution<double>(-10.0, 10.0)(rng);
+        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
+                                                              {leave + 10.0, g.x + dx, g.y + 10.0, 0.0}}));
+        SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
+        for (bool anyAngle : {false, true})
+        {
+            SearchOptions o;
+            o.anyAngle = anyAngle;
+            o.connectedness = 3;
+            o.arrivalTolerance = 0.0;
+            const SearchResult exact = plan(s, o, table);
+            for (double tolerance : {0.05, 0.5, 5.0})
+            {
+                o.arrivalTolerance = tolerance;
+                const SearchResult r = plan(s, o, table);
+                ASSERT_EQ(r.outcome, exact.outcome) << "scenario " << sc << " tolerance " << tolerance << ": " << r.message;
+                if (r.outcome != SearchOutcome::Solved)
+                    continue;
+                EXPECT_LE(r.expansions, exact.expansions) << "scenario " << sc << " tolerance " << tolerance;
+                // Keys never decrease along the run, so the exact run's plan arrives no earlier
+                // than the key at which this one stopped (also for any-angle plans).
+                EXPECT_GE(r.plan.cost(), exact.plan.cost() - 1e-9) << "scenario " << sc << " tolerance " << tolerance;
+                EXPECT_LE(r.plan.cost(), exact.plan.cost() + tolerance + 1e-9) << "scenario " << sc << " tolerance " << tolerance;
+                later += r.plan.cost() > exact.plan.cost() + 1e-9;
+                shorter += r.expansions < exact.expansions;
+            }
+            solved += exact.outcome == SearchOutcome::Solved;
+        }
+    }
+    EXPECT_GT(solved, 80u);
+    EXPECT_GT(later, 2u);     // the tolerance is really used: some plans arrive later (5 of 393 here)
+    EXPECT_GT(shorter, 40u);  // and searches end sooner (56 here)
 }
 
 TEST(SearchShortcuts, GreedyOrderFindsTheArrivalAtTheGoalsFreeTimeSooner)
