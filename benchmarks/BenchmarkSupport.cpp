@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <ompl/util/Exception.h>
+
 #include "ompl_aatsipp/io/AASippM.h"
 
 namespace ompl_aatsipp::bench
@@ -12,10 +14,10 @@ namespace ompl_aatsipp::bench
     const std::vector<SippConfig> &sippConfigs()
     {
         static const std::vector<SippConfig> configs = {
-            {"AATSIPP", true, true, 2, 0.0},
-            {"AA-SIPP", true, false, 2, 0.0},
-            {"SIPP", false, false, 3, 0.0},
-            {"AATSIPP inflate 0.2", true, true, 2, 0.2},
+            {"AATSIPP", true, true, 2, 0.0, {}},
+            {"AA-SIPP", true, false, 2, 0.0, {}},
+            {"SIPP", false, false, 3, 0.0, {}},
+            {"AATSIPP inflate 0.2", true, true, 2, 0.2, {}},
         };
         return configs;
     }
@@ -46,6 +48,20 @@ namespace ompl_aatsipp::bench
         for (const auto &[key, value] : params)
             if (!planner->params().setParam(key, value))
                 throw std::invalid_argument("AATSIPP refused " + std::string(key) + " = " + value);
+        for (const auto &[key, value] : cfg.params)
+        {
+            if (!planner->params().hasParam(key))
+                throw std::invalid_argument("AATSIPP has no parameter " + key);
+            try
+            {
+                if (!planner->params().setParam(key, value))
+                    throw std::invalid_argument("AATSIPP refused " + key + " = " + value);
+            }
+            catch (const ompl::Exception &e)
+            {
+                throw std::invalid_argument(e.what());
+            }
+        }
         return planner;
     }
 

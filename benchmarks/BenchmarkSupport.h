@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/SpaceInformation.h>
@@ -23,6 +24,8 @@ namespace ompl_aatsipp::bench
         bool planForTurns = true;    ///< false = AA-SIPP
         unsigned int connectedness = 2;
         double inflate = 0.0;        ///< m
+        /// further planner parameters by name (as `params().setParam`), set after the ones above
+        std::vector<std::pair<std::string, std::string>> params;
     };
 
     /** @brief AATSIPP (defaults), AA-SIPP, SIPP (8-connected) and AATSIPP inflate 0.2, in that order. */

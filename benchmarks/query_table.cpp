@@ -84,7 +84,22 @@ namespace
         std::string csv;
         std::string instances;  // folder of task_NNN.json scenarios; empty: generate
         bool onePlanner = false;  // also: one SpaceInformation and one planner per configuration for all tasks
+        std::vector<std::string> params;  // NAME=VALUE planner parameters for every configuration
     };
+
+    /** The configuration `name` with the --param settings added. */
+    bench::SippConfig configFor(const std::string &name, const Options &opt)
+    {
+        bench::SippConfig cfg = bench::sippConfig(name);
+        for (const std::string &p : opt.params)
+        {
+            const auto eq = p.find('=');
+            if (eq == std::string::npos || eq == 0)
+                throw std::invalid_argument("--param " + p + ": expected NAME=VALUE, e.g. arrival_tolerance=0");
+            cfg.params.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+        }
+        return cfg;
+    }
 
     struct QueryResult
     {
@@ -259,7 +274,7 @@ namespace
         const ob::SpaceInformationPtr si = createSpaceInformation(shared);
         for (const std::string &name : configs)
         {
-            const bench::SippConfig cfg = bench::sippConfig(name);
+            const bench::SippConfig cfg = configFor(name, opt);
             auto planner = bench::makePlanner(si, cfg);
             std::vector<double> ms, expansions;
             double first = 0.0;
@@ -316,6 +331,8 @@ int main(int argc, char **argv)
     app.add_flag("--one-planner", opt.onePlanner,
                  "also run every configuration as one planner on one SpaceInformation serving all tasks in turn "
                  "(clear() between queries): its safe-interval table and cached move windows carry over");
+    app.add_option("--param", opt.params,
+                   "NAME=VALUE: a planner parameter set by name on every configuration (repeatable), e.g. arrival_tolerance=0");
     CLI11_PARSE(app, argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
@@ -370,8 +387,8 @@ int main(int argc, char **argv)
                 for (Run &run : runs)
                     if (run.environment == env)
                     {
-                        run.queries.push_back(runQuery(scenario, si, bench::sippConfig(run.config), opt));
-                        run.breakdowns.push_back(breakdown(*scenario, si, bench::sippConfig(run.config), opt));
+                        run.queries.push_back(runQuery(scenario, si, configFor(run.config, opt), opt));
+                        run.breakdowns.push_back(breakdown(*scenario, si, configFor(run.config, opt), opt));
                     }
             }
 
