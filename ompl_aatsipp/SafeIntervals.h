@@ -139,6 +139,13 @@ namespace ompl_aatsipp
         /** Calls f(entry) for every entry of a cell's bucket. */
         template <typename F>
         void forEachEntry(std::size_t idx, F &&f) const;
+        /** Lists, for every cell of a block, the scenario's sections whose band holds it. */
+        void buildBlockBuckets(std::size_t block) const;
+        std::size_t blockOf(Cell c) const
+        {
+            return static_cast<std::size_t>(c.row / kBlock) * static_cast<std::size_t>(blockCols_) +
+                   static_cast<std::size_t>(c.col / kBlock);
+        }
         Move makeMove(Point2 a, Point2 b) const;
         /** Calls f(cell index) for every grid cell the closed segment [a, b] touches. */
         template <typename F>
@@ -161,10 +168,20 @@ namespace ompl_aatsipp
         double inflate_;
         std::uint32_t obstacleCount_ = 0;
         std::vector<Section> sections_;
-        // Per cell, the sections whose swept disk's bounding box meets it: the scenario's in one
-        // array (cell i's at [bucketStart_[i], bucketStart_[i + 1])), later additions in extra_.
-        std::vector<std::uint32_t> bucketStart_;
-        std::vector<BucketEntry> bucketEntries_;
+        // Per cell, the sections whose band (forEachCellNear around the path) holds it. The
+        // scenario's are indexed by blocks of kBlock x kBlock cells when the table is built
+        // (block i's at [blockStart_[i], blockStart_[i + 1]) of blockEntries_), and the cells'
+        // own lists are made from their block's the first time one of its cells is asked about,
+        // into cellEntries_ (cell i's: cellCount_[i] entries from cellStart_[i], kUnbuilt
+        // before); a query touches a few hundred of the cells. Later additions go to extra_.
+        static constexpr int kBlock = 4;
+        static constexpr std::uint32_t kUnbuilt = 0xffffffffu;
+        int blockCols_ = 0;
+        std::vector<std::uint32_t> blockStart_;
+        std::vector<BucketEntry> blockEntries_;
+        mutable std::vector<std::uint32_t> cellStart_, cellCount_;
+        mutable std::vector<std::pair<std::uint32_t, std::uint32_t>> blockScratch_;  // (cell in block, block entry)
+        mutable std::vector<BucketEntry> cellEntries_;
         std::vector<std::vector<BucketEntry>> extra_;
         bool bulk_ = false;
         // Cells a move between two cell centres touches, as (dcol, drow) offsets from its start,

@@ -105,37 +105,68 @@ namespace ompl_aatsipp::detail
                          pointSegmentDistance2({lo.x, hi.y}, a, b), pointSegmentDistance2({hi.x, lo.y}, a, b)});
     }
 
-    // Calls f(cell) for every cell (in or out of the grid) whose box may lie within `range`
-    // of the segment [a, b]; stops early when f returns true.
-    template <typename F>
-    bool forEachCellNear(const Grid &grid, Point2 a, Point2 b, double range, F &&f)
+    /**
+     * The band of cells within `range` of the segment [a, b], column by column: the columns
+     * [c0, c1] (in or out of the grid), and for one column the rows [rTop, rBot] (false when the
+     * column holds none). forEachCellNear walks it; the safe-interval table also asks it about
+     * single cells, and both see the same cells.
+     */
+    struct CellBand
     {
-        const double cs = grid.cellSize();
-        const double H = grid.height();
-        const double xmin = std::min(a.x, b.x) - range, xmax = std::max(a.x, b.x) + range;
-        // Clamp in double before converting: a far-away point must not overflow the int cast.
-        const auto index = [](double v, double lo, double hi) { return static_cast<int>(std::clamp(std::floor(v), lo, hi)); };
-        const int c0 = index(xmin / cs, -1.0, grid.width() + 1.0);
-        const int c1 = index(xmax / cs, -2.0, static_cast<double>(grid.width()));
-        const double dx = b.x - a.x, dy = b.y - a.y;
-        for (int col = c0; col <= c1; ++col)
+        CellBand(const Grid &grid, Point2 a, Point2 b, double range)
+          : a_(a), dx_(b.x - a.x), dy_(b.y - a.y), range_(range), cs_(grid.cellSize()), H_(grid.height())
+        {
+            const double xmin = std::min(a.x, b.x) - range, xmax = std::max(a.x, b.x) + range;
+            c0 = index(xmin / cs_, -1.0, grid.width() + 1.0);
+            c1 = index(xmax / cs_, -2.0, static_cast<double>(grid.width()));
+        }
+        bool rows(int col, int &rTop, int &rBot) const { return rows(col, col, rTop, rBot); }
+        /** The rows of the columns colFrom to colTo together (the union of theirs, or more). */
+        bool rows(int colFrom, int colTo, int &rTop, int &rBot) const
         {
             double u0 = 0.0, u1 = 1.0;
-            if (dx != 0.0)
+            if (dx_ != 0.0)
             {
-                double ua = (col * cs - range - a.x) / dx, ub = ((col + 1) * cs + range - a.x) / dx;
+                double ua = (colFrom * cs_ - range_ - a_.x) / dx_, ub = ((colTo + 1) * cs_ + range_ - a_.x) / dx_;
                 if (ua > ub)
                     std::swap(ua, ub);
                 u0 = std::max(u0, ua);
                 u1 = std::min(u1, ub);
                 if (u0 > u1)
-                    continue;
+                    return false;
             }
-            const double ya = a.y + u0 * dy, yb = a.y + u1 * dy;
-            const double ylo = std::min(ya, yb) - range, yhi = std::max(ya, yb) + range;
+            const double ya = a_.y + u0 * dy_, yb = a_.y + u1 * dy_;
+            const double ylo = std::min(ya, yb) - range_, yhi = std::max(ya, yb) + range_;
             // y = (H - row - 1) * cs .. (H - row) * cs  =>  row = H - 1 - floor(y / cs)
-            const int rTop = index(H - 1 - std::floor(yhi / cs), -1.0, H + 1.0);
-            const int rBot = index(H - 1 - std::floor(ylo / cs), -2.0, H);
+            rTop = index(H_ - 1 - std::floor(yhi / cs_), -1.0, H_ + 1.0);
+            rBot = index(H_ - 1 - std::floor(ylo / cs_), -2.0, H_);
+            return true;
+        }
+        bool contains(Cell c) const
+        {
+            int rTop, rBot;
+            return c.col >= c0 && c.col <= c1 && rows(c.col, rTop, rBot) && c.row >= rTop && c.row <= rBot;
+        }
+        int c0, c1;
+
+    private:
+        // Clamp in double before converting: a far-away point must not overflow the int cast.
+        static int index(double v, double lo, double hi) { return static_cast<int>(std::clamp(std::floor(v), lo, hi)); }
+        Point2 a_;
+        double dx_, dy_, range_, cs_, H_;
+    };
+
+    // Calls f(cell) for every cell (in or out of the grid) whose box may lie within `range`
+    // of the segment [a, b]; stops early when f returns true.
+    template <typename F>
+    bool forEachCellNear(const Grid &grid, Point2 a, Point2 b, double range, F &&f)
+    {
+        const CellBand band(grid, a, b, range);
+        for (int col = band.c0; col <= band.c1; ++col)
+        {
+            int rTop, rBot;
+            if (!band.rows(col, rTop, rBot))
+                continue;
             for (int row = rTop; row <= rBot; ++row)
                 if (f(Cell{col, row}))
                     return true;

@@ -100,27 +100,92 @@ namespace ompl_aatsipp
         for (const DynamicObstacle &o : scenario.obstacles)
             addObstacle(o);
         bulk_ = false;
-        std::vector<std::uint32_t> count(grid_.numCells() + 1, 0);
-        std::vector<std::uint32_t> cells, firstCell(sections_.size() + 1, 0);
-        cells.reserve(sections_.size() * 16);
+        // The blocks each section's band meets: per column of the band its rows, per column of
+        // blocks the union of its columns' rows (a superset of the band: the cell lists are
+        // filtered exactly later). Counted, then placed in one array by block.
+        blockCols_ = (grid_.width() + kBlock - 1) / kBlock;
+        const int blockRows = (grid_.height() + kBlock - 1) / kBlock;
+        const std::size_t numBlocks = static_cast<std::size_t>(blockCols_) * static_cast<std::size_t>(blockRows);
+        std::vector<std::uint32_t> count(numBlocks + 1, 0);
+        std::vector<std::uint32_t> blocks, firstBlock(sections_.size() + 1, 0);
+        blocks.reserve(sections_.size() * 4);
         for (std::uint32_t id = 0; id < sections_.size(); ++id)
         {
-            forEachBucketOf(sections_[id], [&](std::size_t idx) {
-                ++count[idx + 1];
-                cells.push_back(static_cast<std::uint32_t>(idx));
-            });
-            firstCell[id + 1] = static_cast<std::uint32_t>(cells.size());
+            const Section &sec = sections_[id];
+            const detail::CellBand band(grid_, sec.a, sectionEnd(sec), sec.Rplain + inflate_);
+            const int c0 = std::max(band.c0, 0), c1 = std::min(band.c1, grid_.width() - 1);
+            for (int bc = c0 / kBlock; c0 <= c1 && bc <= c1 / kBlock; ++bc)
+            {
+                int top, bottom;
+                if (!band.rows(std::max(c0, bc * kBlock), std::min(c1, bc * kBlock + kBlock - 1), top, bottom))
+                    continue;
+                top = std::max(top, 0);
+                bottom = std::min(bottom, grid_.height() - 1);
+                for (int br = top / kBlock; top <= bottom && br <= bottom / kBlock; ++br)
+                {
+                    const std::uint32_t b = static_cast<std::uint32_t>(br * blockCols_ + bc);
+                    ++count[b + 1];
+                    blocks.push_back(b);
+                }
+            }
+            firstBlock[id + 1] = static_cast<std::uint32_t>(blocks.size());
         }
         for (std::size_t i = 1; i < count.size(); ++i)
             count[i] += count[i - 1];
-        bucketStart_ = count;
-        bucketEntries_.resize(count.back());
+        blockStart_ = count;
+        blockEntries_.resize(count.back());
         for (std::uint32_t id = 0; id < sections_.size(); ++id)
         {
             const BucketEntry entry = BucketEntry::of(sections_[id], id);
-            for (std::uint32_t k = firstCell[id]; k < firstCell[id + 1]; ++k)
-                bucketEntries_[count[cells[k]]++] = entry;
+            for (std::uint32_t k = firstBlock[id]; k < firstBlock[id + 1]; ++k)
+                blockEntries_[count[blocks[k]]++] = entry;
         }
+        cellStart_.assign(grid_.numCells(), 0);
+        cellCount_.assign(grid_.numCells(), kUnbuilt);
+    }
+
+    void SafeIntervalTable::buildBlockBuckets(std::size_t block) const
+    {
+        // The cells of the block, and for each of the block's sections the band's rows in each
+        // of the block's columns: the entries forEachCellNear's walk would give these cells,
+        // in the order of the sections. Placed by cell (count, then fill) after cellEntries_.
+        const int colLo = static_cast<int>(block % static_cast<std::size_t>(blockCols_)) * kBlock;
+        const int rowLo = static_cast<int>(block / static_cast<std::size_t>(blockCols_)) * kBlock;
+        const int colHi = std::min(colLo + kBlock, grid_.width()) - 1, rowHi = std::min(rowLo + kBlock, grid_.height()) - 1;
+        std::uint32_t count[kBlock * kBlock + 1] = {};
+        blockScratch_.clear();
+        for (std::uint32_t k = blockStart_[block]; k < blockStart_[block + 1]; ++k)
+        {
+            const Section &sec = sections_[blockEntries_[k].section];
+            const detail::CellBand band(grid_, sec.a, sectionEnd(sec), sec.Rplain + inflate_);
+            for (int col = std::max(colLo, band.c0); col <= std::min(colHi, band.c1); ++col)
+            {
+                int rTop, rBot;
+                if (!band.rows(col, rTop, rBot))
+                    continue;
+                for (int row = std::max(rTop, rowLo); row <= std::min(rBot, rowHi); ++row)
+                {
+                    const auto local = static_cast<std::uint32_t>((row - rowLo) * kBlock + (col - colLo));
+                    ++count[local + 1];
+                    blockScratch_.emplace_back(local, k);
+                }
+            }
+        }
+        for (int i = 1; i <= kBlock * kBlock; ++i)
+            count[i] += count[i - 1];
+        const auto base = static_cast<std::uint32_t>(cellEntries_.size());
+        cellEntries_.resize(cellEntries_.size() + blockScratch_.size());
+        for (int row = rowLo; row <= rowHi; ++row)
+            for (int col = colLo; col <= colHi; ++col)
+            {
+                const std::size_t local = static_cast<std::size_t>((row - rowLo) * kBlock + (col - colLo));
+                const std::size_t idx = grid_.index(Cell{col, row});
+                cellStart_[idx] = base + count[local];
+                cellCount_[idx] = count[local + 1] - count[local];
+            }
+        // The scratch list is in section order within each cell, so the fill keeps that order.
+        for (const auto &[local, k] : blockScratch_)
+            cellEntries_[base + count[local]++] = blockEntries_[k];
     }
 
     void SafeIntervalTable::addObstacle(const DynamicObstacle &o)
@@ -263,8 +328,10 @@ namespace ompl_aatsipp
     template <typename F>
     void SafeIntervalTable::forEachEntry(std::size_t idx, F &&f) const
     {
-        for (std::uint32_t k = bucketStart_[idx]; k < bucketStart_[idx + 1]; ++k)
-            f(bucketEntries_[k]);
+        if (cellCount_[idx] == kUnbuilt)
+            buildBlockBuckets(blockOf(grid_.cellOf(idx)));
+        for (std::uint32_t k = cellStart_[idx], end = k + cellCount_[idx]; k < end; ++k)
+            f(cellEntries_[k]);
         if (!extra_.empty())
             for (const BucketEntry &e : extra_[idx])
                 f(e);

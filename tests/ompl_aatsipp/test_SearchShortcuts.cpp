@@ -67,6 +67,67 @@ TEST(SearchShortcuts, WindowedEarliestDepartureEqualsTheWholeTimeline)
     EXPECT_GT(never, 100u);
 }
 
+TEST(SearchShortcuts, CellListsDoNotDependOnTheOrderOfQueriesOrOfAdditions)
+{
+    // The table lists each cell's sections the first time a cell of its block is asked about:
+    // the answers must not depend on which cells come first, nor on whether an obstacle was in
+    // the scenario or added later. Grids not a multiple of the block size, long obstacle paths.
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::size_t compared = 0, unsafe = 0;
+    for (int sc = 0; sc < 10; ++sc)
+    {
+        const int w = 13 + sc % 4, h = 10 + sc % 3;
+        Scenario s = test::randomScenario(rng, w, h, 1.0, 0.35, 10);
+        Scenario first = s;
+        first.obstacles.resize(s.obstacles.size() / 2);
+        SafeIntervalTable inOrder(s, s.robot.radius, s.robot.moveSpeed, 0.1);
+        SafeIntervalTable reversed(s, s.robot.radius, s.robot.moveSpeed, 0.1);
+        SafeIntervalTable added(first, s.robot.radius, s.robot.moveSpeed, 0.1);
+        for (std::size_t i = first.obstacles.size(); i < s.obstacles.size(); ++i)
+            added.addObstacle(s.obstacles[i]);
+        std::vector<std::pair<Cell, Cell>> moves;
+        for (int k = 0; k < 200; ++k)
+        {
+            const Cell a{static_cast<int>(unit(rng) * w), static_cast<int>(unit(rng) * h)};
+            const Cell b{std::clamp(a.col + static_cast<int>(unit(rng) * 9) - 4, 0, w - 1),
+                         std::clamp(a.row + static_cast<int>(unit(rng) * 9) - 4, 0, h - 1)};
+            moves.emplace_back(a, b);
+        }
+        std::vector<std::vector<Interval>> cellsA, movesA;
+        for (const auto &[a, b] : moves)
+        {
+            cellsA.push_back(inOrder.cellIntervals(a));
+            movesA.push_back(inOrder.edgeUnsafeDepartures(a, b));
+        }
+        for (std::size_t k = moves.size(); k-- > 0;)
+        {
+            const auto &[a, b] = moves[k];
+            for (SafeIntervalTable *t : {&reversed, &added})
+            {
+                const std::vector<Interval> c = t->cellIntervals(a), m = t->edgeUnsafeDepartures(a, b);
+                ASSERT_EQ(c.size(), cellsA[k].size()) << "scenario " << sc << " cell " << a.col << "," << a.row;
+                for (std::size_t i = 0; i < c.size(); ++i)
+                {
+                    EXPECT_EQ(c[i].begin, cellsA[k][i].begin);
+                    EXPECT_EQ(c[i].end, cellsA[k][i].end);
+                }
+                ASSERT_EQ(m.size(), movesA[k].size()) << "scenario " << sc << " move " << a.col << "," << a.row << " to "
+                                                      << b.col << "," << b.row;
+                for (std::size_t i = 0; i < m.size(); ++i)
+                {
+                    EXPECT_EQ(m[i].begin, movesA[k][i].begin);
+                    EXPECT_EQ(m[i].end, movesA[k][i].end);
+                }
+                ++compared;
+                unsafe += !m.empty();
+            }
+        }
+    }
+    EXPECT_EQ(compared, 4000u);
+    EXPECT_GT(unsafe, 800u);  // the moves do meet obstacles
+}
+
 TEST(SearchShortcuts, BucketTimesBeyondTheFloatRangeStayConservative)
 {
     // Bucket entries keep their time windows as floats: times past the float range (valid in a
