@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -187,7 +188,9 @@ namespace ompl_aatsipp
         // Cells a move between two cell centres touches, as (dcol, drow) offsets from its start,
         // for every offset up to kPatternReach in each axis (the neighbourhoods and short shortcuts).
         static constexpr int kPatternReach = 3;
-        std::vector<std::vector<std::pair<int, int>>> patterns_;
+        using Patterns = std::vector<std::vector<std::pair<int, int>>>;
+        static std::shared_ptr<const Patterns> touchPatterns(double cellSize);
+        std::shared_ptr<const Patterns> patterns_;
         mutable std::vector<std::uint32_t> stamp_;
         mutable std::vector<std::uint32_t> scratch_;  // sections near the query, reused to avoid allocations
         mutable std::uint32_t stampValue_ = 0;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include "ompl_aatsipp/detail/Geometry.h"
 
@@ -53,6 +55,34 @@ namespace ompl_aatsipp
         }
     }
 
+    std::shared_ptr<const SafeIntervalTable::Patterns> SafeIntervalTable::touchPatterns(double cellSize)
+    {
+        // Cells touched by the segment between the centres of cell (0, 0) and cell (dc, dr), in
+        // cell units with rows as y (a reflection of the metric frame, which keeps distances);
+        // the same for every table of a cell size, so made once per size and shared.
+        static std::mutex mutex;
+        static std::map<double, std::shared_ptr<const Patterns>> made;
+        const std::lock_guard<std::mutex> lock(mutex);
+        std::shared_ptr<const Patterns> &known = made[cellSize];
+        if (known)
+            return known;
+        const int n = 2 * kPatternReach + 1;
+        auto patterns = std::make_shared<Patterns>(static_cast<std::size_t>(n * n));
+        for (int dc = -kPatternReach; dc <= kPatternReach; ++dc)
+            for (int dr = -kPatternReach; dr <= kPatternReach; ++dr)
+            {
+                auto &cells = (*patterns)[static_cast<std::size_t>((dc + kPatternReach) * n + dr + kPatternReach)];
+                const Point2 a{0.5, 0.5}, b{0.5 + dc, 0.5 + dr};
+                for (int c = std::min(0, dc) - 1; c <= std::max(0, dc) + 1; ++c)
+                    for (int r = std::min(0, dr) - 1; r <= std::max(0, dr) + 1; ++r)
+                        if (detail::segmentBoxDistance2(a, b, {double(c), double(r)}, {c + 1.0, r + 1.0}) <=
+                            1e-18 / (cellSize * cellSize))
+                            cells.emplace_back(c, r);
+            }
+        known = patterns;
+        return known;
+    }
+
     SafeIntervalTable::SafeIntervalTable(const Scenario &scenario, double robotRadius, double moveSpeed, double inflate)
       : SafeIntervalTable(scenario, robotRadius, MotionTiming{moveSpeed, 1.0, 0.0}, inflate)
     {
@@ -71,21 +101,7 @@ namespace ompl_aatsipp
         if (!(inflate >= 0.0) || !std::isfinite(inflate))
             throw ScenarioError("SafeIntervalTable: inflate must be non-negative and finite, got " + std::to_string(inflate));
 
-        // Cells touched by the segment between the centres of cell (0, 0) and cell (dc, dr), in
-        // cell units with rows as y (a reflection of the metric frame, which keeps distances).
-        const int n = 2 * kPatternReach + 1;
-        patterns_.resize(static_cast<std::size_t>(n * n));
-        for (int dc = -kPatternReach; dc <= kPatternReach; ++dc)
-            for (int dr = -kPatternReach; dr <= kPatternReach; ++dr)
-            {
-                auto &cells = patterns_[static_cast<std::size_t>((dc + kPatternReach) * n + dr + kPatternReach)];
-                const Point2 a{0.5, 0.5}, b{0.5 + dc, 0.5 + dr};
-                for (int c = std::min(0, dc) - 1; c <= std::max(0, dc) + 1; ++c)
-                    for (int r = std::min(0, dr) - 1; r <= std::max(0, dr) + 1; ++r)
-                        if (detail::segmentBoxDistance2(a, b, {double(c), double(r)}, {c + 1.0, r + 1.0}) <=
-                            1e-18 / (grid_.cellSize() * grid_.cellSize()))
-                            cells.emplace_back(c, r);
-            }
+        patterns_ = touchPatterns(grid_.cellSize());
         cellCache_.resize(grid_.numCells());
         cellCached_.assign(grid_.numCells(), 0);
         // The scenario's obstacles are bucketed in one go: each section's cells are listed once
@@ -420,7 +436,7 @@ namespace ompl_aatsipp
         if (std::abs(dc) > kPatternReach || std::abs(dr) > kPatternReach)
             return forEachTouchedCell(grid_.center(from), grid_.center(to), f);
         const int n = 2 * kPatternReach + 1;
-        for (const auto &[oc, orow] : patterns_[static_cast<std::size_t>((dc + kPatternReach) * n + dr + kPatternReach)])
+        for (const auto &[oc, orow] : (*patterns_)[static_cast<std::size_t>((dc + kPatternReach) * n + dr + kPatternReach)])
         {
             const Cell c{from.col + oc, from.row + orow};
             if (grid_.contains(c))
