@@ -157,6 +157,7 @@ namespace ompl_aatsipp
         void nextStamp() const;
         void sectionsNear(Point2 a, Point2 b, std::vector<std::uint32_t> &out) const;
         static void restUnsafe(const Section &s, Point2 p, std::vector<Interval> &out);
+        void unsafeAtRest(Point2 p, std::vector<Interval> &out) const;
         static void moveUnsafe(const Section &s, Point2 p, Point2 u, double duration, std::vector<Interval> &out);
         static void capsuleUnsafe(const Section &s, Point2 A, Point2 B, double off0, double off1, std::vector<Interval> &out);
         /** Appends the unsafe departures of move m that section s causes. */
@@ -205,6 +206,7 @@ namespace ompl_aatsipp
         };
         std::unordered_map<std::uint64_t, EdgeWindow> windows_;  // earliestSafeDeparture, per move
         mutable std::vector<Interval> tmp_; // ramp queries: the cruise's intervals before shifting
+        std::vector<Interval> restScratch_;  // cellIntervals: the unsafe times before the complement
     };
 }
 

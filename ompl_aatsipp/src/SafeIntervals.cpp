@@ -571,13 +571,20 @@ namespace ompl_aatsipp
 
     std::vector<Interval> SafeIntervalTable::unsafeAtRest(Point2 p) const
     {
+        std::vector<Interval> out;
+        unsafeAtRest(p, out);
+        return out;
+    }
+
+    void SafeIntervalTable::unsafeAtRest(Point2 p, std::vector<Interval> &out) const
+    {
         std::vector<std::uint32_t> &near = scratch_;
         sectionsNear(p, p, near);
-        std::vector<Interval> out;
+        out.clear();
+        out.reserve(near.size());
         for (std::uint32_t i : near)
             restUnsafe(sections_[i], p, out);
         mergeIntervals(out);
-        return out;
     }
 
     SafeIntervalTable::Move SafeIntervalTable::makeMove(Point2 a, Point2 b) const
@@ -663,6 +670,8 @@ namespace ompl_aatsipp
                 B = std::max(B, w.B);
             }
             nextStamp();
+            if (w.unsafe.capacity() == 0)
+                w.unsafe.reserve(4);  // most moves meet a few sections: one allocation, not three
             const std::size_t before = w.unsafe.size();
             forEachTouchedCell(from, to, [&](std::size_t idx) {
                 forEachEntry(idx, [&](const BucketEntry &e) {
@@ -698,8 +707,10 @@ namespace ompl_aatsipp
         if (cellCached_[idx])
             return cellCache_[idx];
         std::vector<Interval> &safe = cellCache_[idx];
+        unsafeAtRest(grid_.center(c), restScratch_);
+        safe.reserve(restScratch_.size() + 1);
         double cur = 0.0;
-        for (const Interval &u : unsafeAtRest(grid_.center(c)))
+        for (const Interval &u : restScratch_)
         {
             if (u.begin - cur > kMinLength)
                 safe.push_back({cur, u.begin});
