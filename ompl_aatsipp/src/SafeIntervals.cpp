@@ -670,8 +670,6 @@ namespace ompl_aatsipp
                 B = std::max(B, w.B);
             }
             nextStamp();
-            if (w.unsafe.capacity() == 0)
-                w.unsafe.reserve(4);  // most moves meet a few sections: one allocation, not three
             const std::size_t before = w.unsafe.size();
             forEachTouchedCell(from, to, [&](std::size_t idx) {
                 forEachEntry(idx, [&](const BucketEntry &e) {
