@@ -32,9 +32,10 @@ namespace ompl_aatsipp
      *   are open intervals: the projection on the departure axis of the intersection of two
      *   convex sets (the obstacle section's time window and the collision ellipse) in
      *   (departure, elapsed) coordinates, whose extremes are among a few closed-form candidates.
-     * Obstacle sections are bucketed by the cells they come near, so a query only looks at
-     * sections that can matter. Cell intervals and each move's examined span are cached; the
-     * table is not thread-safe.
+     * Obstacle sections are bucketed by the cells they come near (indexed by blocks of cells
+     * when the table is built, listed per cell the first time a block is asked about), so a
+     * query only looks at sections that can matter. Cell intervals and each move's examined
+     * span are cached; the table is not thread-safe, not even its const queries.
      */
     class SafeIntervalTable
     {
