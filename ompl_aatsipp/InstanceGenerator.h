@@ -22,6 +22,7 @@ namespace ompl_aatsipp
         /** Settings the obstacles are planned with (they move like the robot: turns in place). */
         PlannerSettings obstacleSettings;
         double timeLimit = 60.0;  ///< s, for planning the obstacles
+        double arrivalTolerance = 0.05;  ///< s, PrioritizedOptions::arrivalTolerance for the obstacles
         /** Called with the number of obstacles fixed so far and the number wanted, after each batch. */
         std::function<void(std::size_t done, std::size_t total)> progress;
     };

@@ -33,6 +33,8 @@ namespace ompl_aatsipp
         unsigned int maxTries = 10;
         double timeLimit = 60.0;         ///< s, wall time for the whole query
         double startSafeInterval = 0.0;  ///< s, start cells of robots not yet planned are reserved during [0, this]
+        /** s (>= 0): each robot's plan may arrive this much later than the best its search can prove (AATSIPP's arrival_tolerance). */
+        double arrivalTolerance = 0.05;
         PlannerSettings settings;        ///< any-angle, turns, connectedness, inflate
     };
 

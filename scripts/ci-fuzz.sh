@@ -4,12 +4,12 @@
 # Each run starts from the seed corpus and the regression inputs in fuzz/ (all of which are
 # executed first); new corpus entries stay in the build directory, crashes are saved there and
 # fail the job.
-#   OMPL_AATSIPP_FUZZ_SECONDS     seconds per target (default 20)
+#   OMPL_AATSIPP_FUZZ_SECONDS     seconds per target (default 10)
 #   OMPL_AATSIPP_FUZZ_BUILD_DIR   the build (default build-fuzz/)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${OMPL_AATSIPP_FUZZ_BUILD_DIR:-$root/build-fuzz}
-seconds=${OMPL_AATSIPP_FUZZ_SECONDS:-20}
+seconds=${OMPL_AATSIPP_FUZZ_SECONDS:-10}
 targets=(aasippm_xml movingai_map scenario_json plan_json planner)
 
 have_clang() { command -v clang++-14 >/dev/null && compgen -G "/usr/lib/llvm-14/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null; }

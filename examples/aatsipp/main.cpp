@@ -49,6 +49,7 @@ namespace
         std::optional<unsigned int> connectedness;
         std::optional<double> inflate;
         std::optional<double> acceleration;
+        std::optional<double> arrivalTolerance;
         bool trackingAware = false;
         double timeLimit = 10.0;
     };
@@ -79,6 +80,8 @@ namespace
         cmd->add_option("--inflate", p.inflate, "extra clearance from dynamic obstacles, m; default: the scenario's");
         cmd->add_option("--acceleration", p.acceleration,
                         "acceleration-aware timing, m/s^2: every action timed as the controller commands it (0 = instantaneous)");
+        cmd->add_option("--arrival-tolerance", p.arrivalTolerance,
+                        "s: the plan may arrive this much later than the best the search can prove (0 = exact); default 0.05");
         cmd->add_option("--time-limit", p.timeLimit, "planning time limit, s")->capture_default_str();
     }
 
@@ -142,6 +145,8 @@ namespace
             planner->setInflate(*p.inflate);
         if (p.acceleration)
             planner->setAcceleration(*p.acceleration);
+        if (p.arrivalTolerance)
+            planner->setArrivalTolerance(*p.arrivalTolerance);
         planner->setProblemDefinition(pdef);
         planner->setup();
 
@@ -304,6 +309,9 @@ int main(int argc, char **argv)
     genCmd->add_option("--seed", gen.seed, "random seed")->capture_default_str();
     genCmd->add_option("--obstacles", gen.numObstacles, "number of dynamic obstacles")->capture_default_str();
     genCmd->add_option("--tasks", gen.numTasks, "number of robot tasks")->capture_default_str();
+    genCmd->add_option("--arrival-tolerance", gen.arrivalTolerance,
+                       "s: each obstacle's plan may arrive this much later than the best its search can prove (0 = exact)")
+        ->capture_default_str();
     genCmd->add_option("--output", genDir, "folder for task_NNN.json scenarios")->required();
     genCmd->add_flag("--xml", genXml, "also write each task as an AA-SIPP-m all-in-one task_NNN.xml");
 

@@ -54,6 +54,7 @@ namespace ompl_aatsipp
         po.settings = options.obstacleSettings;
         po.reorderOnFailure = false;
         po.timeLimit = options.timeLimit;
+        po.arrivalTolerance = options.arrivalTolerance;
         while (set.obstacles.size() < options.numObstacles)
         {
             // Fresh obstacles are planned among the ones already fixed; failures are dropped and redrawn.

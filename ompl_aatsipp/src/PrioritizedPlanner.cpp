@@ -6,6 +6,8 @@
 #include <memory>
 #include <numeric>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "ompl_aatsipp/SafeIntervals.h"
 #include "ompl_aatsipp/detail/Geometry.h"
@@ -25,6 +27,9 @@ namespace ompl_aatsipp
     PrioritizedResult planPrioritized(const Grid &grid, const std::vector<DynamicObstacle> &obstacles,
                                       const std::vector<RobotTask> &tasks, const PrioritizedOptions &options)
     {
+        if (!(options.arrivalTolerance >= 0.0) || !std::isfinite(options.arrivalTolerance))
+            throw std::invalid_argument("planPrioritized: PrioritizedOptions.arrivalTolerance must be a non-negative number of seconds, got " +
+                                        std::to_string(options.arrivalTolerance));
         using Clock = std::chrono::steady_clock;
         const auto begin = Clock::now();
         const auto deadline = begin + std::chrono::duration<double>(options.timeLimit);
@@ -102,6 +107,7 @@ namespace ompl_aatsipp
                 so.moveSpeed = r.moveSpeed;
                 so.rotationSpeed = r.rotationSpeed;
                 so.radius = r.radius;
+                so.arrivalTolerance = options.arrivalTolerance;
                 detail::SippSearch search(grid, *use, so);
                 const detail::SearchResult sr = search.run({r.start, 0.0, r.startHeading, r.goal, r.goalHeading},
                                                            [&] { return Clock::now() > deadline; });

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <set>
 
 #include "ompl_aatsipp/PlanVerifier.h"
@@ -63,6 +66,58 @@ TEST(PrioritizedPlanner, FleetIsPairwiseCollisionFree)
         const VerificationReport v = verifyPlan(s, *r.plans[i]);
         EXPECT_TRUE(v.valid) << "robot " << i << ": " << (v.violations.empty() ? "" : v.violations.front());
     }
+}
+
+TEST(PrioritizedPlanner, ArrivalToleranceKeepsTheFleetCollisionFreeAndBadValuesAreRefused)
+{
+    // With an exact search and with a generous tolerance, every plan is verified against all
+    // the others; the tolerant fleet's arrivals may be later, each by at most the tolerance
+    // only for the first robot (later robots meet different obstacles), so only validity and
+    // the first robot's bound are checked.
+    const Grid g = shelves(40, 26);
+    const auto tasks = randomTasks(g, 30, 5);
+    for (double tolerance : {0.0, 1.0})
+    {
+        PrioritizedOptions opt;
+        opt.arrivalTolerance = tolerance;
+        const PrioritizedResult r = planPrioritized(g, {}, tasks, opt);
+        ASSERT_TRUE(r.allSolved()) << "tolerance " << tolerance << ": " << r.solved << " of " << tasks.size();
+        for (std::size_t i = 0; i < tasks.size(); ++i)
+        {
+            Scenario s;
+            s.grid = g;
+            s.robot = tasks[i].robot;
+            for (std::size_t j = 0; j < tasks.size(); ++j)
+                if (j != i)
+                    s.obstacles.push_back(asObstacle(tasks[j].id, tasks[j].robot.radius, *r.plans[j]));
+            const VerificationReport v = verifyPlan(s, *r.plans[i]);
+            EXPECT_TRUE(v.valid) << "tolerance " << tolerance << " robot " << i << ": "
+                                 << (v.violations.empty() ? "" : v.violations.front());
+        }
+    }
+    PrioritizedOptions exact, tolerant;
+    exact.arrivalTolerance = 0.0;
+    tolerant.arrivalTolerance = 1.0;
+    const std::vector<RobotTask> first(tasks.begin(), tasks.begin() + 1);
+    const double a = planPrioritized(g, {}, first, exact).plans[0]->cost();
+    const double b = planPrioritized(g, {}, first, tolerant).plans[0]->cost();
+    EXPECT_GE(b, a - 1e-9);
+    EXPECT_LE(b, a + 1.0 + 1e-9);
+
+    PrioritizedOptions bad;
+    bad.arrivalTolerance = -0.1;
+    try
+    {
+        planPrioritized(g, {}, tasks, bad);
+        ADD_FAILURE() << "a negative tolerance was accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_EQ(std::string(e.what()),
+                  "planPrioritized: PrioritizedOptions.arrivalTolerance must be a non-negative number of seconds, got -0.100000");
+    }
+    bad.arrivalTolerance = std::nan("");
+    EXPECT_THROW(planPrioritized(g, {}, tasks, bad), std::invalid_argument);
 }
 
 TEST(PrioritizedPlanner, OrdersAreDeterministicForASeed)
