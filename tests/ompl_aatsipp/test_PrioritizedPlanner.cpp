@@ -45,6 +45,23 @@ namespace
         }
         return tasks;
     }
+
+    // Every robot's plan passes the verifier with the other robots' plans as its obstacles.
+    void expectEachPlanValidAmongTheOthers(const Grid &g, const std::vector<RobotTask> &tasks, const PrioritizedResult &r,
+                                           const std::string &label)
+    {
+        for (std::size_t i = 0; i < tasks.size(); ++i)
+        {
+            Scenario s;
+            s.grid = g;
+            s.robot = tasks[i].robot;
+            for (std::size_t j = 0; j < tasks.size(); ++j)
+                if (j != i)
+                    s.obstacles.push_back(asObstacle(tasks[j].id, tasks[j].robot.radius, *r.plans[j]));
+            const VerificationReport v = verifyPlan(s, *r.plans[i]);
+            EXPECT_TRUE(v.valid) << label << "robot " << i << ": " << (v.violations.empty() ? "" : v.violations.front());
+        }
+    }
 }
 
 TEST(PrioritizedPlanner, FleetIsPairwiseCollisionFree)
@@ -55,17 +72,7 @@ TEST(PrioritizedPlanner, FleetIsPairwiseCollisionFree)
     opt.settings.connectedness = 3;
     const PrioritizedResult r = planPrioritized(g, {}, tasks, opt);
     ASSERT_TRUE(r.allSolved()) << r.solved << " of " << tasks.size();
-    for (std::size_t i = 0; i < tasks.size(); ++i)
-    {
-        Scenario s;
-        s.grid = g;
-        s.robot = tasks[i].robot;
-        for (std::size_t j = 0; j < tasks.size(); ++j)
-            if (j != i)
-                s.obstacles.push_back(asObstacle(tasks[j].id, tasks[j].robot.radius, *r.plans[j]));
-        const VerificationReport v = verifyPlan(s, *r.plans[i]);
-        EXPECT_TRUE(v.valid) << "robot " << i << ": " << (v.violations.empty() ? "" : v.violations.front());
-    }
+    expectEachPlanValidAmongTheOthers(g, tasks, r, "");
 }
 
 TEST(PrioritizedPlanner, ArrivalToleranceKeepsTheFleetCollisionFreeAndBadValuesAreRefused)
@@ -82,18 +89,7 @@ TEST(PrioritizedPlanner, ArrivalToleranceKeepsTheFleetCollisionFreeAndBadValuesA
         opt.arrivalTolerance = tolerance;
         const PrioritizedResult r = planPrioritized(g, {}, tasks, opt);
         ASSERT_TRUE(r.allSolved()) << "tolerance " << tolerance << ": " << r.solved << " of " << tasks.size();
-        for (std::size_t i = 0; i < tasks.size(); ++i)
-        {
-            Scenario s;
-            s.grid = g;
-            s.robot = tasks[i].robot;
-            for (std::size_t j = 0; j < tasks.size(); ++j)
-                if (j != i)
-                    s.obstacles.push_back(asObstacle(tasks[j].id, tasks[j].robot.radius, *r.plans[j]));
-            const VerificationReport v = verifyPlan(s, *r.plans[i]);
-            EXPECT_TRUE(v.valid) << "tolerance " << tolerance << " robot " << i << ": "
-                                 << (v.violations.empty() ? "" : v.violations.front());
-        }
+        expectEachPlanValidAmongTheOthers(g, tasks, r, "tolerance " + std::to_string(tolerance) + " ");
     }
     PrioritizedOptions exact, tolerant;
     exact.arrivalTolerance = 0.0;
