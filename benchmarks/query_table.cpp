@@ -124,7 +124,7 @@ namespace
 
     struct Run
     {
-        std::string config;
+        bench::SippConfig cfg;  // with the --param settings
         std::string environment;
         std::vector<QueryResult> queries;
         std::vector<Breakdown> breakdowns;
@@ -372,7 +372,7 @@ int main(int argc, char **argv)
         std::vector<double> setupSeconds;
         for (const std::string &config : opt.configs)
             for (const std::string &env : environments)
-                runs.push_back({bench::sippConfig(config).name, env, {}, {}});
+                runs.push_back({configFor(config, opt), env, {}, {}});
         for (std::size_t task = 0; task < scenarios.size(); ++task)
             for (const std::string &env : environments)
             {
@@ -387,8 +387,8 @@ int main(int argc, char **argv)
                 for (Run &run : runs)
                     if (run.environment == env)
                     {
-                        run.queries.push_back(runQuery(scenario, si, configFor(run.config, opt), opt));
-                        run.breakdowns.push_back(breakdown(*scenario, si, configFor(run.config, opt), opt));
+                        run.queries.push_back(runQuery(scenario, si, run.cfg, opt));
+                        run.breakdowns.push_back(breakdown(*scenario, si, run.cfg, opt));
                     }
             }
 
@@ -413,7 +413,7 @@ int main(int argc, char **argv)
             const auto solved = std::count_if(run.queries.begin(), run.queries.end(), [](const QueryResult &r) { return r.solved; });
             const auto verified = std::count_if(run.queries.begin(), run.queries.end(), [](const QueryResult &r) { return r.verified; });
             std::printf("| %s | %s | %ld/%zu | %ld | %.3f | %.3f | %.3f | %.3f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |\n",
-                        run.config.c_str(), run.environment.c_str(), static_cast<long>(solved), run.queries.size(),
+                        run.cfg.name.c_str(), run.environment.c_str(), static_cast<long>(solved), run.queries.size(),
                         static_cast<long>(verified), bench::quantile(ms, 0.5), bench::quantile(ms, 0.9), bench::quantile(ms, 1.0),
                         bench::quantile(wall, 0.5), bench::quantile(ex, 0.5),
                         bench::quantile(ex, 0.9), bench::quantile(ex, 1.0), bench::quantile(kib, 0.5), bench::quantile(kib, 0.9),
@@ -430,7 +430,7 @@ int main(int argc, char **argv)
                     v.push_back(b.*m);
                 return bench::quantile(v, 0.5);
             };
-            std::printf("| %s | %s | %.3f | %.3f | %.3f |\n", run.config.c_str(), run.environment.c_str(),
+            std::printf("| %s | %s | %.3f | %.3f | %.3f |\n", run.cfg.name.c_str(), run.environment.c_str(),
                         1e3 * median(&Breakdown::table), 1e3 * median(&Breakdown::cold), 1e3 * median(&Breakdown::warm));
         }
 
@@ -450,7 +450,7 @@ int main(int argc, char **argv)
                     if (dyn.queries[q].solved && stat.queries[q].solved)
                         costRatio.push_back(dyn.queries[q].cost / stat.queries[q].cost);
                 }
-                std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.4f |\n", dyn.config.c_str(),
+                std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.4f |\n", dyn.cfg.name.c_str(),
                             bench::quantile(dynMs, 0.5) / bench::quantile(statMs, 0.5), bench::quantile(ratio, 0.5),
                             bench::quantile(ratio, 0.9), bench::quantile(ratio, 1.0), bench::quantile(costRatio, 0.5));
             }
@@ -469,7 +469,7 @@ int main(int argc, char **argv)
                 for (std::size_t q = 0; q < run.queries.size(); ++q)
                 {
                     const QueryResult &r = run.queries[q];
-                    out << run.config << ',' << run.environment << ',' << q << ',' << r.solved << ',' << r.verified << ','
+                    out << run.cfg.name << ',' << run.environment << ',' << q << ',' << r.solved << ',' << r.verified << ','
                         << r.seconds << ',' << r.wallSeconds << ',' << r.cost << ',' << r.expansions << ',' << r.generated << ',' << r.peakHeap << '\n';
                 }
         }
