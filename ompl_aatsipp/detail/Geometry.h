@@ -108,8 +108,8 @@ namespace ompl_aatsipp::detail
     /**
      * The band of cells within `range` of the segment [a, b], column by column: the columns
      * [c0, c1] (in or out of the grid), and for one column the rows [rTop, rBot] (false when the
-     * column holds none). forEachCellNear walks it; the safe-interval table also asks it about
-     * single cells, and both see the same cells.
+     * column holds none). forEachCellNear walks it; the safe-interval table walks it over one
+     * block of cells at a time, and both see the same cells.
      */
     struct CellBand
     {
@@ -141,11 +141,6 @@ namespace ompl_aatsipp::detail
             rTop = index(H_ - 1 - std::floor(yhi / cs_), -1.0, H_ + 1.0);
             rBot = index(H_ - 1 - std::floor(ylo / cs_), -2.0, H_);
             return true;
-        }
-        bool contains(Cell c) const
-        {
-            int rTop, rBot;
-            return c.col >= c0 && c.col <= c1 && rows(c.col, rTop, rBot) && c.row >= rTop && c.row <= rBot;
         }
         int c0, c1;
 

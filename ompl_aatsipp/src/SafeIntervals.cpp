@@ -104,8 +104,7 @@ namespace ompl_aatsipp
         patterns_ = touchPatterns(grid_.cellSize());
         cellCache_.resize(grid_.numCells());
         cellCached_.assign(grid_.numCells(), 0);
-        // The scenario's obstacles are bucketed in one go: each section's cells are listed once
-        // (with per-cell counts), then the entries are placed in one array by cell. Obstacles
+        // The scenario's obstacles are indexed in one go, by blocks of cells (below); obstacles
         // added later go to per-cell lists.
         bulk_ = true;
         std::size_t pieces = 0;
@@ -117,8 +116,8 @@ namespace ompl_aatsipp
             addObstacle(o);
         bulk_ = false;
         // The blocks each section's band meets: per column of the band its rows, per column of
-        // blocks the union of its columns' rows (a superset of the band: the cell lists are
-        // filtered exactly later). Counted, then placed in one array by block.
+        // blocks the union of its columns' rows (a superset of the band: buildBlockBuckets
+        // walks the band exactly). Counted, then placed in one array by block.
         blockCols_ = (grid_.width() + kBlock - 1) / kBlock;
         const int blockRows = (grid_.height() + kBlock - 1) / kBlock;
         const std::size_t numBlocks = static_cast<std::size_t>(blockCols_) * static_cast<std::size_t>(blockRows);
