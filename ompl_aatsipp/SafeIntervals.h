@@ -122,8 +122,16 @@ namespace ompl_aatsipp
         {
             float t0, t1;
             std::uint32_t section;
-            static BucketEntry of(const Section &s, std::uint32_t id);
+            static BucketEntry of(const Section &s, std::uint32_t id) { return of(s.t0, s.t1, id); }
+            static BucketEntry of(double t0, double t1, std::uint32_t id);
         };
+        /**
+         * The entry of section `id` in cell idx's list: its time window cut to the times the
+         * obstacle's centre is within the band's distance of the cell (of its centre, plus half
+         * the cell's diagonal), when the robot anywhere in the cell could be touched. A long
+         * straight move passes each cell in a few seconds, and time queries skip it otherwise.
+         */
+        BucketEntry cellEntry(std::uint32_t id, std::size_t idx) const;
         /** A translation from a to b and its timing, shared by every section test of one query. */
         struct Move
         {
@@ -141,6 +149,9 @@ namespace ompl_aatsipp
         /** Calls f(entry) for every entry of a cell's bucket. */
         template <typename F>
         void forEachEntry(std::size_t idx, F &&f) const;
+        /** Calls f(entry) for exactly the entries of a cell's bucket whose time window meets [A, B]. */
+        template <typename F>
+        void forEachEntryMeeting(std::size_t idx, double A, double B, F &&f) const;
         /** Lists, for every cell of a block, the scenario's sections whose band holds it. */
         void buildBlockBuckets(std::size_t block) const;
         std::size_t blockOf(Cell c) const
@@ -176,7 +187,8 @@ namespace ompl_aatsipp
         // (block i's at [blockStart_[i], blockStart_[i + 1]) of blockEntries_), and the cells'
         // own lists are made from their block's the first time one of its cells is asked about,
         // into cellEntries_ (cell i's: cellCount_[i] entries from cellStart_[i], kUnbuilt
-        // before); a query touches a few hundred of the cells. Later additions go to extra_.
+        // before, the first cellLong_[i] of them long); a query touches a few hundred of the
+        // cells. Later additions go to extra_.
         static constexpr int kBlock = 4;
         static constexpr std::uint32_t kUnbuilt = 0xffffffffu;
         int blockCols_ = 0;
@@ -185,7 +197,24 @@ namespace ompl_aatsipp
         mutable std::vector<std::uint32_t> cellStart_, cellCount_;
         mutable std::vector<std::pair<std::uint32_t, std::uint32_t>> blockScratch_;  // (cell in block, block entry)
         mutable std::vector<BucketEntry> cellEntries_;
-        std::vector<std::vector<BucketEntry>> extra_;
+        mutable std::vector<std::uint32_t> cellLong_;
+        // Every cell list holds its long entries (time windows longer than kShortSpan: long
+        // rests, parked obstacles) first, in any order, then the short ones sorted
+        // by t0, so a query for a span of time [A, B] binary-searches the first short entry that
+        // can still be active at A (t0 >= A - kShortSpan) and stops at the first one beginning
+        // after B: a few entries instead of every section that ever passes the cell.
+        static constexpr double kShortSpan = 4.0;  // s
+        static bool isLong(const BucketEntry &e);
+        /** Sorts a cell list as described above; returns its number of long entries. */
+        static std::uint32_t arrange(BucketEntry *begin, BucketEntry *end);
+        template <typename F>
+        static void visitMeeting(const BucketEntry *begin, std::uint32_t longs, std::uint32_t count, double A, double B, F &&f);
+        struct ExtraList
+        {
+            std::vector<BucketEntry> entries;  // arranged as the cell lists
+            std::uint32_t longs = 0;
+        };
+        std::vector<ExtraList> extra_;
         bool bulk_ = false;
         // Cells a move between two cell centres touches, as (dcol, drow) offsets from its start,
         // for every offset up to kPatternReach in each axis (the neighbourhoods and short shortcuts).

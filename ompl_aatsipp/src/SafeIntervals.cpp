@@ -157,13 +157,15 @@ namespace ompl_aatsipp
         }
         cellStart_.assign(grid_.numCells(), 0);
         cellCount_.assign(grid_.numCells(), kUnbuilt);
+        cellLong_.assign(grid_.numCells(), 0);
     }
 
     void SafeIntervalTable::buildBlockBuckets(std::size_t block) const
     {
         // The cells of the block, and for each of the block's sections the band's rows in each
-        // of the block's columns: the entries forEachCellNear's walk would give these cells,
-        // in the order of the sections. Placed by cell (count, then fill) after cellEntries_.
+        // of the block's columns: the sections forEachCellNear's walk would give these cells.
+        // Placed by cell (count, then fill) after cellEntries_, each with its window for the
+        // cell, then each cell's list arranged (long entries, then short ones by time).
         const int colLo = static_cast<int>(block % static_cast<std::size_t>(blockCols_)) * kBlock;
         const int rowLo = static_cast<int>(block / static_cast<std::size_t>(blockCols_)) * kBlock;
         const int colHi = std::min(colLo + kBlock, grid_.width()) - 1, rowHi = std::min(rowLo + kBlock, grid_.height()) - 1;
@@ -198,9 +200,46 @@ namespace ompl_aatsipp
                 cellStart_[idx] = base + count[local];
                 cellCount_[idx] = count[local + 1] - count[local];
             }
-        // The scratch list is in section order within each cell, so the fill keeps that order.
         for (const auto &[local, k] : blockScratch_)
-            cellEntries_[base + count[local]++] = blockEntries_[k];
+        {
+            const std::size_t idx = grid_.index(Cell{colLo + static_cast<int>(local) % kBlock, rowLo + static_cast<int>(local) / kBlock});
+            cellEntries_[base + count[local]++] = cellEntry(blockEntries_[k].section, idx);
+        }
+        for (int row = rowLo; row <= rowHi; ++row)
+            for (int col = colLo; col <= colHi; ++col)
+            {
+                const std::size_t idx = grid_.index(Cell{col, row});
+                BucketEntry *first = cellEntries_.data() + cellStart_[idx];
+                cellLong_[idx] = arrange(first, first + cellCount_[idx]);
+            }
+    }
+
+    bool SafeIntervalTable::isLong(const BucketEntry &e)
+    {
+        return !(static_cast<double>(e.t1) - static_cast<double>(e.t0) <= kShortSpan);
+    }
+
+    std::uint32_t SafeIntervalTable::arrange(BucketEntry *begin, BucketEntry *end)
+    {
+        BucketEntry *shortBegin = std::partition(begin, end, isLong);
+        std::sort(shortBegin, end, [](const BucketEntry &x, const BucketEntry &y) { return x.t0 < y.t0; });
+        return static_cast<std::uint32_t>(shortBegin - begin);
+    }
+
+    template <typename F>
+    void SafeIntervalTable::visitMeeting(const BucketEntry *begin, std::uint32_t longs, std::uint32_t count, double A, double B, F &&f)
+    {
+        for (const BucketEntry *e = begin, *end = begin + longs; e < end; ++e)
+            if (!(e->t1 < A || e->t0 > B))
+                f(*e);
+        // A short entry beginning before A - kShortSpan has ended before A (the margin covers
+        // the rounding of the span's difference).
+        const BucketEntry *end = begin + count;
+        const double from = A - (kShortSpan + 1e-3);
+        const BucketEntry *e = std::partition_point(begin + longs, end, [&](const BucketEntry &x) { return x.t0 < from; });
+        for (; e < end && !(e->t0 > B); ++e)
+            if (!(e->t1 < A))
+                f(*e);
     }
 
     void SafeIntervalTable::addObstacle(const DynamicObstacle &o)
@@ -307,17 +346,41 @@ namespace ompl_aatsipp
             out.push_back({b - off1, e - off0});
     }
 
-    SafeIntervalTable::BucketEntry SafeIntervalTable::BucketEntry::of(const Section &s, std::uint32_t id)
+    SafeIntervalTable::BucketEntry SafeIntervalTable::cellEntry(std::uint32_t id, std::size_t idx) const
+    {
+        const Section &s = sections_[id];
+        if ((s.v.x == 0.0 && s.v.y == 0.0) || !std::isfinite(s.t0) || !std::isfinite(s.t1))
+            return BucketEntry::of(s, id);
+        // Along the path a -> end as a fraction u of the section (well scaled whatever the
+        // speed), the stretch within the band's distance of the cell (the full inflation,
+        // whatever waiveInflation does), a little wider for rounding; a path that never comes
+        // that near keeps an empty window, one too short to tell keeps the section's.
+        const Point2 path = detail::sub(sectionEnd(s), s.a);
+        if (path.x == 0.0 && path.y == 0.0)
+            return BucketEntry::of(s, id);
+        const double reach = s.Rplain + inflate_ + 0.5 * std::sqrt(2.0) * grid_.cellSize() + 1e-6;
+        double u1, u2;
+        if (!crossing(detail::sub(s.a, grid_.center(grid_.cellOf(idx))), path, reach * reach, u1, u2))
+            return BucketEntry::of(kInf, -kInf, id);
+        if (u2 <= 0.0 || u1 >= 1.0)
+            return BucketEntry::of(kInf, -kInf, id);
+        const double T = s.t1 - s.t0;
+        const double b = u1 <= 0.0 ? s.t0 : s.t0 + u1 * T, e = u2 >= 1.0 ? s.t1 : s.t0 + u2 * T;
+        const double margin = 1e-9 * (1.0 + std::abs(s.t0) + std::abs(s.t1));
+        return BucketEntry::of(std::max(s.t0, b - margin), std::min(s.t1, e + margin), id);
+    }
+
+    SafeIntervalTable::BucketEntry SafeIntervalTable::BucketEntry::of(double t0in, double t1in, std::uint32_t id)
     {
         // Outside the float range (a conversion there is undefined) the bounds go to the
         // largest float or to infinity, on the outer side.
         constexpr double kMax = std::numeric_limits<float>::max();
         constexpr float kInfF = std::numeric_limits<float>::infinity();
-        float t0 = s.t0 > kMax ? static_cast<float>(kMax) : s.t0 < -kMax ? -kInfF : static_cast<float>(s.t0);
-        float t1 = s.t1 > kMax ? kInfF : s.t1 < -kMax ? -static_cast<float>(kMax) : static_cast<float>(s.t1);
-        if (static_cast<double>(t0) > s.t0)
+        float t0 = t0in > kMax ? static_cast<float>(kMax) : t0in < -kMax ? -kInfF : static_cast<float>(t0in);
+        float t1 = t1in > kMax ? kInfF : t1in < -kMax ? -static_cast<float>(kMax) : static_cast<float>(t1in);
+        if (static_cast<double>(t0) > t0in)
             t0 = std::nextafter(t0, -kInfF);
-        if (static_cast<double>(t1) < s.t1)
+        if (static_cast<double>(t1) < t1in)
             t1 = std::nextafter(t1, kInfF);
         return {t0, t1, id};
     }
@@ -348,8 +411,21 @@ namespace ompl_aatsipp
         for (std::uint32_t k = cellStart_[idx], end = k + cellCount_[idx]; k < end; ++k)
             f(cellEntries_[k]);
         if (!extra_.empty())
-            for (const BucketEntry &e : extra_[idx])
+            for (const BucketEntry &e : extra_[idx].entries)
                 f(e);
+    }
+
+    template <typename F>
+    void SafeIntervalTable::forEachEntryMeeting(std::size_t idx, double A, double B, F &&f) const
+    {
+        if (cellCount_[idx] == kUnbuilt)
+            buildBlockBuckets(blockOf(grid_.cellOf(idx)));
+        visitMeeting(cellEntries_.data() + cellStart_[idx], cellLong_[idx], cellCount_[idx], A, B, f);
+        if (!extra_.empty())
+        {
+            const ExtraList &x = extra_[idx];
+            visitMeeting(x.entries.data(), x.longs, static_cast<std::uint32_t>(x.entries.size()), A, B, f);
+        }
     }
 
     void SafeIntervalTable::addSection(const Section &s)
@@ -364,9 +440,15 @@ namespace ompl_aatsipp
             return;  // bucketed by the constructor
         if (extra_.empty())
             extra_.resize(grid_.numCells());  // first addition after construction
-        const BucketEntry entry = BucketEntry::of(s, id);
         forEachBucketOf(s, [&](std::size_t idx) {
-            extra_[idx].push_back(entry);
+            const BucketEntry entry = cellEntry(id, idx);
+            ExtraList &x = extra_[idx];
+            if (isLong(entry))
+                x.entries.insert(x.entries.begin() + x.longs++, entry);
+            else
+                x.entries.insert(std::upper_bound(x.entries.begin() + x.longs, x.entries.end(), entry,
+                                                  [](const BucketEntry &a, const BucketEntry &b) { return a.t0 < b.t0; }),
+                                 entry);
             if (cellCached_[idx])
             {
                 cellCached_[idx] = 0;
@@ -671,8 +753,8 @@ namespace ompl_aatsipp
             nextStamp();
             const std::size_t before = w.unsafe.size();
             forEachTouchedCell(from, to, [&](std::size_t idx) {
-                forEachEntry(idx, [&](const BucketEntry &e) {
-                    if (e.t1 < A || e.t0 > B || stamp_[e.section] == stampValue_)
+                forEachEntryMeeting(idx, A, B, [&](const BucketEntry &e) {
+                    if (stamp_[e.section] == stampValue_)
                         return;
                     stamp_[e.section] = stampValue_;
                     if (!had || e.t1 < w.A || e.t0 > w.B)

@@ -67,6 +67,67 @@ TEST(SearchShortcuts, WindowedEarliestDepartureEqualsTheWholeTimeline)
     EXPECT_GT(never, 100u);
 }
 
+TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAddedObstacles)
+{
+    // The cell lists keep each moving section with its window for that cell (the times it is
+    // near), long windows apart from short ones sorted by time. Long slow crossings, long rests
+    // and obstacles added after construction (the prioritized planner's case) must still give
+    // the whole-timeline answer.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::size_t checked = 0, waited = 0, longSections = 0;
+    for (int sc = 0; sc < 8; ++sc)
+    {
+        const int w = 14 + sc % 3, h = 9 + sc % 2;
+        Scenario s = test::openRoom(w, h, 0.35);
+        for (int k = 0; k < 10; ++k)
+        {
+            std::vector<TimedPose> path;
+            double t = 0.0;
+            Point2 p{0.5 + unit(rng) * (w - 1), 0.5 + unit(rng) * (h - 1)};
+            for (int n = 0; n < 5; ++n)
+            {
+                path.push_back({t, p.x, p.y, 0.0});
+                const double dt = 0.5 + unit(rng) * 14.0;  // up to 29 s per cell crossed slowly
+                longSections += dt > 4.0;
+                t += dt;
+                if (n % 2 == 1)
+                    path.push_back({t, p.x, p.y, 0.0});  // a rest of dt
+                else
+                    p = {0.5 + unit(rng) * (w - 1), 0.5 + unit(rng) * (h - 1)};
+            }
+            path.push_back({t, p.x, p.y, 0.0});
+            s.obstacles.push_back(test::obstacle("o" + std::to_string(k), 0.2 + 0.3 * unit(rng), path));
+        }
+        Scenario first = s;
+        first.obstacles.resize(s.obstacles.size() / 2);
+        SafeIntervalTable built(s, 0.35, 1.0, 0.05 * (sc % 3));
+        SafeIntervalTable added(first, 0.35, 1.0, 0.05 * (sc % 3));
+        for (std::size_t i = first.obstacles.size(); i < s.obstacles.size(); ++i)
+            added.addObstacle(s.obstacles[i]);
+        for (int k = 0; k < 250; ++k)
+        {
+            const Cell a{static_cast<int>(unit(rng) * w), static_cast<int>(unit(rng) * h)};
+            const Cell b{std::clamp(a.col + static_cast<int>(unit(rng) * 7) - 3, 0, w - 1),
+                         std::clamp(a.row + static_cast<int>(unit(rng) * 7) - 3, 0, h - 1)};
+            if (a == b)
+                continue;
+            const double lo = unit(rng) * 60.0, hi = k % 3 == 0 ? kInf : lo + unit(rng) * 10.0;
+            for (SafeIntervalTable *t : {&built, &added})
+            {
+                const double expected = SafeIntervalTable::earliestSafeDeparture(t->edgeUnsafeDepartures(a, b), lo, hi);
+                EXPECT_EQ(t->earliestSafeDeparture(a, b, lo, hi), expected)
+                    << "scenario " << sc << " a " << a.col << "," << a.row << " b " << b.col << "," << b.row << " lo " << lo;
+                ++checked;
+                waited += std::isfinite(expected) && expected > lo;
+            }
+        }
+    }
+    EXPECT_GT(checked, 3500u);
+    EXPECT_GT(waited, 400u);
+    EXPECT_GT(longSections, 200u);
+}
+
 TEST(SearchShortcuts, CellListsDoNotDependOnTheOrderOfQueriesOrOfAdditions)
 {
     // The table lists each cell's sections the first time a cell of its block is asked about:
