@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -234,7 +233,24 @@ namespace ompl_aatsipp
             double A = 1.0, B = 0.0;  // examined span of time (empty while A > B)
             std::vector<Interval> unsafe;
         };
-        std::unordered_map<std::uint64_t, EdgeWindow> windows_;  // earliestSafeDeparture, per move
+        /**
+         * earliestSafeDeparture's spans, per move: an open-addressing table of (move, window)
+         * slots, emptied by advancing a generation (an addition clears it, once per robot in a
+         * prioritized run), over a pool of windows whose lists keep their capacity.
+         */
+        struct WindowSlot
+        {
+            std::uint64_t key = 0;
+            std::uint32_t generation = 0;  // the slot is in use when equal to windowGeneration_
+            std::uint32_t window = 0;
+        };
+        EdgeWindow &window(std::uint64_t key);
+        std::size_t slotOf(std::uint64_t key) const;
+        void clearWindows();
+        std::vector<WindowSlot> windowSlots_;
+        std::vector<EdgeWindow> windowPool_;
+        std::size_t windowsUsed_ = 0;
+        std::uint32_t windowGeneration_ = 1;
         mutable std::vector<Interval> tmp_; // ramp queries: the cruise's intervals before shifting
         std::vector<Interval> restScratch_;  // cellIntervals: the unsafe times before the complement
     };

@@ -282,7 +282,7 @@ namespace ompl_aatsipp
         for (Section &s : sections_)
             s.R = waived[s.obstacle] ? s.Rplain : s.Rplain + inflate_;
         std::fill(cellCached_.begin(), cellCached_.end(), 0);
-        windows_.clear();
+        clearWindows();
         for (auto &c : cellCache_)
             c.clear();
     }
@@ -431,8 +431,8 @@ namespace ompl_aatsipp
     void SafeIntervalTable::addSection(const Section &s)
     {
         coveredValid_ = false;
-        if (!windows_.empty())
-            windows_.clear();
+        if (windowsUsed_ > 0)
+            clearWindows();
         const auto id = static_cast<std::uint32_t>(sections_.size());
         sections_.push_back(s);
         stamp_.push_back(0);
@@ -731,9 +731,9 @@ namespace ompl_aatsipp
         // The move's unsafe departures are kept per move, exact for every departure tau whose
         // whole motion [tau, tau + D] lies in the examined span [A, B] of time: the sections
         // active at some time of the span are all in.
-        if (windows_.size() > kMaxCachedMoves)
-            windows_.clear();  // bounded across many queries
-        EdgeWindow &w = windows_[static_cast<std::uint64_t>(grid_.index(from)) << 32 | grid_.index(to)];
+        if (windowsUsed_ > kMaxCachedMoves)
+            clearWindows();  // bounded across many queries
+        EdgeWindow &w = window(static_cast<std::uint64_t>(grid_.index(from)) << 32 | grid_.index(to));
         const auto extend = [&](double A, double B) {
             // Grows the span to cover [A, B] (and any gap to the old span): adds the sections
             // active in the new span that were not active in the old one.
@@ -778,6 +778,55 @@ namespace ompl_aatsipp
                 return t;
             extend(w.A, std::max(w.B, t + m.duration) + (w.B - w.A));
         }
+    }
+
+    void SafeIntervalTable::clearWindows()
+    {
+        windowsUsed_ = 0;
+        if (++windowGeneration_ == 0)
+        {
+            for (WindowSlot &slot : windowSlots_)
+                slot.generation = 0;
+            windowGeneration_ = 1;
+        }
+    }
+
+    std::size_t SafeIntervalTable::slotOf(std::uint64_t key) const
+    {
+        // Fibonacci hashing: the high bits of the product mix every bit of both cell indices.
+        const int bits = __builtin_ctzll(windowSlots_.size());
+        return static_cast<std::size_t>(((key ^ (key >> 32)) * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+    }
+
+    SafeIntervalTable::EdgeWindow &SafeIntervalTable::window(std::uint64_t key)
+    {
+        // Kept at most half full: grown (the live slots re-placed) before that.
+        if (2 * (windowsUsed_ + 1) > windowSlots_.size())
+        {
+            std::vector<WindowSlot> old(std::max<std::size_t>(1024, 2 * windowSlots_.size()));
+            old.swap(windowSlots_);
+            for (const WindowSlot &slot : old)
+                if (slot.generation == windowGeneration_)
+                {
+                    std::size_t i = slotOf(slot.key);
+                    while (windowSlots_[i].generation == windowGeneration_)
+                        i = (i + 1) & (windowSlots_.size() - 1);
+                    windowSlots_[i] = slot;
+                }
+        }
+        const std::size_t mask = windowSlots_.size() - 1;
+        std::size_t i = slotOf(key);
+        for (; windowSlots_[i].generation == windowGeneration_; i = (i + 1) & mask)
+            if (windowSlots_[i].key == key)
+                return windowPool_[windowSlots_[i].window];
+        if (windowPool_.size() <= windowsUsed_)
+            windowPool_.emplace_back();
+        EdgeWindow &w = windowPool_[windowsUsed_];
+        w.A = 1.0;
+        w.B = 0.0;
+        w.unsafe.clear();
+        windowSlots_[i] = {key, windowGeneration_, static_cast<std::uint32_t>(windowsUsed_++)};
+        return w;
     }
 
     const std::vector<Interval> &SafeIntervalTable::cellIntervals(Cell c)
