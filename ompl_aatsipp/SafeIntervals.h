@@ -125,12 +125,13 @@ namespace ompl_aatsipp
             static BucketEntry of(double t0, double t1, std::uint32_t id);
         };
         /**
-         * The entry of section `id` in cell idx's list: its time window cut to the times the
+         * The entry of a section (`whole`: with the section's window) in cell idx's list: its
+         * time window cut, for a long move, to the times the
          * obstacle's centre is within the band's distance of the cell (of its centre, plus half
          * the cell's diagonal), when the robot anywhere in the cell could be touched. A long
          * straight move passes each cell in a few seconds, and time queries skip it otherwise.
          */
-        BucketEntry cellEntry(std::uint32_t id, std::size_t idx) const;
+        BucketEntry cellEntry(const BucketEntry &whole, std::size_t idx) const;
         /** A translation from a to b and its timing, shared by every section test of one query. */
         struct Move
         {
@@ -201,8 +202,11 @@ namespace ompl_aatsipp
         // rests, parked obstacles) first, in any order, then the short ones sorted
         // by t0, so a query for a span of time [A, B] binary-searches the first short entry that
         // can still be active at A (t0 >= A - kShortSpan) and stops at the first one beginning
-        // after B: a few entries instead of every section that ever passes the cell.
+        // after B: a few entries instead of every section that ever passes the cell. Lists of
+        // the scenario's sections up to kUnsortedList entries are left in section order and read
+        // whole, as if all long.
         static constexpr double kShortSpan = 4.0;  // s
+        static constexpr std::ptrdiff_t kUnsortedList = 32;
         static bool isLong(const BucketEntry &e);
         /** Sorts a cell list as described above; returns its number of long entries. */
         static std::uint32_t arrange(BucketEntry *begin, BucketEntry *end);

@@ -201,16 +201,18 @@ namespace ompl_aatsipp
                 cellCount_[idx] = count[local + 1] - count[local];
             }
         for (const auto &[local, k] : blockScratch_)
-        {
-            const std::size_t idx = grid_.index(Cell{colLo + static_cast<int>(local) % kBlock, rowLo + static_cast<int>(local) / kBlock});
-            cellEntries_[base + count[local]++] = cellEntry(blockEntries_[k].section, idx);
-        }
+            cellEntries_[base + count[local]++] = blockEntries_[k];
+        // Lists long enough to be sorted get each section's window for their cell; short ones
+        // are read whole, where the narrower windows would save less than they cost.
         for (int row = rowLo; row <= rowHi; ++row)
             for (int col = colLo; col <= colHi; ++col)
             {
                 const std::size_t idx = grid_.index(Cell{col, row});
-                BucketEntry *first = cellEntries_.data() + cellStart_[idx];
-                cellLong_[idx] = arrange(first, first + cellCount_[idx]);
+                BucketEntry *first = cellEntries_.data() + cellStart_[idx], *last = first + cellCount_[idx];
+                if (last - first > kUnsortedList)
+                    for (BucketEntry *e = first; e < last; ++e)
+                        *e = cellEntry(*e, idx);
+                cellLong_[idx] = arrange(first, last);
             }
     }
 
@@ -221,6 +223,9 @@ namespace ompl_aatsipp
 
     std::uint32_t SafeIntervalTable::arrange(BucketEntry *begin, BucketEntry *end)
     {
+        // A short list is read whole (all "long"): sorting it would cost more than it saves.
+        if (end - begin <= kUnsortedList)
+            return static_cast<std::uint32_t>(end - begin);
         BucketEntry *shortBegin = std::partition(begin, end, isLong);
         std::sort(shortBegin, end, [](const BucketEntry &x, const BucketEntry &y) { return x.t0 < y.t0; });
         return static_cast<std::uint32_t>(shortBegin - begin);
@@ -346,19 +351,22 @@ namespace ompl_aatsipp
             out.push_back({b - off1, e - off0});
     }
 
-    SafeIntervalTable::BucketEntry SafeIntervalTable::cellEntry(std::uint32_t id, std::size_t idx) const
+    SafeIntervalTable::BucketEntry SafeIntervalTable::cellEntry(const BucketEntry &whole, std::size_t idx) const
     {
+        const std::uint32_t id = whole.section;
         const Section &s = sections_[id];
         if ((s.v.x == 0.0 && s.v.y == 0.0) || !std::isfinite(s.t0) || !std::isfinite(s.t1))
-            return BucketEntry::of(s, id);
+            return whole;
         // Along the path a -> end as a fraction u of the section (well scaled whatever the
         // speed), the stretch within the band's distance of the cell (the full inflation,
         // whatever waiveInflation does), a little wider for rounding; a path that never comes
         // that near keeps an empty window, one too short to tell keeps the section's.
-        const Point2 path = detail::sub(sectionEnd(s), s.a);
-        if (path.x == 0.0 && path.y == 0.0)
-            return BucketEntry::of(s, id);
+        // A path shorter than the reach's diameter passes no cell much faster than the
+        // section lasts: its own window then (most moves of planned robots, a cell or two).
+        const Point2 path = scale(s.v, s.t1 - s.t0);
         const double reach = s.Rplain + inflate_ + 0.5 * std::sqrt(2.0) * grid_.cellSize() + 1e-6;
+        if (dot(path, path) <= 4.0 * reach * reach)
+            return whole;
         double u1, u2;
         if (!crossing(detail::sub(s.a, grid_.center(grid_.cellOf(idx))), path, reach * reach, u1, u2))
             return BucketEntry::of(kInf, -kInf, id);
@@ -366,8 +374,12 @@ namespace ompl_aatsipp
             return BucketEntry::of(kInf, -kInf, id);
         const double T = s.t1 - s.t0;
         const double b = u1 <= 0.0 ? s.t0 : s.t0 + u1 * T, e = u2 >= 1.0 ? s.t1 : s.t0 + u2 * T;
-        const double margin = 1e-9 * (1.0 + std::abs(s.t0) + std::abs(s.t1));
-        return BucketEntry::of(std::max(s.t0, b - margin), std::min(s.t1, e + margin), id);
+        // Widened by more than a float's rounding (2^-24 relative) and the arithmetic's, so the
+        // plain conversions round outward; BucketEntry::of near the float range's ends.
+        const double margin = 1e-6 * (1.0 + std::abs(b) + std::abs(e));
+        if (!(margin < 1e30))
+            return BucketEntry::of(b - margin, e + margin, id);
+        return {static_cast<float>(b - margin), static_cast<float>(e + margin), id};
     }
 
     SafeIntervalTable::BucketEntry SafeIntervalTable::BucketEntry::of(double t0in, double t1in, std::uint32_t id)
@@ -440,8 +452,9 @@ namespace ompl_aatsipp
             return;  // bucketed by the constructor
         if (extra_.empty())
             extra_.resize(grid_.numCells());  // first addition after construction
+        const BucketEntry whole = BucketEntry::of(s, id);
         forEachBucketOf(s, [&](std::size_t idx) {
-            const BucketEntry entry = cellEntry(id, idx);
+            const BucketEntry entry = cellEntry(whole, idx);
             ExtraList &x = extra_[idx];
             if (isLong(entry))
                 x.entries.insert(x.entries.begin() + x.longs++, entry);

@@ -80,7 +80,9 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
     {
         const int w = 14 + sc % 3, h = 9 + sc % 2;
         Scenario s = test::openRoom(w, h, 0.35);
-        for (int k = 0; k < 10; ++k)
+        // Enough obstacles that cell lists outgrow kUnsortedList (sorted, with cell windows)
+        // in the built table as well as in the one the obstacles are added to.
+        for (int k = 0; k < 40; ++k)
         {
             std::vector<TimedPose> path;
             double t = 0.0;
@@ -117,7 +119,8 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
             {
                 const double expected = SafeIntervalTable::earliestSafeDeparture(t->edgeUnsafeDepartures(a, b), lo, hi);
                 EXPECT_EQ(t->earliestSafeDeparture(a, b, lo, hi), expected)
-                    << "scenario " << sc << " a " << a.col << "," << a.row << " b " << b.col << "," << b.row << " lo " << lo;
+                    << (t == &built ? "built" : "added") << " table, scenario " << sc << " a " << a.col << "," << a.row
+                    << " b " << b.col << "," << b.row << " lo " << lo;
                 ++checked;
                 waited += std::isfinite(expected) && expected > lo;
             }
@@ -125,7 +128,7 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
     }
     EXPECT_GT(checked, 3500u);
     EXPECT_GT(waited, 400u);
-    EXPECT_GT(longSections, 200u);
+    EXPECT_GT(longSections, 800u);
 }
 
 TEST(SearchShortcuts, CellListsDoNotDependOnTheOrderOfQueriesOrOfAdditions)
