@@ -312,6 +312,9 @@ int main(int argc, char **argv)
     genCmd->add_option("--arrival-tolerance", gen.arrivalTolerance,
                        "s: each obstacle's plan may arrive this much later than the best its search can prove (0 = exact)")
         ->capture_default_str();
+    genCmd->add_option("--time-limit", gen.timeLimit, "s, wall time for planning the obstacles")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     genCmd->add_option("--output", genDir, "folder for task_NNN.json scenarios")->required();
     genCmd->add_flag("--xml", genXml, "also write each task as an AA-SIPP-m all-in-one task_NNN.xml");
 

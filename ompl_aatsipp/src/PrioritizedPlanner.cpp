@@ -30,6 +30,9 @@ namespace ompl_aatsipp
         if (!(options.arrivalTolerance >= 0.0) || !std::isfinite(options.arrivalTolerance))
             throw std::invalid_argument("planPrioritized: PrioritizedOptions.arrivalTolerance must be a non-negative number of seconds, got " +
                                         std::to_string(options.arrivalTolerance));
+        if (!(options.timeLimit > 0.0))
+            throw std::invalid_argument("planPrioritized: PrioritizedOptions.timeLimit must be a positive number of seconds, got " +
+                                        std::to_string(options.timeLimit));
         using Clock = std::chrono::steady_clock;
         const auto begin = Clock::now();
         const auto deadline = begin + std::chrono::duration<double>(options.timeLimit);
@@ -63,6 +66,10 @@ namespace ompl_aatsipp
             // One table per robot geometry; robots of the usual single fleet share one, updated incrementally.
             std::unique_ptr<SafeIntervalTable> table;
             double tableRadius = -1.0, tableSpeed = -1.0;
+            // One search on that table for the robots of one set of options: its caches of the
+            // static map's line-of-sight and swept-disk answers stay valid from robot to robot.
+            std::unique_ptr<detail::SippSearch> shared;
+            detail::SearchOptions sharedOptions;
             std::vector<std::size_t> added;  // planned robots already in the table
 
             for (std::size_t rank = 0; rank < order.size(); ++rank)
@@ -71,6 +78,7 @@ namespace ompl_aatsipp
                 const RobotSpec &r = tasks[i].robot;
                 if (!table || r.radius != tableRadius || r.moveSpeed != tableSpeed)
                 {
+                    shared.reset();
                     table = std::make_unique<SafeIntervalTable>(base, r.radius, r.moveSpeed, options.settings.inflate);
                     tableRadius = r.radius;
                     tableSpeed = r.moveSpeed;
@@ -108,9 +116,24 @@ namespace ompl_aatsipp
                 so.rotationSpeed = r.rotationSpeed;
                 so.radius = r.radius;
                 so.arrivalTolerance = options.arrivalTolerance;
-                detail::SippSearch search(grid, *use, so);
-                const detail::SearchResult sr = search.run({r.start, 0.0, r.startHeading, r.goal, r.goalHeading},
-                                                           [&] { return Clock::now() > deadline; });
+                std::unique_ptr<detail::SippSearch> own;
+                detail::SippSearch *search = nullptr;
+                if (use == table.get())
+                {
+                    if (!shared || !(sharedOptions == so))
+                    {
+                        shared = std::make_unique<detail::SippSearch>(grid, *table, so);
+                        sharedOptions = so;
+                    }
+                    search = shared.get();
+                }
+                else
+                {
+                    own = std::make_unique<detail::SippSearch>(grid, *use, so);
+                    search = own.get();
+                }
+                const detail::SearchResult sr = search->run({r.start, 0.0, r.startHeading, r.goal, r.goalHeading},
+                                                            [&] { return Clock::now() > deadline; });
                 if (sr.outcome == detail::SearchOutcome::Timeout)
                 {
                     result.timedOut = true;

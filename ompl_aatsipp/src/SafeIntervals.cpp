@@ -816,7 +816,7 @@ namespace ompl_aatsipp
         // Kept at most half full: grown (the live slots re-placed) before that.
         if (2 * (windowsUsed_ + 1) > windowSlots_.size())
         {
-            std::vector<WindowSlot> old(std::max<std::size_t>(1024, 2 * windowSlots_.size()));
+            std::vector<WindowSlot> old(std::max<std::size_t>(256, 2 * windowSlots_.size()));
             old.swap(windowSlots_);
             for (const WindowSlot &slot : old)
                 if (slot.generation == windowGeneration_)

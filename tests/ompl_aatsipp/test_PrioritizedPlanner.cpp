@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -8,6 +9,8 @@
 
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/PrioritizedPlanner.h"
+#include "ompl_aatsipp/SafeIntervals.h"
+#include "ompl_aatsipp/detail/SippSearch.h"
 
 using namespace ompl_aatsipp;
 
@@ -75,6 +78,62 @@ TEST(PrioritizedPlanner, FleetIsPairwiseCollisionFree)
     expectEachPlanValidAmongTheOthers(g, tasks, r, "");
 }
 
+TEST(PrioritizedPlanner, MixedFleetsAndStartReservationsStayCollisionFree)
+{
+    // Robots of two sizes and speeds in turn (a table and a search per geometry, rebuilt at each
+    // change, the search reused between robots of one geometry), and with start reservations
+    // (a table and a search per robot): every plan is checked against all the others.
+    const Grid g = shelves(40, 26);
+    auto tasks = randomTasks(g, 24, 23);
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+        if (i % 3 == 2)
+        {
+            tasks[i].robot.radius = 0.35;
+            tasks[i].robot.moveSpeed = 1.5;
+        }
+    PrioritizedOptions opt;
+    opt.reorderOnFailure = false;
+    const PrioritizedResult mixed = planPrioritized(g, {}, tasks, opt);
+    ASSERT_TRUE(mixed.allSolved()) << mixed.solved << " of " << tasks.size();
+    expectEachPlanValidAmongTheOthers(g, tasks, mixed, "mixed fleet, ");
+
+    // One geometry: the search reused from robot to robot gives the plans that a fresh search
+    // gives on a table built with the earlier robots as the scenario's obstacles.
+    const auto same = randomTasks(g, 24, 23);
+    const PrioritizedResult a = planPrioritized(g, {}, same, opt);
+    ASSERT_TRUE(a.allSolved());
+    for (std::size_t i = 0; i < same.size(); ++i)
+    {
+        Scenario before;
+        before.grid = g;
+        for (std::size_t k = 0; k < i; ++k)
+            before.obstacles.push_back(asObstacle(same[k].id, same[k].robot.radius, *a.plans[k]));
+        const RobotSpec &r = same[i].robot;
+        SafeIntervalTable table(before, r.radius, r.moveSpeed, opt.settings.inflate);
+        detail::SearchOptions so;
+        so.connectedness = static_cast<unsigned int>(opt.settings.connectedness);
+        so.moveSpeed = r.moveSpeed;
+        so.rotationSpeed = r.rotationSpeed;
+        so.radius = r.radius;
+        so.arrivalTolerance = opt.arrivalTolerance;
+        detail::SippSearch fresh(g, table, so);
+        const detail::SearchResult sr = fresh.run({r.start, 0.0, r.startHeading, r.goal, r.goalHeading}, {});
+        ASSERT_EQ(sr.outcome, detail::SearchOutcome::Solved) << "robot " << i;
+        ASSERT_EQ(sr.plan.waypoints.size(), a.plans[i]->waypoints.size()) << "robot " << i;
+        for (std::size_t w = 0; w < sr.plan.waypoints.size(); ++w)
+        {
+            EXPECT_EQ(sr.plan.waypoints[w].t, a.plans[i]->waypoints[w].t) << "robot " << i << " waypoint " << w;
+            EXPECT_EQ(sr.plan.waypoints[w].x, a.plans[i]->waypoints[w].x) << "robot " << i << " waypoint " << w;
+            EXPECT_EQ(sr.plan.waypoints[w].y, a.plans[i]->waypoints[w].y) << "robot " << i << " waypoint " << w;
+        }
+    }
+
+    opt.startSafeInterval = 2.0;
+    const PrioritizedResult reserved = planPrioritized(g, {}, tasks, opt);
+    ASSERT_TRUE(reserved.allSolved()) << reserved.solved << " of " << tasks.size();
+    expectEachPlanValidAmongTheOthers(g, tasks, reserved, "start reservations, ");
+}
+
 TEST(PrioritizedPlanner, ArrivalToleranceKeepsTheFleetCollisionFreeAndBadValuesAreRefused)
 {
     // With an exact search and with a generous tolerance, every plan is verified against all
@@ -114,6 +173,23 @@ TEST(PrioritizedPlanner, ArrivalToleranceKeepsTheFleetCollisionFreeAndBadValuesA
     }
     bad.arrivalTolerance = std::nan("");
     EXPECT_THROW(planPrioritized(g, {}, tasks, bad), std::invalid_argument);
+
+    // A time limit that is not a positive number would never stop (NaN) or stop at once.
+    PrioritizedOptions badLimit;
+    badLimit.timeLimit = std::nan("");
+    try
+    {
+        planPrioritized(g, {}, tasks, badLimit);
+        ADD_FAILURE() << "a NaN time limit was accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_EQ(std::string(e.what()), "planPrioritized: PrioritizedOptions.timeLimit must be a positive number of seconds, got nan");
+    }
+    badLimit.timeLimit = 0.0;
+    EXPECT_THROW(planPrioritized(g, {}, tasks, badLimit), std::invalid_argument);
+    badLimit.timeLimit = std::numeric_limits<double>::infinity();  // no limit
+    EXPECT_NO_THROW(planPrioritized(g, {}, tasks, badLimit));
 }
 
 TEST(PrioritizedPlanner, OrdersAreDeterministicForASeed)
