@@ -40,6 +40,8 @@ namespace ompl_aatsipp
     {
     public:
         /**
+         * The table keeps a reference to `scenario.grid`, which must outlive it (the obstacles
+         * are copied).
          * @param robotRadius m; @param moveSpeed translation speed, m/s;
          * @param inflate extra clearance (m) demanded from dynamic obstacles, the paper's delta
          */
@@ -125,11 +127,11 @@ namespace ompl_aatsipp
             static BucketEntry of(double t0, double t1, std::uint32_t id);
         };
         /**
-         * The entry of a section (`whole`: with the section's window) in cell idx's list: its
-         * time window cut, for a long move, to the times the
-         * obstacle's centre is within the band's distance of the cell (of its centre, plus half
-         * the cell's diagonal), when the robot anywhere in the cell could be touched. A long
-         * straight move passes each cell in a few seconds, and time queries skip it otherwise.
+         * The entry of a section (`whole`: with the section's own window) in cell idx's list:
+         * for a long move, its window cut to the times the obstacle's centre is within the
+         * band's distance of the cell (of its centre, plus half the cell's diagonal), the only
+         * times a robot anywhere in the cell could be touched. A long straight move passes each
+         * cell in a few seconds, and time queries skip it the rest of the time.
          */
         BucketEntry cellEntry(const BucketEntry &whole, std::size_t idx) const;
         /** A translation from a to b and its timing, shared by every section test of one query. */

@@ -70,7 +70,6 @@ namespace ompl_aatsipp
             // static map's line-of-sight and swept-disk answers stay valid from robot to robot.
             std::unique_ptr<detail::SippSearch> shared;
             detail::SearchOptions sharedOptions;
-            std::vector<std::size_t> added;  // planned robots already in the table
 
             for (std::size_t rank = 0; rank < order.size(); ++rank)
             {
@@ -91,12 +90,14 @@ namespace ompl_aatsipp
                     const std::size_t prev = order[rank - 1];
                     table->addObstacle(asObstacle(tasks[prev].id, tasks[prev].robot.radius, *result.plans[prev]));
                 }
-                // The reservations of robots still waiting to be planned are specific to this robot's query.
+                // The reservations of robots still waiting to be planned are specific to this robot's
+                // query. The table keeps a reference to its scenario's grid: the scenario outlives it.
+                Scenario withPlanned;
                 std::unique_ptr<SafeIntervalTable> reserved;
                 SafeIntervalTable *use = table.get();
                 if (options.startSafeInterval > 0.0 && rank + 1 < order.size())
                 {
-                    Scenario withPlanned = base;
+                    withPlanned = base;
                     for (std::size_t k = 0; k < rank; ++k)
                         if (result.plans[order[k]])
                             withPlanned.obstacles.push_back(

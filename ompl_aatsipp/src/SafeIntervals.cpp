@@ -360,9 +360,9 @@ namespace ompl_aatsipp
         // Along the path a -> end as a fraction u of the section (well scaled whatever the
         // speed), the stretch within the band's distance of the cell (the full inflation,
         // whatever waiveInflation does), a little wider for rounding; a path that never comes
-        // that near keeps an empty window, one too short to tell keeps the section's.
-        // A path shorter than the reach's diameter passes no cell much faster than the
-        // section lasts: its own window then (most moves of planned robots, a cell or two).
+        // that near keeps an empty window. A path no longer than the reach's diameter passes
+        // no cell much faster than the section lasts: it keeps its own window (most moves of
+        // planned robots, a cell or two).
         const Point2 path = scale(s.v, s.t1 - s.t0);
         const double reach = s.Rplain + inflate_ + 0.5 * std::sqrt(2.0) * grid_.cellSize() + 1e-6;
         if (dot(path, path) <= 4.0 * reach * reach)
