@@ -90,7 +90,7 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
             for (int n = 0; n < 5; ++n)
             {
                 path.push_back({t, p.x, p.y, 0.0});
-                const double dt = 0.5 + unit(rng) * 14.0;  // up to 29 s per cell crossed slowly
+                const double dt = 0.5 + unit(rng) * 14.0;  // 0.5 to 14.5 s: slow crossings, long rests
                 longSections += dt > 4.0;
                 t += dt;
                 if (n % 2 == 1)
