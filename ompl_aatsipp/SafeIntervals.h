@@ -210,6 +210,7 @@ namespace ompl_aatsipp
         static constexpr double kShortSpan = 4.0;  // s
         static constexpr std::ptrdiff_t kUnsortedList = 32;
         static bool isLong(const BucketEntry &e);
+        static bool startsBefore(const BucketEntry &x, const BucketEntry &y);  // the order of the short entries
         /** Sorts a cell list as described above; returns its number of long entries. */
         static std::uint32_t arrange(BucketEntry *begin, BucketEntry *end);
         template <typename F>

@@ -216,6 +216,8 @@ namespace ompl_aatsipp
             }
     }
 
+    bool SafeIntervalTable::startsBefore(const BucketEntry &x, const BucketEntry &y) { return x.t0 < y.t0; }
+
     bool SafeIntervalTable::isLong(const BucketEntry &e)
     {
         return !(static_cast<double>(e.t1) - static_cast<double>(e.t0) <= kShortSpan);
@@ -227,7 +229,7 @@ namespace ompl_aatsipp
         if (end - begin <= kUnsortedList)
             return static_cast<std::uint32_t>(end - begin);
         BucketEntry *shortBegin = std::partition(begin, end, isLong);
-        std::sort(shortBegin, end, [](const BucketEntry &x, const BucketEntry &y) { return x.t0 < y.t0; });
+        std::sort(shortBegin, end, startsBefore);
         return static_cast<std::uint32_t>(shortBegin - begin);
     }
 
@@ -368,9 +370,8 @@ namespace ompl_aatsipp
         if (dot(path, path) <= 4.0 * reach * reach)
             return whole;
         double u1, u2;
-        if (!crossing(detail::sub(s.a, grid_.center(grid_.cellOf(idx))), path, reach * reach, u1, u2))
-            return BucketEntry::of(kInf, -kInf, id);
-        if (u2 <= 0.0 || u1 >= 1.0)
+        if (!crossing(detail::sub(s.a, grid_.center(grid_.cellOf(idx))), path, reach * reach, u1, u2) || u2 <= 0.0 ||
+            u1 >= 1.0)
             return BucketEntry::of(kInf, -kInf, id);
         const double T = s.t1 - s.t0;
         const double b = u1 <= 0.0 ? s.t0 : s.t0 + u1 * T, e = u2 >= 1.0 ? s.t1 : s.t0 + u2 * T;
@@ -459,9 +460,7 @@ namespace ompl_aatsipp
             if (isLong(entry))
                 x.entries.insert(x.entries.begin() + x.longs++, entry);
             else
-                x.entries.insert(std::upper_bound(x.entries.begin() + x.longs, x.entries.end(), entry,
-                                                  [](const BucketEntry &a, const BucketEntry &b) { return a.t0 < b.t0; }),
-                                 entry);
+                x.entries.insert(std::upper_bound(x.entries.begin() + x.longs, x.entries.end(), entry, startsBefore), entry);
             if (cellCached_[idx])
             {
                 cellCached_[idx] = 0;
