@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 
 #include "ScenarioFixtures.h"
 #include "ompl_aatsipp/SafeIntervals.h"
@@ -28,6 +29,16 @@ namespace
         SippSearch search(s.grid, table, o);
         return search.run({s.robot.start, 0.0, s.robot.startHeading, s.robot.goal, s.robot.goalHeading}, {});
     }
+
+    // A random cell of a w x h grid and another within `reach` cells of it in each axis (maybe
+    // the same one), clamped to the grid.
+    std::pair<Cell, Cell> randomMove(std::mt19937 &rng, std::uniform_real_distribution<double> &unit, int w, int h, int reach)
+    {
+        const Cell a{static_cast<int>(unit(rng) * w), static_cast<int>(unit(rng) * h)};
+        const Cell b{std::clamp(a.col + static_cast<int>(unit(rng) * (2 * reach + 1)) - reach, 0, w - 1),
+                     std::clamp(a.row + static_cast<int>(unit(rng) * (2 * reach + 1)) - reach, 0, h - 1)};
+        return {a, b};
+    }
 }
 
 TEST(SearchShortcuts, WindowedEarliestDepartureEqualsTheWholeTimeline)
@@ -43,11 +54,8 @@ TEST(SearchShortcuts, WindowedEarliestDepartureEqualsTheWholeTimeline)
             SafeIntervalTable table(s, s.robot.radius, MotionTiming{1.0, M_PI, acceleration}, 0.1 * (sc % 3));
             for (int k = 0; k < 300; ++k)
             {
-                const Cell a{static_cast<int>(unit(rng) * 12), static_cast<int>(unit(rng) * 9)};
                 // Neighbours and short shortcuts use the precomputed cell patterns, longer ones the general walk.
-                const int reach = k % 3 == 0 ? 6 : 3;
-                const Cell b{std::clamp(a.col + static_cast<int>(unit(rng) * (2 * reach + 1)) - reach, 0, 11),
-                             std::clamp(a.row + static_cast<int>(unit(rng) * (2 * reach + 1)) - reach, 0, 8)};
+                const auto [a, b] = randomMove(rng, unit, 12, 9, k % 3 == 0 ? 6 : 3);
                 if (a == b)
                     continue;
                 const double lo = unit(rng) * 18.0, hi = k % 4 == 0 ? kInf : lo + unit(rng) * 6.0;
@@ -109,9 +117,7 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
             added.addObstacle(s.obstacles[i]);
         for (int k = 0; k < 250; ++k)
         {
-            const Cell a{static_cast<int>(unit(rng) * w), static_cast<int>(unit(rng) * h)};
-            const Cell b{std::clamp(a.col + static_cast<int>(unit(rng) * 7) - 3, 0, w - 1),
-                         std::clamp(a.row + static_cast<int>(unit(rng) * 7) - 3, 0, h - 1)};
+            const auto [a, b] = randomMove(rng, unit, w, h, 3);
             if (a == b)
                 continue;
             const double lo = unit(rng) * 60.0, hi = k % 3 == 0 ? kInf : lo + unit(rng) * 10.0;
@@ -153,10 +159,7 @@ TEST(SearchShortcuts, CellListsDoNotDependOnTheOrderOfQueriesOrOfAdditions)
         std::vector<std::pair<Cell, Cell>> moves;
         for (int k = 0; k < 200; ++k)
         {
-            const Cell a{static_cast<int>(unit(rng) * w), static_cast<int>(unit(rng) * h)};
-            const Cell b{std::clamp(a.col + static_cast<int>(unit(rng) * 9) - 4, 0, w - 1),
-                         std::clamp(a.row + static_cast<int>(unit(rng) * 9) - 4, 0, h - 1)};
-            moves.emplace_back(a, b);
+            moves.push_back(randomMove(rng, unit, w, h, 4));
         }
         std::vector<std::vector<Interval>> cellsA, movesA;
         for (const auto &[a, b] : moves)
