@@ -184,20 +184,33 @@ namespace ompl_aatsipp
         double inflate_;
         std::uint32_t obstacleCount_ = 0;
         std::vector<Section> sections_;
-        // Per cell, the sections whose band (forEachCellNear around the path) holds it. The
-        // scenario's are indexed by blocks of kBlock x kBlock cells when the table is built
-        // (block i's at [blockStart_[i], blockStart_[i + 1]) of blockEntries_), and the cells'
-        // own lists are made from their block's the first time one of its cells is asked about,
-        // into cellEntries_ (cell i's: cellCount_[i] entries from cellStart_[i], kUnbuilt
-        // before, the first cellLong_[i] of them long); a query touches a few hundred of the
-        // cells. Later additions go to extra_.
+        // Per cell, the sections whose band (forEachCellNear around the path) holds it. When the
+        // table is built, the scenario's sections are only sorted into regions of kRegion x
+        // kRegion cells by the box of cells their band may meet (boxes_: a superset of the band;
+        // region i's sections at [regionStart_[i], regionStart_[i + 1]) of regionSections_, in
+        // section order). The cells' own lists are made by blocks of kBlock x kBlock cells, the
+        // first time one of a block's cells is asked about: the band of each section of the
+        // block's region whose box meets the block is walked over the block, into cellEntries_
+        // (cell i's: cellCount_[i] entries from cellStart_[i], kUnbuilt before, the first
+        // cellLong_[i] of them long). A query touches a few hundred of the cells, in a few
+        // dozen blocks. Later additions go to extra_.
         static constexpr int kBlock = 4;
+        static constexpr int kRegion = 8;
+        static_assert(kRegion % kBlock == 0, "a block lies in one region");
         static constexpr std::uint32_t kUnbuilt = 0xffffffffu;
-        int blockCols_ = 0;
-        std::vector<std::uint32_t> blockStart_;
-        std::vector<BucketEntry> blockEntries_;
+        /** Cells [c0, c1] x [r0, r1] of the grid (empty when c0 > c1 or r0 > r1). */
+        struct CellBox
+        {
+            int c0, c1, r0, r1;
+        };
+        /** The grid cells of the box around a section's band: every cell CellBand gives it is in. */
+        CellBox bandBox(const Section &s) const;
+        int blockCols_ = 0, regionCols_ = 0;
+        std::vector<CellBox> boxes_;  // of the scenario's sections, by section
+        std::vector<std::uint32_t> regionStart_, regionSections_;
         mutable std::vector<std::uint32_t> cellStart_, cellCount_;
-        mutable std::vector<std::pair<std::uint32_t, std::uint32_t>> blockScratch_;  // (cell in block, block entry)
+        mutable std::vector<std::pair<std::uint32_t, std::uint32_t>> blockScratch_;  // (cell in block, entry in blockEntries_)
+        mutable std::vector<BucketEntry> blockEntries_;                              // the block's sections, whole
         mutable std::vector<BucketEntry> cellEntries_;
         mutable std::vector<std::uint32_t> cellLong_;
         // Every cell list holds its long entries (time windows longer than kShortSpan: long

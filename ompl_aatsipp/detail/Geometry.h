@@ -111,14 +111,26 @@ namespace ompl_aatsipp::detail
      * column holds none). forEachCellNear walks it; the safe-interval table walks it over one
      * block of cells at a time, and both see the same cells.
      */
+    /**
+     * floor(v) clamped to the whole numbers [lo, hi], as an int. Clamped in double before the
+     * conversion (a far-away point must not overflow the int cast); the floor from truncation,
+     * one lower for a negative non-integer (cheaper than std::floor without SSE4.1).
+     */
+    inline int floorIndex(double v, double lo, double hi)
+    {
+        const double c = std::clamp(v, lo, hi);
+        const int i = static_cast<int>(c);
+        return i - (static_cast<double>(i) > c ? 1 : 0);
+    }
+
     struct CellBand
     {
         CellBand(const Grid &grid, Point2 a, Point2 b, double range)
           : a_(a), dx_(b.x - a.x), dy_(b.y - a.y), range_(range), cs_(grid.cellSize()), H_(grid.height())
         {
             const double xmin = std::min(a.x, b.x) - range, xmax = std::max(a.x, b.x) + range;
-            c0 = index(xmin / cs_, -1.0, grid.width() + 1.0);
-            c1 = index(xmax / cs_, -2.0, static_cast<double>(grid.width()));
+            c0 = floorIndex(xmin / cs_, -1.0, grid.width() + 1.0);
+            c1 = floorIndex(xmax / cs_, -2.0, static_cast<double>(grid.width()));
         }
         bool rows(int col, int &rTop, int &rBot) const { return rows(col, col, rTop, rBot); }
         /** The rows of the columns colFrom to colTo together (the union of theirs, or more). */
@@ -137,16 +149,16 @@ namespace ompl_aatsipp::detail
             }
             const double ya = a_.y + u0 * dy_, yb = a_.y + u1 * dy_;
             const double ylo = std::min(ya, yb) - range_, yhi = std::max(ya, yb) + range_;
-            // y = (H - row - 1) * cs .. (H - row) * cs  =>  row = H - 1 - floor(y / cs)
-            rTop = index(H_ - 1 - std::floor(yhi / cs_), -1.0, H_ + 1.0);
-            rBot = index(H_ - 1 - std::floor(ylo / cs_), -2.0, H_);
+            // y = (H - row - 1) * cs .. (H - row) * cs  =>  row = H - 1 - floor(y / cs), clamped
+            // to [-1, H + 1] for the top row and [-2, H] for the bottom one
+            const int H = static_cast<int>(H_);
+            rTop = H - 1 - floorIndex(yhi / cs_, -2.0, H_);
+            rBot = H - 1 - floorIndex(ylo / cs_, -1.0, H_ + 1.0);
             return true;
         }
         int c0, c1;
 
     private:
-        // Clamp in double before converting: a far-away point must not overflow the int cast.
-        static int index(double v, double lo, double hi) { return static_cast<int>(std::clamp(std::floor(v), lo, hi)); }
         Point2 a_;
         double dx_, dy_, range_, cs_, H_;
     };

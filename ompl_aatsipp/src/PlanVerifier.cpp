@@ -40,18 +40,15 @@ namespace ompl_aatsipp
                                     str(v));
         }
 
-        // floor(v) as an index clamped to [lo, hi] in double first: far-away points must not overflow the cast.
-        int cellIndex(double v, double lo, double hi) { return static_cast<int>(std::clamp(std::floor(v), lo, hi)); }
-
         // The verifier's own static test, by brute force over the cells near the segment (the
         // ring outside the grid included), so that it names the cell it hits.
         std::optional<Cell> blockedCellHit(const Grid &grid, Point2 a, Point2 b, double radius)
         {
             const double cs = grid.cellSize(), W = grid.width(), H = grid.height();
-            const int c0 = cellIndex((std::min(a.x, b.x) - radius) / cs, -1.0, W + 1.0);
-            const int c1 = cellIndex((std::max(a.x, b.x) + radius) / cs, -2.0, W);
-            const int r0 = static_cast<int>(H) - 1 - cellIndex((std::max(a.y, b.y) + radius) / cs, -1.0, H + 1.0);
-            const int r1 = static_cast<int>(H) - 1 - cellIndex((std::min(a.y, b.y) - radius) / cs, -1.0, H + 1.0);
+            const int c0 = detail::floorIndex((std::min(a.x, b.x) - radius) / cs, -1.0, W + 1.0);
+            const int c1 = detail::floorIndex((std::max(a.x, b.x) + radius) / cs, -2.0, W);
+            const int r0 = static_cast<int>(H) - 1 - detail::floorIndex((std::max(a.y, b.y) + radius) / cs, -1.0, H + 1.0);
+            const int r1 = static_cast<int>(H) - 1 - detail::floorIndex((std::min(a.y, b.y) - radius) / cs, -1.0, H + 1.0);
             for (int row = std::max(-1, r0); row <= std::min(grid.height(), r1); ++row)
                 for (int col = c0; col <= c1; ++col)
                 {

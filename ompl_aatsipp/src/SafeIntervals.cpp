@@ -115,66 +115,79 @@ namespace ompl_aatsipp
         for (const DynamicObstacle &o : scenario.obstacles)
             addObstacle(o);
         bulk_ = false;
-        // The blocks each section's band meets: per column of the band its rows, per column of
-        // blocks the union of its columns' rows (a superset of the band: buildBlockBuckets
-        // walks the band exactly). Counted, then placed in one array by block.
+        // Each section goes to the regions its band's box meets: counted, then placed in one
+        // array by region, in section order.
         blockCols_ = (grid_.width() + kBlock - 1) / kBlock;
-        const int blockRows = (grid_.height() + kBlock - 1) / kBlock;
-        const std::size_t numBlocks = static_cast<std::size_t>(blockCols_) * static_cast<std::size_t>(blockRows);
-        std::vector<std::uint32_t> count(numBlocks + 1, 0);
-        std::vector<std::uint32_t> blocks, firstBlock(sections_.size() + 1, 0);
-        blocks.reserve(sections_.size() * 4);
-        for (std::uint32_t id = 0; id < sections_.size(); ++id)
+        regionCols_ = (grid_.width() + kRegion - 1) / kRegion;
+        const int regionRows = (grid_.height() + kRegion - 1) / kRegion;
+        std::vector<std::uint32_t> count(static_cast<std::size_t>(regionCols_) * static_cast<std::size_t>(regionRows) + 1, 0);
+        boxes_.resize(sections_.size());
+        const auto forEachRegion = [cols = static_cast<unsigned>(regionCols_)](CellBox box, auto &&f) {
+            if (box.c0 > box.c1 || box.r0 > box.r1)
+                return;
+            const unsigned rc0 = static_cast<unsigned>(box.c0) / kRegion, rc1 = static_cast<unsigned>(box.c1) / kRegion;
+            const unsigned rr1 = static_cast<unsigned>(box.r1) / kRegion;
+            for (unsigned rr = static_cast<unsigned>(box.r0) / kRegion; rr <= rr1; ++rr)
+                for (unsigned rc = rc0; rc <= rc1; ++rc)
+                    f(static_cast<std::size_t>(rr * cols + rc));
+        };
+        for (std::size_t id = 0; id < sections_.size(); ++id)
         {
-            const Section &sec = sections_[id];
-            const detail::CellBand band(grid_, sec.a, sectionEnd(sec), sec.Rplain + inflate_);
-            const int c0 = std::max(band.c0, 0), c1 = std::min(band.c1, grid_.width() - 1);
-            for (int bc = c0 / kBlock; c0 <= c1 && bc <= c1 / kBlock; ++bc)
-            {
-                int top, bottom;
-                if (!band.rows(std::max(c0, bc * kBlock), std::min(c1, bc * kBlock + kBlock - 1), top, bottom))
-                    continue;
-                top = std::max(top, 0);
-                bottom = std::min(bottom, grid_.height() - 1);
-                for (int br = top / kBlock; top <= bottom && br <= bottom / kBlock; ++br)
-                {
-                    const std::uint32_t b = static_cast<std::uint32_t>(br * blockCols_ + bc);
-                    ++count[b + 1];
-                    blocks.push_back(b);
-                }
-            }
-            firstBlock[id + 1] = static_cast<std::uint32_t>(blocks.size());
+            boxes_[id] = bandBox(sections_[id]);
+            forEachRegion(boxes_[id], [&](std::size_t r) { ++count[r + 1]; });
         }
         for (std::size_t i = 1; i < count.size(); ++i)
             count[i] += count[i - 1];
-        blockStart_ = count;
-        blockEntries_.resize(count.back());
-        for (std::uint32_t id = 0; id < sections_.size(); ++id)
-        {
-            const BucketEntry entry = BucketEntry::of(sections_[id], id);
-            for (std::uint32_t k = firstBlock[id]; k < firstBlock[id + 1]; ++k)
-                blockEntries_[count[blocks[k]]++] = entry;
-        }
+        regionStart_ = count;
+        regionSections_.resize(count.back());
+        for (std::size_t id = 0; id < sections_.size(); ++id)
+            forEachRegion(boxes_[id], [&](std::size_t r) { regionSections_[count[r]++] = static_cast<std::uint32_t>(id); });
         cellStart_.assign(grid_.numCells(), 0);
         cellCount_.assign(grid_.numCells(), kUnbuilt);
         cellLong_.assign(grid_.numCells(), 0);
     }
 
+    SafeIntervalTable::CellBox SafeIntervalTable::bandBox(const Section &s) const
+    {
+        // The bounding rectangle of the band (the path's box widened by its distance), a little
+        // wider again against the rounding of CellBand's arithmetic (which interpolates along
+        // the path), in cells (row = H - 1 - floor(y / cs)) and clamped to the grid.
+        const Point2 e = sectionEnd(s);
+        const double range = s.Rplain + inflate_, cs = grid_.cellSize();
+        const auto widen = [](double v, double by) { return v + by * 1e-9 * (1.0 + std::abs(v)); };
+        const double xlo = widen(std::min(s.a.x, e.x) - range, -1.0), xhi = widen(std::max(s.a.x, e.x) + range, 1.0);
+        const double ylo = widen(std::min(s.a.y, e.y) - range, -1.0), yhi = widen(std::max(s.a.y, e.y) + range, 1.0);
+        const int W = grid_.width(), H = grid_.height();
+        const auto index = [](double v, int n) { return detail::floorIndex(v, -1.0, static_cast<double>(n)); };
+        return {std::max(index(xlo / cs, W), 0), std::min(index(xhi / cs, W), W - 1), std::max(H - 1 - index(yhi / cs, H), 0),
+                std::min(H - 1 - index(ylo / cs, H), H - 1)};
+    }
+
     void SafeIntervalTable::buildBlockBuckets(std::size_t block) const
     {
-        // The cells of the block, and for each of the block's sections the band's rows in each
-        // of the block's columns: the sections forEachCellNear's walk would give these cells.
-        // Placed by cell (count, then fill) after cellEntries_, each with its window for the
-        // cell, then each cell's list arranged (long entries, then short ones by time).
+        // The cells of the block, and for each section of its region whose box meets it the
+        // band's rows in each of the block's columns: the sections forEachCellNear's walk would
+        // give these cells, in section order. Placed by cell (count, then fill) after
+        // cellEntries_, each with its window for the cell, then each cell's list arranged (long
+        // entries, then short ones by time).
         const int colLo = static_cast<int>(block % static_cast<std::size_t>(blockCols_)) * kBlock;
         const int rowLo = static_cast<int>(block / static_cast<std::size_t>(blockCols_)) * kBlock;
         const int colHi = std::min(colLo + kBlock, grid_.width()) - 1, rowHi = std::min(rowLo + kBlock, grid_.height()) - 1;
+        const std::size_t region = static_cast<std::size_t>(rowLo / kRegion) * static_cast<std::size_t>(regionCols_) +
+                                   static_cast<std::size_t>(colLo / kRegion);
         std::uint32_t count[kBlock * kBlock + 1] = {};
         blockScratch_.clear();
-        for (std::uint32_t k = blockStart_[block]; k < blockStart_[block + 1]; ++k)
+        blockEntries_.clear();
+        for (std::uint32_t k = regionStart_[region]; k < regionStart_[region + 1]; ++k)
         {
-            const Section &sec = sections_[blockEntries_[k].section];
+            const std::uint32_t id = regionSections_[k];
+            const CellBox &box = boxes_[id];
+            if (box.c1 < colLo || box.c0 > colHi || box.r1 < rowLo || box.r0 > rowHi)
+                continue;
+            const Section &sec = sections_[id];
             const detail::CellBand band(grid_, sec.a, sectionEnd(sec), sec.Rplain + inflate_);
+            const auto entry = static_cast<std::uint32_t>(blockEntries_.size());
+            const std::size_t before = blockScratch_.size();
             for (int col = std::max(colLo, band.c0); col <= std::min(colHi, band.c1); ++col)
             {
                 int rTop, rBot;
@@ -184,9 +197,11 @@ namespace ompl_aatsipp
                 {
                     const auto local = static_cast<std::uint32_t>((row - rowLo) * kBlock + (col - colLo));
                     ++count[local + 1];
-                    blockScratch_.emplace_back(local, k);
+                    blockScratch_.emplace_back(local, entry);
                 }
             }
+            if (blockScratch_.size() != before)
+                blockEntries_.push_back(BucketEntry::of(sec, id));
         }
         for (int i = 1; i <= kBlock * kBlock; ++i)
             count[i] += count[i - 1];
