@@ -9,6 +9,7 @@
 
 #include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/Scenario.h"
+#include "ompl_aatsipp/detail/FlatKeyMap.h"
 
 namespace ompl_aatsipp
 {
@@ -254,23 +255,14 @@ namespace ompl_aatsipp
             std::vector<Interval> unsafe;
         };
         /**
-         * earliestSafeDeparture's spans, per move: an open-addressing table of (move, window)
-         * slots, emptied by advancing a generation (an addition clears it, once per robot in a
-         * prioritized run), over a pool of windows whose lists keep their capacity.
+         * earliestSafeDeparture's spans, per move: the move's index in a pool of windows whose
+         * lists keep their capacity, emptied at once (an addition clears it, once per robot in a
+         * prioritized run).
          */
-        struct WindowSlot
-        {
-            std::uint64_t key = 0;
-            std::uint32_t generation = 0;  // the slot is in use when equal to windowGeneration_
-            std::uint32_t window = 0;
-        };
         EdgeWindow &window(std::uint64_t key);
-        std::size_t slotOf(std::uint64_t key) const;
         void clearWindows();
-        std::vector<WindowSlot> windowSlots_;
+        detail::FlatKeyMap<std::uint32_t> windowIndex_;
         std::vector<EdgeWindow> windowPool_;
-        std::size_t windowsUsed_ = 0;
-        std::uint32_t windowGeneration_ = 1;
         mutable std::vector<Interval> tmp_; // ramp queries: the cruise's intervals before shifting
         std::vector<Interval> restScratch_;  // cellIntervals: the unsafe times before the complement
     };

@@ -6,11 +6,11 @@
 #include <functional>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/SafeIntervals.h"
+#include "ompl_aatsipp/detail/FlatKeyMap.h"
 #include "ompl_aatsipp/detail/GoalDistance.h"
 #include "ompl_aatsipp/Scenario.h"
 
@@ -173,8 +173,16 @@ namespace ompl_aatsipp::detail
         SearchOptions options_;
         MotionTiming timing_;
         std::vector<std::pair<int, int>> moves_;
+        /**
+         * The heading of the move between two cell centres, atan2 of their offset: from a table
+         * made once for offsets up to kHeadingReach cells each way (the neighbours and most
+         * shortcuts), the same value for a cell size whose centre offsets are exact (a power of two).
+         */
+        double moveHeading(Cell from, Cell to, Point2 a, Point2 b) const;
+        static constexpr int kHeadingReach = 15;
+        std::vector<double> headings_;  // by (dcol + reach) * (2 reach + 1) + drow + reach
         std::vector<std::int8_t> moveClear_;                 // per cell and move: -1 unknown, 0 blocked, 1 clear
-        std::unordered_map<std::uint64_t, bool> sightCache_; // parent shortcuts
+        FlatKeyMap<std::uint8_t> sightCache_;  // parent shortcuts: 1 when clear
         GoalDistance goalDistance_;
         Point2 goalPoint_;
         std::uint32_t goalCell_ = 0;

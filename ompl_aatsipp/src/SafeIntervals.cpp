@@ -55,6 +55,11 @@ namespace ompl_aatsipp
         }
     }
 
+    inline Point2 SafeIntervalTable::sectionEnd(const Section &s)
+    {
+        return s.v.x == 0.0 && s.v.y == 0.0 ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
+    }
+
     std::shared_ptr<const SafeIntervalTable::Patterns> SafeIntervalTable::touchPatterns(double cellSize)
     {
         // Cells touched by the segment between the centres of cell (0, 0) and cell (dc, dr), in
@@ -413,10 +418,6 @@ namespace ompl_aatsipp
         return {t0, t1, id};
     }
 
-    Point2 SafeIntervalTable::sectionEnd(const Section &s)
-    {
-        return s.v.x == 0.0 && s.v.y == 0.0 ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));
-    }
 
     template <typename F>
     void SafeIntervalTable::forEachBucketOf(const Section &s, F &&f) const
@@ -459,7 +460,7 @@ namespace ompl_aatsipp
     void SafeIntervalTable::addSection(const Section &s)
     {
         coveredValid_ = false;
-        if (windowsUsed_ > 0)
+        if (windowIndex_.size() > 0)
             clearWindows();
         const auto id = static_cast<std::uint32_t>(sections_.size());
         sections_.push_back(s);
@@ -601,12 +602,11 @@ namespace ompl_aatsipp
         if (std::min(p.x, q.x) - std::max(s.a.x, sEnd.x) >= s.R || std::min(s.a.x, sEnd.x) - std::max(p.x, q.x) >= s.R ||
             std::min(p.y, q.y) - std::max(s.a.y, sEnd.y) >= s.R || std::min(s.a.y, sEnd.y) - std::max(p.y, q.y) >= s.R)
             return;
-        if (segmentDistance2(p, q, s.a, sEnd) >= R2)
-            return;
 
         if (rests)
         {
-            // Resting obstacle: elapsed times in contact form one open interval (e1, e2).
+            // Resting obstacle: elapsed times in contact form one open interval (e1, e2) (empty
+            // when the path never comes within R, so no distance test first).
             double e1, e2;
             if (!crossing(c, B, R2, e1, e2))
                 return;
@@ -616,6 +616,8 @@ namespace ompl_aatsipp
             out.push_back({std::isfinite(s.t0) ? s.t0 - hi : -kInf, std::isfinite(s.t1) ? s.t1 - lo : kInf});
             return;
         }
+        if (segmentDistance2(p, q, s.a, sEnd) >= R2)
+            return;
 
         auto offset = [&](double sigma, double e) { return add(add(c, scale(s.v, sigma)), scale(B, e)); };
         double lo = kInf, hi = -kInf;
@@ -758,7 +760,7 @@ namespace ompl_aatsipp
         // The move's unsafe departures are kept per move, exact for every departure tau whose
         // whole motion [tau, tau + D] lies in the examined span [A, B] of time: the sections
         // active at some time of the span are all in.
-        if (windowsUsed_ > kMaxCachedMoves)
+        if (windowIndex_.size() > kMaxCachedMoves)
             clearWindows();  // bounded across many queries
         EdgeWindow &w = window(static_cast<std::uint64_t>(grid_.index(from)) << 32 | grid_.index(to));
         const auto extend = [&](double A, double B) {
@@ -807,52 +809,20 @@ namespace ompl_aatsipp
         }
     }
 
-    void SafeIntervalTable::clearWindows()
-    {
-        windowsUsed_ = 0;
-        if (++windowGeneration_ == 0)
-        {
-            for (WindowSlot &slot : windowSlots_)
-                slot.generation = 0;
-            windowGeneration_ = 1;
-        }
-    }
-
-    std::size_t SafeIntervalTable::slotOf(std::uint64_t key) const
-    {
-        // Fibonacci hashing: the high bits of the product mix every bit of both cell indices.
-        const int bits = __builtin_ctzll(windowSlots_.size());
-        return static_cast<std::size_t>(((key ^ (key >> 32)) * 0x9E3779B97F4A7C15ull) >> (64 - bits));
-    }
+    void SafeIntervalTable::clearWindows() { windowIndex_.clear(); }
 
     SafeIntervalTable::EdgeWindow &SafeIntervalTable::window(std::uint64_t key)
     {
-        // Kept at most half full: grown (the live slots re-placed) before that.
-        if (2 * (windowsUsed_ + 1) > windowSlots_.size())
-        {
-            std::vector<WindowSlot> old(std::max<std::size_t>(256, 2 * windowSlots_.size()));
-            old.swap(windowSlots_);
-            for (const WindowSlot &slot : old)
-                if (slot.generation == windowGeneration_)
-                {
-                    std::size_t i = slotOf(slot.key);
-                    while (windowSlots_[i].generation == windowGeneration_)
-                        i = (i + 1) & (windowSlots_.size() - 1);
-                    windowSlots_[i] = slot;
-                }
-        }
-        const std::size_t mask = windowSlots_.size() - 1;
-        std::size_t i = slotOf(key);
-        for (; windowSlots_[i].generation == windowGeneration_; i = (i + 1) & mask)
-            if (windowSlots_[i].key == key)
-                return windowPool_[windowSlots_[i].window];
-        if (windowPool_.size() <= windowsUsed_)
+        bool inserted;
+        const std::uint32_t k = windowIndex_.findOrInsert(key, static_cast<std::uint32_t>(windowIndex_.size()), inserted);
+        if (!inserted)
+            return windowPool_[k];
+        if (windowPool_.size() <= k)
             windowPool_.emplace_back();
-        EdgeWindow &w = windowPool_[windowsUsed_];
+        EdgeWindow &w = windowPool_[k];
         w.A = 1.0;
         w.B = 0.0;
         w.unsafe.clear();
-        windowSlots_[i] = {key, windowGeneration_, static_cast<std::uint32_t>(windowsUsed_++)};
         return w;
     }
 

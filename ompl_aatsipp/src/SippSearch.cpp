@@ -38,6 +38,24 @@ namespace ompl_aatsipp::detail
     {
         moveClear_.assign(grid_.numCells() * moves_.size(), -1);
         cellNodes_.assign(grid_.numCells(), -1);
+        const int n = 2 * kHeadingReach + 1;
+        headings_.resize(static_cast<std::size_t>(n * n));
+        const Cell origin{kHeadingReach, kHeadingReach};
+        const Point2 o = grid_.center(origin);
+        for (int dc = -kHeadingReach; dc <= kHeadingReach; ++dc)
+            for (int dr = -kHeadingReach; dr <= kHeadingReach; ++dr)
+            {
+                const Point2 b = grid_.center(Cell{origin.col + dc, origin.row + dr});
+                headings_[static_cast<std::size_t>((dc + kHeadingReach) * n + dr + kHeadingReach)] = std::atan2(b.y - o.y, b.x - o.x);
+            }
+    }
+
+    double SippSearch::moveHeading(Cell from, Cell to, Point2 a, Point2 b) const
+    {
+        const int dc = to.col - from.col, dr = to.row - from.row;
+        if (std::abs(dc) > kHeadingReach || std::abs(dr) > kHeadingReach)
+            return std::atan2(b.y - a.y, b.x - a.x);
+        return headings_[static_cast<std::size_t>((dc + kHeadingReach) * (2 * kHeadingReach + 1) + dr + kHeadingReach)];
     }
 
     double SippSearch::turnTime(double from, double to) const
@@ -97,13 +115,11 @@ namespace ompl_aatsipp::detail
     bool SippSearch::lineOfSight(std::uint32_t a, std::uint32_t b)
     {
         const std::uint64_t key = static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b);
-        auto it = sightCache_.find(key);
-        if (it != sightCache_.end())
-            return it->second;
-        const bool clear = !sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)),
-                                                 options_.radius);
-        sightCache_.emplace(key, clear);
-        return clear;
+        bool inserted;
+        std::uint8_t &clear = sightCache_.findOrInsert(key, 0, inserted);
+        if (inserted)
+            clear = sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)), options_.radius) ? 0 : 1;
+        return clear != 0;
     }
 
     SearchResult SippSearch::run(const SearchQuery &q, const std::function<bool()> &stop)
@@ -255,7 +271,7 @@ namespace ompl_aatsipp::detail
         const Cell fc = grid_.cellOf(from.cell);
         const Point2 a = grid_.center(fc), b = grid_.center(to);
         const double D = timing_.moveDuration(norm(sub(b, a)));
-        const double heading = std::atan2(b.y - a.y, b.x - a.x);
+        const double heading = moveHeading(fc, to, a, b);
         const double earliest = from.g + turnTime(from.heading, heading);
         const double latest = table_.cellIntervals(fc)[from.interval].end;
         if (earliest > latest)
@@ -294,7 +310,7 @@ namespace ompl_aatsipp::detail
         const Cell fc = grid_.cellOf(from.cell), tc = grid_.cellOf(c.cell);
         const Point2 a = grid_.center(fc), b = grid_.center(tc);
         const double D = timing_.moveDuration(norm(sub(b, a)));
-        const double heading = std::atan2(b.y - a.y, b.x - a.x);
+        const double heading = moveHeading(fc, tc, a, b);
         // Another state may have reached the target since the candidate was queued.
         if (dominated(c.cell, c.interval, heading, c.lo + D))
             return;
@@ -350,7 +366,8 @@ namespace ompl_aatsipp::detail
         for (int id = cellNodes_[cell]; id >= 0; id = nodes_[id].nextInCell)
         {
             const Node &o = nodes_[id];
-            if (o.interval == interval && !o.removed && g >= o.g + turnTime(o.heading, heading) - kTimeEps)
+            // (turnTime >= 0: a state no later than g cannot be ruled out without it)
+            if (o.interval == interval && !o.removed && g >= o.g - kTimeEps && g >= o.g + turnTime(o.heading, heading) - kTimeEps)
                 return true;
         }
         return false;
