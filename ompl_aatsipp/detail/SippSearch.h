@@ -174,13 +174,13 @@ namespace ompl_aatsipp::detail
         MotionTiming timing_;
         std::vector<std::pair<int, int>> moves_;
         /**
-         * The heading of the move between two cell centres, atan2 of their offset: from a table
-         * made once for offsets up to kHeadingReach cells each way (the neighbours and most
-         * shortcuts), the same value for a cell size whose centre offsets are exact (a power of two).
+         * The heading of the move between the centres a and b of two cells, atan2 of their
+         * offset: from a table made once for offsets up to kHeadingReach cells each way (the
+         * neighbours and most shortcuts), the same value when the cell size is a power of two
+         * (centre offsets exact), within rounding otherwise.
          */
-        double moveHeading(Cell from, Cell to, Point2 a, Point2 b) const;
+        static double moveHeading(Cell from, Cell to, Point2 a, Point2 b);
         static constexpr int kHeadingReach = 15;
-        std::vector<double> headings_;  // by (dcol + reach) * (2 reach + 1) + drow + reach
         std::vector<std::int8_t> moveClear_;                 // per cell and move: -1 unknown, 0 blocked, 1 clear
         FlatKeyMap<std::uint8_t> sightCache_;  // parent shortcuts: 1 when clear
         GoalDistance goalDistance_;

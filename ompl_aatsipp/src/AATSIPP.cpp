@@ -310,7 +310,10 @@ namespace ompl_aatsipp
                 break;
         }
 
-        auto path = std::make_shared<og::PathGeometric>(toPath(si_, r.plan));
+        // The states handed over rather than copied (PathGeometric's copy clones every state).
+        og::PathGeometric built = toPath(si_, r.plan);
+        auto path = std::make_shared<og::PathGeometric>(si_);
+        path->getStates().swap(built.getStates());
         solutionCost_ = r.plan.cost();
         ob::PlannerSolution solution(path);
         solution.setPlannerName(getName());

@@ -38,24 +38,23 @@ namespace ompl_aatsipp::detail
     {
         moveClear_.assign(grid_.numCells() * moves_.size(), -1);
         cellNodes_.assign(grid_.numCells(), -1);
-        const int n = 2 * kHeadingReach + 1;
-        headings_.resize(static_cast<std::size_t>(n * n));
-        const Cell origin{kHeadingReach, kHeadingReach};
-        const Point2 o = grid_.center(origin);
-        for (int dc = -kHeadingReach; dc <= kHeadingReach; ++dc)
-            for (int dr = -kHeadingReach; dr <= kHeadingReach; ++dr)
-            {
-                const Point2 b = grid_.center(Cell{origin.col + dc, origin.row + dr});
-                headings_[static_cast<std::size_t>((dc + kHeadingReach) * n + dr + kHeadingReach)] = std::atan2(b.y - o.y, b.x - o.x);
-            }
     }
 
-    double SippSearch::moveHeading(Cell from, Cell to, Point2 a, Point2 b) const
+    double SippSearch::moveHeading(Cell from, Cell to, Point2 a, Point2 b)
     {
+        constexpr int n = 2 * kHeadingReach + 1;
+        // atan2 of the offset in cells (rows grow downwards), made once for every search.
+        static const std::vector<double> headings = [] {
+            std::vector<double> h(static_cast<std::size_t>(n * n));
+            for (int dc = -kHeadingReach; dc <= kHeadingReach; ++dc)
+                for (int dr = -kHeadingReach; dr <= kHeadingReach; ++dr)
+                    h[static_cast<std::size_t>((dc + kHeadingReach) * n + dr + kHeadingReach)] = std::atan2(-dr, dc);
+            return h;
+        }();
         const int dc = to.col - from.col, dr = to.row - from.row;
         if (std::abs(dc) > kHeadingReach || std::abs(dr) > kHeadingReach)
             return std::atan2(b.y - a.y, b.x - a.x);
-        return headings_[static_cast<std::size_t>((dc + kHeadingReach) * (2 * kHeadingReach + 1) + dr + kHeadingReach)];
+        return headings[static_cast<std::size_t>((dc + kHeadingReach) * n + dr + kHeadingReach)];
     }
 
     double SippSearch::turnTime(double from, double to) const
