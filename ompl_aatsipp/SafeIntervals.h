@@ -222,7 +222,7 @@ namespace ompl_aatsipp
         // the scenario's sections up to kUnsortedList entries are left in section order and read
         // whole, as if all long.
         static constexpr double kShortSpan = 4.0;  // s
-        static constexpr std::ptrdiff_t kUnsortedList = 32;
+        static constexpr std::ptrdiff_t kUnsortedList = 64;
         static bool isLong(const BucketEntry &e);
         static bool startsBefore(const BucketEntry &x, const BucketEntry &y);  // the order of the short entries
         /** Sorts a cell list as described above; returns its number of long entries. */

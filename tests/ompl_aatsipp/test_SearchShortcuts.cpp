@@ -88,9 +88,9 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
     {
         const int w = 14 + sc % 3, h = 9 + sc % 2;
         Scenario s = test::openRoom(w, h, 0.35);
-        // Enough obstacles that cell lists outgrow kUnsortedList (sorted, with cell windows)
+        // Enough obstacles that cell lists outgrow kUnsortedList (64: sorted, with cell windows)
         // in the built table as well as in the one the obstacles are added to.
-        for (int k = 0; k < 40; ++k)
+        for (int k = 0; k < 80; ++k)
         {
             std::vector<TimedPose> path;
             double t = 0.0;
@@ -133,8 +133,8 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
         }
     }
     EXPECT_GT(checked, 3500u);
-    EXPECT_GT(waited, 400u);
-    EXPECT_GT(longSections, 800u);
+    EXPECT_GT(waited, 300u);  // 362: the crowded rooms refuse many moves for good
+    EXPECT_GT(longSections, 1600u);
 }
 
 TEST(SearchShortcuts, CellListsDoNotDependOnTheOrderOfQueriesOrOfAdditions)
