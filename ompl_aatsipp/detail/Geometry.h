@@ -106,12 +106,6 @@ namespace ompl_aatsipp::detail
     }
 
     /**
-     * The band of cells within `range` of the segment [a, b], column by column: the columns
-     * [c0, c1] (in or out of the grid), and for one column the rows [rTop, rBot] (false when the
-     * column holds none). forEachCellNear walks it; the safe-interval table walks it over one
-     * block of cells at a time, and both see the same cells.
-     */
-    /**
      * floor(v) clamped to the whole numbers [lo, hi], as an int. Clamped in double before the
      * conversion (a far-away point must not overflow the int cast); the floor from truncation,
      * one lower for a negative non-integer (cheaper than std::floor without SSE4.1).
@@ -123,6 +117,12 @@ namespace ompl_aatsipp::detail
         return i - (static_cast<double>(i) > c ? 1 : 0);
     }
 
+    /**
+     * The band of cells within `range` of the segment [a, b], column by column: the columns
+     * [c0, c1] (in or out of the grid), and for one column the rows [rTop, rBot] (false when the
+     * column holds none). forEachCellNear walks it; the safe-interval table walks it over one
+     * block of cells at a time, and both see the same cells.
+     */
     struct CellBand
     {
         CellBand(const Grid &grid, Point2 a, Point2 b, double range)

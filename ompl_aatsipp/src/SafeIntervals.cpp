@@ -418,7 +418,6 @@ namespace ompl_aatsipp
         return {t0, t1, id};
     }
 
-
     template <typename F>
     void SafeIntervalTable::forEachBucketOf(const Section &s, F &&f) const
     {

@@ -43,7 +43,7 @@ namespace ompl_aatsipp::detail
     double SippSearch::moveHeading(Cell from, Cell to, Point2 a, Point2 b)
     {
         constexpr int n = 2 * kHeadingReach + 1;
-        // atan2 of the offset in cells (rows grow downwards), made once for every search.
+        // atan2 of the offset in cells (rows grow downwards), made once for all searches.
         static const std::vector<double> headings = [] {
             std::vector<double> h(static_cast<std::size_t>(n * n));
             for (int dc = -kHeadingReach; dc <= kHeadingReach; ++dc)
@@ -365,7 +365,7 @@ namespace ompl_aatsipp::detail
         for (int id = cellNodes_[cell]; id >= 0; id = nodes_[id].nextInCell)
         {
             const Node &o = nodes_[id];
-            // (turnTime >= 0: a state no later than g cannot be ruled out without it)
+            // turnTime >= 0, so a state reached later than g cannot dominate: tested first, without the turn
             if (o.interval == interval && !o.removed && g >= o.g - kTimeEps && g >= o.g + turnTime(o.heading, heading) - kTimeEps)
                 return true;
         }
