@@ -154,18 +154,15 @@ namespace ompl_aatsipp
 
     SafeIntervalTable::CellBox SafeIntervalTable::bandBox(const Section &s) const
     {
-        // The bounding rectangle of the band (the path's box widened by its distance), a little
-        // wider again against the rounding of CellBand's arithmetic (which interpolates along
-        // the path), in cells (row = H - 1 - floor(y / cs)) and clamped to the grid.
-        const Point2 e = sectionEnd(s);
-        const double range = s.Rplain + inflate_, cs = grid_.cellSize();
-        const auto widen = [](double v, double by) { return v + by * 1e-9 * (1.0 + std::abs(v)); };
-        const double xlo = widen(std::min(s.a.x, e.x) - range, -1.0), xhi = widen(std::max(s.a.x, e.x) + range, 1.0);
-        const double ylo = widen(std::min(s.a.y, e.y) - range, -1.0), yhi = widen(std::max(s.a.y, e.y) + range, 1.0);
-        const int W = grid_.width(), H = grid_.height();
-        const auto index = [](double v, int n) { return detail::floorIndex(v, -1.0, static_cast<double>(n)); };
-        return {std::max(index(xlo / cs, W), 0), std::min(index(xhi / cs, W), W - 1), std::max(H - 1 - index(yhi / cs, H), 0),
-                std::min(H - 1 - index(ylo / cs, H), H - 1)};
+        // The band's columns and the rows of all of them together, clamped to the grid. Over
+        // the whole span of columns the band's rows come from the path's two ends (the span
+        // reaches a full `range` beyond them), and every column's rows from points between
+        // them: rounding is monotone, so they lie within.
+        const detail::CellBand band(grid_, s.a, sectionEnd(s), s.Rplain + inflate_);
+        int top, bottom;
+        if (!band.rows(band.c0, band.c1, top, bottom))
+            return {0, -1, 0, -1};
+        return {std::max(band.c0, 0), std::min(band.c1, grid_.width() - 1), std::max(top, 0), std::min(bottom, grid_.height() - 1)};
     }
 
     void SafeIntervalTable::buildBlockBuckets(std::size_t block) const
