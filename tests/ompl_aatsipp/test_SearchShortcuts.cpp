@@ -115,7 +115,7 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
         SafeIntervalTable added(first, 0.35, 1.0, 0.05 * (sc % 3));
         for (std::size_t i = first.obstacles.size(); i < s.obstacles.size(); ++i)
             added.addObstacle(s.obstacles[i]);
-        for (int k = 0; k < 250; ++k)
+        for (int k = 0; k < 320; ++k)
         {
             const auto [a, b] = randomMove(rng, unit, w, h, 3);
             if (a == b)
@@ -133,7 +133,7 @@ TEST(SearchShortcuts, WindowedEarliestDepartureHoldsForSlowLongMovesRestsAndAdde
         }
     }
     EXPECT_GT(checked, 3500u);
-    EXPECT_GT(waited, 300u);  // 362: the crowded rooms refuse many moves for good
+    EXPECT_GT(waited, 400u);
     EXPECT_GT(longSections, 1600u);
 }
 
