@@ -32,9 +32,9 @@ namespace ompl_aatsipp
      *   are open intervals: the projection on the departure axis of the intersection of two
      *   convex sets (the obstacle section's time window and the collision ellipse) in
      *   (departure, elapsed) coordinates, whose extremes are among a few closed-form candidates.
-     * Obstacle sections are bucketed by the cells they come near (indexed by blocks of cells
-     * when the table is built, listed per cell the first time a block is asked about), so a
-     * query only looks at sections that can matter. Cell intervals and each move's examined
+     * Obstacle sections are bucketed by the cells they come near (sorted into regions of cells,
+     * by chunks, when the table is built; listed per region, then per cell, the first time a
+     * block of cells is asked about), so a query only looks at sections that can matter. Cell intervals and each move's examined
      * span are cached; the table is not thread-safe, not even its const queries.
      */
     class SafeIntervalTable
@@ -186,18 +186,22 @@ namespace ompl_aatsipp
         std::uint32_t obstacleCount_ = 0;
         std::vector<Section> sections_;
         // Per cell, the sections whose band (forEachCellNear around the path) holds it. When the
-        // table is built, the scenario's sections are only sorted into regions of kRegion x
-        // kRegion cells by the box of cells their band may meet (boxes_: a superset of the band;
-        // region i's sections at [regionStart_[i], regionStart_[i + 1]) of regionSections_, in
-        // section order). The cells' own lists are made by blocks of kBlock x kBlock cells, the
-        // first time one of a block's cells is asked about: the band of each section of the
-        // block's region whose box meets the block is walked over the block, into cellEntries_
-        // (cell i's: cellCount_[i] entries from cellStart_[i], kUnbuilt before, the first
-        // cellLong_[i] of them long). A query touches a few hundred of the cells, in a few
-        // dozen blocks. Later additions go to extra_.
+        // table is built, the scenario's sections are only sorted, by chunks of kChunk
+        // consecutive sections, into regions of kRegion x kRegion cells by a box of cells that
+        // holds every band of the chunk (regionChunks_: region i's chunks at [regionChunkStart_[i],
+        // regionChunkStart_[i + 1]), in order). A region's own list of sections, those whose
+        // band's box (boxes_: a superset of the band, computed once, on first need) meets it, in
+        // section order, is made the first time one of its blocks is built (regionSections_ from
+        // regionBegin_[i] to regionEnd_[i]). The cells' own lists are made by blocks of kBlock x
+        // kBlock cells, the first time one of a block's cells is asked about: the band of each
+        // section of the block's region whose box meets the block is walked over the block, into
+        // cellEntries_ (cell i's: cellCount_[i] entries from cellStart_[i], kUnbuilt before, the
+        // first cellLong_[i] of them long). A query touches a few hundred of the cells, in a few
+        // dozen blocks of a fraction of the regions. Later additions go to extra_.
         static constexpr int kBlock = 4;
         static constexpr int kRegion = 8;
         static_assert(kRegion % kBlock == 0, "a block lies in one region");
+        static constexpr std::uint32_t kChunk = 4;
         static constexpr std::uint32_t kUnbuilt = 0xffffffffu;
         /** Cells [c0, c1] x [r0, r1] of the grid (empty when c0 > c1 or r0 > r1). */
         struct CellBox
@@ -206,9 +210,19 @@ namespace ompl_aatsipp
         };
         /** The grid cells of the box around a section's band: every cell CellBand gives it is in. */
         CellBox bandBox(const Section &s) const;
+        /** Calls f(region index) for every region the box meets. */
+        template <typename F>
+        void forEachRegion(CellBox box, F &&f) const;
+        /** The grid cells of a box around the bands of chunk `chunk`'s sections (each band's box is in it). */
+        CellBox chunkBox(std::uint32_t chunk) const;
+        /** Lists the sections of region `region` (once): those of its chunks whose box meets it. */
+        void buildRegion(std::size_t region) const;
         int blockCols_ = 0, regionCols_ = 0;
-        std::vector<CellBox> boxes_;  // of the scenario's sections, by section
-        std::vector<std::uint32_t> regionStart_, regionSections_;
+        std::uint32_t scenarioSections_ = 0;  // sections [0, scenarioSections_) are the scenario's
+        std::vector<std::uint32_t> regionChunkStart_, regionChunks_;
+        mutable std::vector<CellBox> boxes_;       // of the scenario's sections, by section, valid where boxKnown_
+        mutable std::vector<std::uint8_t> boxKnown_;
+        mutable std::vector<std::uint32_t> regionBegin_, regionEnd_, regionSections_;  // regionBegin_ = kUnbuilt before
         mutable std::vector<std::uint32_t> cellStart_, cellCount_;
         mutable std::vector<std::pair<std::uint32_t, std::uint32_t>> blockScratch_;  // (cell in block, entry in blockEntries_)
         mutable std::vector<BucketEntry> blockEntries_;                              // the block's sections, whole

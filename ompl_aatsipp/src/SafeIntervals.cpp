@@ -120,36 +120,98 @@ namespace ompl_aatsipp
         for (const DynamicObstacle &o : scenario.obstacles)
             addObstacle(o);
         bulk_ = false;
-        // Each section goes to the regions its band's box meets: counted, then placed in one
-        // array by region, in section order.
+        // Each chunk of sections goes to the regions its box meets: counted, then placed in one
+        // array by region, in chunk order; the regions' own lists of sections are made on demand.
         blockCols_ = (grid_.width() + kBlock - 1) / kBlock;
         regionCols_ = (grid_.width() + kRegion - 1) / kRegion;
         const int regionRows = (grid_.height() + kRegion - 1) / kRegion;
-        std::vector<std::uint32_t> count(static_cast<std::size_t>(regionCols_) * static_cast<std::size_t>(regionRows) + 1, 0);
-        boxes_.resize(sections_.size());
-        const auto forEachRegion = [cols = static_cast<unsigned>(regionCols_)](CellBox box, auto &&f) {
-            if (box.c0 > box.c1 || box.r0 > box.r1)
-                return;
-            const unsigned rc0 = static_cast<unsigned>(box.c0) / kRegion, rc1 = static_cast<unsigned>(box.c1) / kRegion;
-            const unsigned rr1 = static_cast<unsigned>(box.r1) / kRegion;
-            for (unsigned rr = static_cast<unsigned>(box.r0) / kRegion; rr <= rr1; ++rr)
-                for (unsigned rc = rc0; rc <= rc1; ++rc)
-                    f(static_cast<std::size_t>(rr * cols + rc));
-        };
-        for (std::size_t id = 0; id < sections_.size(); ++id)
+        const std::size_t regions = static_cast<std::size_t>(regionCols_) * static_cast<std::size_t>(regionRows);
+        scenarioSections_ = static_cast<std::uint32_t>(sections_.size());
+        const std::uint32_t chunks = (scenarioSections_ + kChunk - 1) / kChunk;
+        std::vector<CellBox> chunkBoxes(chunks);
+        std::vector<std::uint32_t> count(regions + 1, 0);
+        for (std::uint32_t c = 0; c < chunks; ++c)
         {
-            boxes_[id] = bandBox(sections_[id]);
-            forEachRegion(boxes_[id], [&](std::size_t r) { ++count[r + 1]; });
+            chunkBoxes[c] = chunkBox(c);
+            forEachRegion(chunkBoxes[c], [&](std::size_t r) { ++count[r + 1]; });
         }
         for (std::size_t i = 1; i < count.size(); ++i)
             count[i] += count[i - 1];
-        regionStart_ = count;
-        regionSections_.resize(count.back());
-        for (std::size_t id = 0; id < sections_.size(); ++id)
-            forEachRegion(boxes_[id], [&](std::size_t r) { regionSections_[count[r]++] = static_cast<std::uint32_t>(id); });
+        regionChunkStart_ = count;
+        regionChunks_.resize(count.back());
+        for (std::uint32_t c = 0; c < chunks; ++c)
+            forEachRegion(chunkBoxes[c], [&](std::size_t r) { regionChunks_[count[r]++] = c; });
+        boxes_.resize(scenarioSections_);
+        boxKnown_.assign(scenarioSections_, 0);
+        regionBegin_.assign(regions, kUnbuilt);
+        regionEnd_.assign(regions, 0);
         cellStart_.assign(grid_.numCells(), 0);
         cellCount_.assign(grid_.numCells(), kUnbuilt);
         cellLong_.assign(grid_.numCells(), 0);
+    }
+
+    template <typename F>
+    void SafeIntervalTable::forEachRegion(CellBox box, F &&f) const
+    {
+        if (box.c0 > box.c1 || box.r0 > box.r1)
+            return;
+        const auto cols = static_cast<unsigned>(regionCols_);
+        const unsigned rc0 = static_cast<unsigned>(box.c0) / kRegion, rc1 = static_cast<unsigned>(box.c1) / kRegion;
+        const unsigned rr1 = static_cast<unsigned>(box.r1) / kRegion;
+        for (unsigned rr = static_cast<unsigned>(box.r0) / kRegion; rr <= rr1; ++rr)
+            for (unsigned rc = rc0; rc <= rc1; ++rc)
+                f(static_cast<std::size_t>(rr * cols + rc));
+    }
+
+    SafeIntervalTable::CellBox SafeIntervalTable::chunkBox(std::uint32_t chunk) const
+    {
+        // The bounding box of the chunk's paths (both ends of each section), widened by the
+        // largest band distance and one more cell against the rounding of the bands' own
+        // arithmetic (which divides the same coordinates by the cell size), clamped to the grid.
+        const std::uint32_t first = chunk * kChunk, last = std::min(first + kChunk, scenarioSections_);
+        double xmin = kInf, xmax = -kInf, ymin = kInf, ymax = -kInf, range = 0.0;
+        for (std::uint32_t id = first; id < last; ++id)
+        {
+            const Section &s = sections_[id];
+            const Point2 e = sectionEnd(s);
+            xmin = std::min({xmin, s.a.x, e.x});
+            xmax = std::max({xmax, s.a.x, e.x});
+            ymin = std::min({ymin, s.a.y, e.y});
+            ymax = std::max({ymax, s.a.y, e.y});
+            range = std::max(range, s.Rplain + inflate_);
+        }
+        const double cs = grid_.cellSize(), W = grid_.width(), H = grid_.height();
+        const int c0 = detail::floorIndex((xmin - range) / cs, -2.0, W + 1.0) - 1;
+        const int c1 = detail::floorIndex((xmax + range) / cs, -2.0, W + 1.0) + 1;
+        // y = (H - row - 1) * cs .. (H - row) * cs: the top row from the largest y.
+        const int r0 = static_cast<int>(H) - 1 - detail::floorIndex((ymax + range) / cs, -2.0, H + 1.0) - 1;
+        const int r1 = static_cast<int>(H) - 1 - detail::floorIndex((ymin - range) / cs, -2.0, H + 1.0) + 1;
+        return {std::max(c0, 0), std::min(c1, grid_.width() - 1), std::max(r0, 0), std::min(r1, grid_.height() - 1)};
+    }
+
+    void SafeIntervalTable::buildRegion(std::size_t region) const
+    {
+        const int colLo = static_cast<int>(region % static_cast<std::size_t>(regionCols_)) * kRegion;
+        const int rowLo = static_cast<int>(region / static_cast<std::size_t>(regionCols_)) * kRegion;
+        const int colHi = colLo + kRegion - 1, rowHi = rowLo + kRegion - 1;
+        regionBegin_[region] = static_cast<std::uint32_t>(regionSections_.size());
+        for (std::uint32_t k = regionChunkStart_[region]; k < regionChunkStart_[region + 1]; ++k)
+        {
+            const std::uint32_t first = regionChunks_[k] * kChunk, last = std::min(first + kChunk, scenarioSections_);
+            for (std::uint32_t id = first; id < last; ++id)
+            {
+                if (!boxKnown_[id])
+                {
+                    boxes_[id] = bandBox(sections_[id]);
+                    boxKnown_[id] = 1;
+                }
+                const CellBox &box = boxes_[id];
+                if (box.c0 <= box.c1 && box.r0 <= box.r1 && box.c1 >= colLo && box.c0 <= colHi && box.r1 >= rowLo &&
+                    box.r0 <= rowHi)
+                    regionSections_.push_back(id);
+            }
+        }
+        regionEnd_[region] = static_cast<std::uint32_t>(regionSections_.size());
     }
 
     SafeIntervalTable::CellBox SafeIntervalTable::bandBox(const Section &s) const
@@ -180,7 +242,9 @@ namespace ompl_aatsipp
         std::uint32_t count[kBlock * kBlock + 1] = {};
         blockScratch_.clear();
         blockEntries_.clear();
-        for (std::uint32_t k = regionStart_[region]; k < regionStart_[region + 1]; ++k)
+        if (regionBegin_[region] == kUnbuilt)
+            buildRegion(region);
+        for (std::uint32_t k = regionBegin_[region]; k < regionEnd_[region]; ++k)
         {
             const std::uint32_t id = regionSections_[k];
             const CellBox &box = boxes_[id];
