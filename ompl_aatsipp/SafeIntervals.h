@@ -34,8 +34,9 @@ namespace ompl_aatsipp
      *   (departure, elapsed) coordinates, whose extremes are among a few closed-form candidates.
      * Obstacle sections are bucketed by the cells they come near (sorted into regions of cells,
      * by chunks, when the table is built; listed per region, then per cell, the first time a
-     * block of cells is asked about), so a query only looks at sections that can matter. Cell intervals and each move's examined
-     * span are cached; the table is not thread-safe, not even its const queries.
+     * block of cells is asked about), so a query only looks at sections that can matter. Cell
+     * intervals and each move's examined span are cached; the table is not thread-safe, not
+     * even its const queries.
      */
     class SafeIntervalTable
     {
