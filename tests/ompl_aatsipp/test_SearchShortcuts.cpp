@@ -195,6 +195,86 @@ TEST(SearchShortcuts, CellListsDoNotDependOnTheOrderOfQueriesOrOfAdditions)
     EXPECT_GT(unsafe, 800u);  // the moves do meet obstacles
 }
 
+TEST(SearchShortcuts, RegionListsMissNoSectionOnMapsOfManyRegions)
+{
+    // The built table sorts its sections into regions of cells by chunks, and lists a region's
+    // sections on first use; a table whose obstacles are all added later lists each cell's
+    // sections directly. Every cell's safe intervals and a sample of moves must agree exactly, on
+    // maps of several regions (widths and heights not multiples of the region's 8 cells), with
+    // obstacle paths that cross regions, reach the map's borders and rest in place.
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::size_t cells = 0, nonTrivial = 0, moves = 0;
+    for (int sc = 0; sc < 4; ++sc)
+    {
+        const int w = 37 + 5 * sc, h = 19 + 3 * sc;
+        Scenario s = test::openRoom(w, h, 0.3);
+        for (int k = 0; k < 40; ++k)
+        {
+            std::vector<TimedPose> path;
+            double t = 0.0;
+            for (int n = 0; n < 7; ++n)
+            {
+                // Corners of the map now and then: bands clamped at its borders.
+                const bool edge = unit(rng) < 0.2;
+                const Point2 p{edge ? (unit(rng) < 0.5 ? 0.3 : w - 0.3) : 0.5 + unit(rng) * (w - 1),
+                               edge ? (unit(rng) < 0.5 ? 0.3 : h - 0.3) : 0.5 + unit(rng) * (h - 1)};
+                path.push_back({t, p.x, p.y, 0.0});
+                t += 0.5 + unit(rng) * 6.0;
+                if (n % 3 == 2)
+                {
+                    path.push_back({t, p.x, p.y, 0.0});  // a rest
+                    t += 0.5 + unit(rng) * 3.0;
+                }
+            }
+            s.obstacles.push_back(test::obstacle("o" + std::to_string(k), 0.15 + 0.4 * unit(rng), path));
+        }
+        Scenario none = s;
+        none.obstacles.clear();
+        const double inflate = 0.1 * (sc % 2);
+        SafeIntervalTable built(s, 0.3, 1.0, inflate);
+        SafeIntervalTable added(none, 0.3, 1.0, inflate);
+        for (const DynamicObstacle &o : s.obstacles)
+            added.addObstacle(o);
+        // Cells in a scattered order, so that regions are first listed from different sides.
+        std::vector<Cell> order;
+        for (int row = 0; row < h; ++row)
+            for (int col = 0; col < w; ++col)
+                order.push_back({col, row});
+        std::shuffle(order.begin(), order.end(), rng);
+        for (const Cell c : order)
+        {
+            const std::vector<Interval> a = built.cellIntervals(c), b = added.cellIntervals(c);
+            ASSERT_EQ(a.size(), b.size()) << "scenario " << sc << " cell " << c.col << "," << c.row;
+            for (std::size_t i = 0; i < a.size(); ++i)
+            {
+                EXPECT_EQ(a[i].begin, b[i].begin) << "scenario " << sc << " cell " << c.col << "," << c.row;
+                EXPECT_EQ(a[i].end, b[i].end) << "scenario " << sc << " cell " << c.col << "," << c.row;
+            }
+            ++cells;
+            nonTrivial += a.size() != 1 || a[0].begin != 0.0 || std::isfinite(a[0].end);
+        }
+        for (int k = 0; k < 300; ++k)
+        {
+            const auto [a, b] = randomMove(rng, unit, w, h, k % 4 == 0 ? 9 : 2);
+            if (a == b)
+                continue;
+            const std::vector<Interval> x = built.edgeUnsafeDepartures(a, b), y = added.edgeUnsafeDepartures(a, b);
+            ASSERT_EQ(x.size(), y.size()) << "scenario " << sc << " move " << a.col << "," << a.row << " to " << b.col << ","
+                                          << b.row;
+            for (std::size_t i = 0; i < x.size(); ++i)
+            {
+                EXPECT_EQ(x[i].begin, y[i].begin);
+                EXPECT_EQ(x[i].end, y[i].end);
+            }
+            ++moves;
+        }
+    }
+    EXPECT_EQ(cells, static_cast<std::size_t>(37 * 19 + 42 * 22 + 47 * 25 + 52 * 28));
+    EXPECT_GT(nonTrivial, cells / 2);  // most cells do see an obstacle
+    EXPECT_GT(moves, 1100u);
+}
+
 TEST(SearchShortcuts, BucketTimesBeyondTheFloatRangeStayConservative)
 {
     // Bucket entries keep their time windows as floats: times past the float range (valid in a
