@@ -1,6 +1,7 @@
 #ifndef OMPL_AATSIPP_SAFE_INTERVALS_H
 #define OMPL_AATSIPP_SAFE_INTERVALS_H
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -208,9 +209,20 @@ namespace ompl_aatsipp
         struct CellBox
         {
             int c0, c1, r0, r1;
+            /** True when the box is not empty and shares a cell with [col0, col1] x [row0, row1]. */
+            bool meets(int col0, int col1, int row0, int row1) const
+            {
+                return c0 <= c1 && r0 <= r1 && c1 >= col0 && c0 <= col1 && r1 >= row0 && r0 <= row1;
+            }
         };
         /** The grid cells of the box around a section's band: every cell CellBand gives it is in. */
         CellBox bandBox(const Section &s) const;
+        /** Sections [first, last) of chunk `chunk`. */
+        std::pair<std::uint32_t, std::uint32_t> chunkSections(std::uint32_t chunk) const
+        {
+            const std::uint32_t first = chunk * kChunk;
+            return {first, std::min(first + kChunk, scenarioSections_)};
+        }
         /** Calls f(region index) for every region the box meets. */
         template <typename F>
         void forEachRegion(CellBox box, F &&f) const;

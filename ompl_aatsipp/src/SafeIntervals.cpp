@@ -168,7 +168,7 @@ namespace ompl_aatsipp
         // The bounding box of the chunk's paths (both ends of each section), widened by the
         // largest band distance and one more cell against the rounding of the bands' own
         // arithmetic (which divides the same coordinates by the cell size), clamped to the grid.
-        const std::uint32_t first = chunk * kChunk, last = std::min(first + kChunk, scenarioSections_);
+        const auto [first, last] = chunkSections(chunk);
         double xmin = kInf, xmax = -kInf, ymin = kInf, ymax = -kInf, range = 0.0;
         for (std::uint32_t id = first; id < last; ++id)
         {
@@ -197,7 +197,7 @@ namespace ompl_aatsipp
         regionBegin_[region] = static_cast<std::uint32_t>(regionSections_.size());
         for (std::uint32_t k = regionChunkStart_[region]; k < regionChunkStart_[region + 1]; ++k)
         {
-            const std::uint32_t first = regionChunks_[k] * kChunk, last = std::min(first + kChunk, scenarioSections_);
+            const auto [first, last] = chunkSections(regionChunks_[k]);
             for (std::uint32_t id = first; id < last; ++id)
             {
                 if (!boxKnown_[id])
@@ -205,9 +205,7 @@ namespace ompl_aatsipp
                     boxes_[id] = bandBox(sections_[id]);
                     boxKnown_[id] = 1;
                 }
-                const CellBox &box = boxes_[id];
-                if (box.c0 <= box.c1 && box.r0 <= box.r1 && box.c1 >= colLo && box.c0 <= colHi && box.r1 >= rowLo &&
-                    box.r0 <= rowHi)
+                if (boxes_[id].meets(colLo, colHi, rowLo, rowHi))
                     regionSections_.push_back(id);
             }
         }
@@ -247,8 +245,7 @@ namespace ompl_aatsipp
         for (std::uint32_t k = regionBegin_[region]; k < regionEnd_[region]; ++k)
         {
             const std::uint32_t id = regionSections_[k];
-            const CellBox &box = boxes_[id];
-            if (box.c1 < colLo || box.c0 > colHi || box.r1 < rowLo || box.r0 > rowHi)
+            if (!boxes_[id].meets(colLo, colHi, rowLo, rowHi))
                 continue;
             const Section &sec = sections_[id];
             const detail::CellBand band(grid_, sec.a, sectionEnd(sec), sec.Rplain + inflate_);
