@@ -24,7 +24,7 @@ target_compile_features(ompl_aatsipp PUBLIC cxx_std_17)
 target_include_directories(ompl_aatsipp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_aatsipp PUBLIC ompl_aatsipp::control ompl::ompl fcl Eigen3::Eigen Boost::boost PRIVATE yaml-cpp)
+target_link_libraries(ompl_aatsipp PUBLIC ompl_aatsipp::control ompl::ompl fcl Eigen3::Eigen Boost::boost PRIVATE yaml-cpp Threads::Threads)
 set_target_properties(ompl_aatsipp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 install(TARGETS ompl_aatsipp EXPORT ompl_aatsippTargets

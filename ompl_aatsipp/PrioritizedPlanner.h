@@ -35,6 +35,16 @@ namespace ompl_aatsipp
         double startSafeInterval = 0.0;  ///< s, start cells of robots not yet planned are reserved during [0, this]
         /** s (>= 0): each robot's plan may arrive this much later than the best its search can prove (AATSIPP's arrival_tolerance). */
         double arrivalTolerance = 0.05;
+        /**
+         * Robots searched at once, each on a thread of its own (at least 1). The robot of rank r
+         * is searched among the robots of ranks up to r - concurrentRobots, while the ones in
+         * between are still being searched; its plan is kept if it avoids them too, and searched
+         * again among all earlier robots if not. Either way each plan avoids every earlier robot,
+         * as one by one, and a kept plan was the search's best among fewer obstacles, so it is no
+         * later than the one-by-one plan beyond the tolerance. The plans depend on this number,
+         * never on the machine's cores: 1 searches strictly one by one, as AA-SIPP(m) does.
+         */
+        unsigned int concurrentRobots = 1;
         PlannerSettings settings;        ///< any-angle, turns, connectedness, inflate
     };
 
@@ -45,6 +55,8 @@ namespace ompl_aatsipp
         std::vector<std::size_t> order;  ///< the priority order of the last try
         unsigned int tries = 0;
         std::size_t solved = 0;
+        /// robots searched again, over all tries, because their plan met a robot planned at the same time (concurrentRobots > 1)
+        std::size_t replanned = 0;
         bool timedOut = false;
         double runtime = 0.0;            ///< s
         bool allSolved() const { return solved == plans.size(); }

@@ -312,6 +312,10 @@ int main(int argc, char **argv)
     genCmd->add_option("--arrival-tolerance", gen.arrivalTolerance,
                        "s: each obstacle's plan may arrive this much later than the best its search can prove (0 = exact)")
         ->capture_default_str();
+    genCmd->add_option("--concurrent-robots", gen.concurrentRobots,
+                       "obstacles searched at once, each on a thread (the obstacles depend on this number, not on the machine)")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 64u));
     genCmd->add_option("--time-limit", gen.timeLimit, "s, wall time for planning the obstacles")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);

@@ -55,6 +55,7 @@ namespace ompl_aatsipp
         po.reorderOnFailure = false;
         po.timeLimit = options.timeLimit;
         po.arrivalTolerance = options.arrivalTolerance;
+        po.concurrentRobots = options.concurrentRobots;
         while (set.obstacles.size() < options.numObstacles)
         {
             // Fresh obstacles are planned among the ones already fixed; failures are dropped and redrawn.

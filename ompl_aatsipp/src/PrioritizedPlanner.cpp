@@ -1,13 +1,20 @@
 #include "ompl_aatsipp/PrioritizedPlanner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <limits>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <utility>
 
 #include "ompl_aatsipp/SafeIntervals.h"
 #include "ompl_aatsipp/detail/Geometry.h"
@@ -24,6 +31,274 @@ namespace ompl_aatsipp
         return o;
     }
 
+    namespace
+    {
+        using Clock = std::chrono::steady_clock;
+        // In double nanoseconds, so that an infinite time limit is no limit.
+        using Deadline = std::chrono::time_point<Clock, std::chrono::duration<double, std::nano>>;
+
+        /**
+         * What one thread plans with: a table of the robots accepted so far (for one robot
+         * geometry, rebuilt when it changes) and a search on it that is reused from robot to
+         * robot, its caches of the static map's answers staying valid.
+         */
+        struct Lane
+        {
+            std::unique_ptr<SafeIntervalTable> table;
+            double radius = -1.0, speed = -1.0;
+            std::size_t added = 0;  // accepted robots already in the table
+            std::unique_ptr<detail::SippSearch> search;
+            detail::SearchOptions searchOptions;
+        };
+
+        class Planner
+        {
+        public:
+            Planner(const Grid &grid, const std::vector<DynamicObstacle> &obstacles, const std::vector<RobotTask> &tasks,
+                    const PrioritizedOptions &options, Deadline deadline)
+              : grid_(grid), tasks_(tasks), options_(options), deadline_(deadline)
+            {
+                base_.grid = grid;
+                base_.obstacles = obstacles;
+            }
+
+            /** One try in the given order: result.plans, solved, timedOut; the rank of the first failure, if any. */
+            std::optional<std::size_t> plan(const std::vector<std::size_t> &order, PrioritizedResult &result);
+
+        private:
+            /** Plans the robot of rank `rank` among the first `upto` accepted robots. */
+            detail::SearchResult planOne(Lane &lane, std::size_t rank, std::size_t upto);
+            /** True when the robot's plan meets one of the accepted robots [from, end). */
+            bool meetsAccepted(std::size_t task, const Plan &plan, std::size_t from) const;
+            DynamicObstacle obstacleOf(std::size_t task) const
+            {
+                return asObstacle(tasks_[task].id, tasks_[task].robot.radius, *result_->plans[task]);
+            }
+
+            const Grid &grid_;
+            const std::vector<RobotTask> &tasks_;
+            const PrioritizedOptions &options_;
+            Deadline deadline_;
+            Scenario base_;
+            const std::vector<std::size_t> *order_ = nullptr;
+            PrioritizedResult *result_ = nullptr;
+            std::vector<std::size_t> accepted_;  // tasks with a plan, in rank order
+            std::atomic<bool> abort_{false};     // the try ends: searches still running stop
+        };
+
+        detail::SearchResult Planner::planOne(Lane &lane, std::size_t rank, std::size_t upto)
+        {
+            const std::vector<std::size_t> &order = *order_;
+            const RobotSpec &r = tasks_[order[rank]].robot;
+            if (!lane.table || r.radius != lane.radius || r.moveSpeed != lane.speed)
+            {
+                lane.search.reset();
+                lane.table = std::make_unique<SafeIntervalTable>(base_, r.radius, r.moveSpeed, options_.settings.inflate);
+                lane.radius = r.radius;
+                lane.speed = r.moveSpeed;
+                lane.added = 0;
+            }
+            for (; lane.added < upto; ++lane.added)
+                lane.table->addObstacle(obstacleOf(accepted_[lane.added]));
+
+            detail::SearchOptions so;
+            so.anyAngle = options_.settings.anyAngle;
+            so.planForTurns = options_.settings.planForTurns;
+            so.connectedness = static_cast<unsigned int>(options_.settings.connectedness);
+            so.moveSpeed = r.moveSpeed;
+            so.rotationSpeed = r.rotationSpeed;
+            so.radius = r.radius;
+            so.arrivalTolerance = options_.arrivalTolerance;
+            const detail::SearchQuery query{r.start, 0.0, r.startHeading, r.goal, r.goalHeading};
+            const auto stop = [&] { return abort_ || Clock::now() > deadline_; };
+
+            // The reservations of robots still waiting to be planned are specific to this robot's
+            // query: a table of its own. It keeps a reference to its scenario's grid, which outlives it.
+            if (options_.startSafeInterval > 0.0 && rank + 1 < order.size())
+            {
+                Scenario withPlanned = base_;
+                for (std::size_t k = 0; k < upto; ++k)
+                    withPlanned.obstacles.push_back(obstacleOf(accepted_[k]));
+                SafeIntervalTable reserved(withPlanned, r.radius, r.moveSpeed, options_.settings.inflate);
+                for (std::size_t k = rank + 1; k < order.size(); ++k)
+                    reserved.addReservation(grid_.center(tasks_[order[k]].robot.start), tasks_[order[k]].robot.radius, 0.0,
+                                            options_.startSafeInterval);
+                detail::SippSearch own(grid_, reserved, so);
+                return own.run(query, stop);
+            }
+            if (!lane.search || !(lane.searchOptions == so))
+            {
+                lane.search = std::make_unique<detail::SippSearch>(grid_, *lane.table, so);
+                lane.searchOptions = so;
+            }
+            return lane.search->run(query, stop);
+        }
+
+        bool Planner::meetsAccepted(std::size_t task, const Plan &plan, std::size_t from) const
+        {
+            // Judged as the search judges: the plan's rests must lie in safe intervals and its
+            // moves leave at safe departures of a table of those robots (within the search's own
+            // 1e-9 s on interval ends), so a kept plan is one that a search among them could make.
+            constexpr double kTimeEps = 1e-9;
+            Scenario s;
+            s.grid = grid_;
+            for (std::size_t k = from; k < accepted_.size(); ++k)
+                s.obstacles.push_back(obstacleOf(accepted_[k]));
+            const RobotSpec &r = tasks_[task].robot;
+            SafeIntervalTable table(s, r.radius, r.moveSpeed, options_.settings.inflate);
+            const std::vector<TimedPose> &w = plan.waypoints;
+            for (std::size_t i = 0; i < w.size();)
+            {
+                // The rest at w[i]'s cell (turns included) until the next move, or for ever.
+                std::size_t j = i;
+                while (j + 1 < w.size() && w[j + 1].x == w[i].x && w[j + 1].y == w[i].y)
+                    ++j;
+                const Cell c = grid_.cellAt({w[i].x, w[i].y});
+                const double until = j + 1 < w.size() ? w[j].t : std::numeric_limits<double>::infinity();
+                const std::vector<Interval> &safe = table.cellIntervals(c);
+                if (std::none_of(safe.begin(), safe.end(), [&](const Interval &I) {
+                        return I.begin <= w[i].t + kTimeEps && until <= I.end + kTimeEps;
+                    }))
+                    return true;
+                if (j + 1 < w.size() && !(table.earliestSafeDeparture(c, grid_.cellAt({w[j + 1].x, w[j + 1].y}), w[j].t, w[j].t) <= w[j].t))
+                    return true;
+                i = j + 1;
+            }
+            return false;
+        }
+
+        std::optional<std::size_t> Planner::plan(const std::vector<std::size_t> &order, PrioritizedResult &result)
+        {
+            order_ = &order;
+            result_ = &result;
+            const std::size_t n = order.size(), width = std::max(1u, options_.concurrentRobots);
+            accepted_.clear();
+            accepted_.reserve(n);  // never reallocated while the lanes read it
+            result.plans.assign(tasks_.size(), std::nullopt);
+            result.solved = 0;
+            abort_ = false;
+
+            // Robot r is searched on lane r % width among the robots of ranks up to r - width,
+            // as soon as they are decided; the lane's thread then waits for r to be decided.
+            struct Slot
+            {
+                bool done = false;
+                std::size_t upto = 0;  // accepted robots it was searched among
+                detail::SearchResult found;
+            };
+            std::vector<Slot> slots(n);
+            std::size_t decided = 0;                 // ranks [0, decided) are decided
+            std::vector<std::size_t> acceptedBy(n);  // accepted robots once rank r is decided
+            std::mutex mutex;
+            std::condition_variable changed;
+            std::exception_ptr error;
+            std::vector<Lane> lanes(std::min(width, std::max<std::size_t>(n, 1)));
+
+            const auto laneWork = [&](std::size_t lane) {
+                try
+                {
+                    for (std::size_t r = lane; r < n; r += width)
+                    {
+                        std::size_t upto;
+                        {
+                            std::unique_lock<std::mutex> lock(mutex);
+                            changed.wait(lock, [&] { return abort_ || r < width || decided > r - width; });
+                            if (abort_)
+                                return;
+                            upto = r < width ? 0 : acceptedBy[r - width];
+                        }
+                        detail::SearchResult found = planOne(lanes[lane], r, upto);
+                        std::lock_guard<std::mutex> lock(mutex);
+                        slots[r].upto = upto;
+                        slots[r].found = std::move(found);
+                        slots[r].done = true;
+                        changed.notify_all();
+                    }
+                }
+                catch (...)
+                {
+                    std::lock_guard<std::mutex> lock(mutex);
+                    if (!error)
+                        error = std::current_exception();
+                    abort_ = true;
+                    changed.notify_all();
+                }
+            };
+            std::vector<std::thread> threads;
+            for (std::size_t lane = 0; lane < lanes.size(); ++lane)
+                threads.emplace_back(laneWork, lane);
+
+            // Decides the ranks in order, as if one by one. A search among fewer robots that finds
+            // nothing finds nothing among more either; a plan that meets a robot accepted after
+            // its search began is searched again among all the earlier robots, on its lane (whose
+            // thread waits for this decision).
+            std::optional<std::size_t> failed;
+            try
+            {
+                for (std::size_t r = 0; r < n; ++r)
+                {
+                    Slot *slot;
+                    {
+                        std::unique_lock<std::mutex> lock(mutex);
+                        changed.wait(lock, [&] { return abort_ || slots[r].done; });
+                        if (abort_)
+                            break;
+                        slot = &slots[r];
+                    }
+                    const std::size_t i = order[r];
+                    detail::SearchResult &sr = slot->found;
+                    if (sr.outcome == detail::SearchOutcome::Solved && accepted_.size() > slot->upto &&
+                        meetsAccepted(i, sr.plan, slot->upto))
+                    {
+                        ++result.replanned;
+                        sr = planOne(lanes[r % width], r, accepted_.size());
+                    }
+                    bool stop = false;
+                    if (sr.outcome == detail::SearchOutcome::Timeout)
+                    {
+                        result.timedOut = true;
+                        stop = true;
+                    }
+                    else if (sr.outcome != detail::SearchOutcome::Solved)
+                    {
+                        if (!failed)
+                            failed = r;
+                        stop = options_.reorderOnFailure;
+                    }
+                    std::lock_guard<std::mutex> lock(mutex);
+                    if (stop)
+                    {
+                        abort_ = true;
+                        changed.notify_all();
+                        break;
+                    }
+                    if (sr.outcome == detail::SearchOutcome::Solved)
+                    {
+                        result.plans[i] = std::move(sr.plan);
+                        ++result.solved;
+                        accepted_.push_back(i);
+                    }
+                    acceptedBy[r] = accepted_.size();
+                    decided = r + 1;
+                    changed.notify_all();
+                }
+            }
+            catch (...)
+            {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (!error)
+                    error = std::current_exception();
+                abort_ = true;
+                changed.notify_all();
+            }
+            for (std::thread &t : threads)
+                t.join();
+            if (error)
+                std::rethrow_exception(error);
+            return failed;
+        }
+    }
+
     PrioritizedResult planPrioritized(const Grid &grid, const std::vector<DynamicObstacle> &obstacles,
                                       const std::vector<RobotTask> &tasks, const PrioritizedOptions &options)
     {
@@ -33,9 +308,10 @@ namespace ompl_aatsipp
         if (!(options.timeLimit > 0.0))
             throw std::invalid_argument("planPrioritized: PrioritizedOptions.timeLimit must be a positive number of seconds, got " +
                                         std::to_string(options.timeLimit));
-        using Clock = std::chrono::steady_clock;
+        if (options.concurrentRobots < 1)
+            throw std::invalid_argument("planPrioritized: PrioritizedOptions.concurrentRobots must be at least 1, got 0");
         const auto begin = Clock::now();
-        const auto deadline = begin + std::chrono::duration<double>(options.timeLimit);
+        const Deadline deadline = begin + std::chrono::duration<double>(options.timeLimit);
 
         PrioritizedResult result;
         std::vector<std::size_t> order(tasks.size());
@@ -53,104 +329,11 @@ namespace ompl_aatsipp
             std::shuffle(order.begin(), order.end(), rng);
         }
 
-        Scenario base;
-        base.grid = grid;
-        base.obstacles = obstacles;
+        Planner planner(grid, obstacles, tasks, options, deadline);
         for (unsigned int attempt = 0; attempt < std::max(1u, options.maxTries); ++attempt)
         {
             ++result.tries;
-            result.plans.assign(tasks.size(), std::nullopt);
-            result.solved = 0;
-            std::optional<std::size_t> failed;
-
-            // One table per robot geometry; robots of the usual single fleet share one, updated incrementally.
-            std::unique_ptr<SafeIntervalTable> table;
-            double tableRadius = -1.0, tableSpeed = -1.0;
-            // One search on that table for the robots of one set of options: its caches of the
-            // static map's line-of-sight and swept-disk answers stay valid from robot to robot.
-            std::unique_ptr<detail::SippSearch> shared;
-            detail::SearchOptions sharedOptions;
-
-            for (std::size_t rank = 0; rank < order.size(); ++rank)
-            {
-                const std::size_t i = order[rank];
-                const RobotSpec &r = tasks[i].robot;
-                if (!table || r.radius != tableRadius || r.moveSpeed != tableSpeed)
-                {
-                    shared.reset();
-                    table = std::make_unique<SafeIntervalTable>(base, r.radius, r.moveSpeed, options.settings.inflate);
-                    tableRadius = r.radius;
-                    tableSpeed = r.moveSpeed;
-                    for (std::size_t k = 0; k < rank; ++k)
-                        if (result.plans[order[k]])
-                            table->addObstacle(asObstacle(tasks[order[k]].id, tasks[order[k]].robot.radius, *result.plans[order[k]]));
-                }
-                else if (rank > 0 && result.plans[order[rank - 1]])
-                {
-                    const std::size_t prev = order[rank - 1];
-                    table->addObstacle(asObstacle(tasks[prev].id, tasks[prev].robot.radius, *result.plans[prev]));
-                }
-                // The reservations of robots still waiting to be planned are specific to this robot's
-                // query. The table keeps a reference to its scenario's grid: the scenario outlives it.
-                Scenario withPlanned;
-                std::unique_ptr<SafeIntervalTable> reserved;
-                SafeIntervalTable *use = table.get();
-                if (options.startSafeInterval > 0.0 && rank + 1 < order.size())
-                {
-                    withPlanned = base;
-                    for (std::size_t k = 0; k < rank; ++k)
-                        if (result.plans[order[k]])
-                            withPlanned.obstacles.push_back(
-                                asObstacle(tasks[order[k]].id, tasks[order[k]].robot.radius, *result.plans[order[k]]));
-                    reserved = std::make_unique<SafeIntervalTable>(withPlanned, r.radius, r.moveSpeed, options.settings.inflate);
-                    for (std::size_t k = rank + 1; k < order.size(); ++k)
-                        reserved->addReservation(grid.center(tasks[order[k]].robot.start), tasks[order[k]].robot.radius, 0.0,
-                                                 options.startSafeInterval);
-                    use = reserved.get();
-                }
-
-                detail::SearchOptions so;
-                so.anyAngle = options.settings.anyAngle;
-                so.planForTurns = options.settings.planForTurns;
-                so.connectedness = static_cast<unsigned int>(options.settings.connectedness);
-                so.moveSpeed = r.moveSpeed;
-                so.rotationSpeed = r.rotationSpeed;
-                so.radius = r.radius;
-                so.arrivalTolerance = options.arrivalTolerance;
-                std::unique_ptr<detail::SippSearch> own;
-                detail::SippSearch *search = nullptr;
-                if (use == table.get())
-                {
-                    if (!shared || !(sharedOptions == so))
-                    {
-                        shared = std::make_unique<detail::SippSearch>(grid, *table, so);
-                        sharedOptions = so;
-                    }
-                    search = shared.get();
-                }
-                else
-                {
-                    own = std::make_unique<detail::SippSearch>(grid, *use, so);
-                    search = own.get();
-                }
-                const detail::SearchResult sr = search->run({r.start, 0.0, r.startHeading, r.goal, r.goalHeading},
-                                                            [&] { return Clock::now() > deadline; });
-                if (sr.outcome == detail::SearchOutcome::Timeout)
-                {
-                    result.timedOut = true;
-                    break;
-                }
-                if (sr.outcome != detail::SearchOutcome::Solved)
-                {
-                    if (!failed)
-                        failed = rank;
-                    if (options.reorderOnFailure)
-                        break;
-                    continue;
-                }
-                result.plans[i] = sr.plan;
-                ++result.solved;
-            }
+            const std::optional<std::size_t> failed = planner.plan(order, result);
             result.order = order;
             if (result.timedOut || !failed || !options.reorderOnFailure)
                 break;

@@ -55,11 +55,13 @@ namespace
     {
         for (std::size_t i = 0; i < tasks.size(); ++i)
         {
+            if (!r.plans[i])
+                continue;
             Scenario s;
             s.grid = g;
             s.robot = tasks[i].robot;
             for (std::size_t j = 0; j < tasks.size(); ++j)
-                if (j != i)
+                if (j != i && r.plans[j])
                     s.obstacles.push_back(asObstacle(tasks[j].id, tasks[j].robot.radius, *r.plans[j]));
             const VerificationReport v = verifyPlan(s, *r.plans[i]);
             EXPECT_TRUE(v.valid) << label << "robot " << i << ": " << (v.violations.empty() ? "" : v.violations.front());
@@ -247,4 +249,181 @@ TEST(PrioritizedPlanner, ReorderingRescuesABlockedRobot)
     EXPECT_TRUE(r.allSolved());
     EXPECT_EQ(r.tries, 2u);
     EXPECT_EQ(r.order.front(), 1u);
+}
+
+namespace
+{
+    // The plan a fresh search finds for robot `rank` of `order` among the plans of the earlier
+    // ranks [0, upto).
+    detail::SearchResult searchAmong(const Grid &g, const std::vector<RobotTask> &tasks, const PrioritizedResult &r,
+                                     const PrioritizedOptions &opt, std::size_t rank, std::size_t upto)
+    {
+        Scenario before;
+        before.grid = g;
+        for (std::size_t k = 0; k < upto; ++k)
+            if (r.plans[r.order[k]])
+                before.obstacles.push_back(asObstacle(tasks[r.order[k]].id, tasks[r.order[k]].robot.radius, *r.plans[r.order[k]]));
+        const RobotSpec &spec = tasks[r.order[rank]].robot;
+        SafeIntervalTable table(before, spec.radius, spec.moveSpeed, opt.settings.inflate);
+        detail::SearchOptions so;
+        so.connectedness = static_cast<unsigned int>(opt.settings.connectedness);
+        so.moveSpeed = spec.moveSpeed;
+        so.rotationSpeed = spec.rotationSpeed;
+        so.radius = spec.radius;
+        so.arrivalTolerance = opt.arrivalTolerance;
+        detail::SippSearch fresh(g, table, so);
+        return fresh.run({spec.start, 0.0, spec.startHeading, spec.goal, spec.goalHeading}, {});
+    }
+
+    bool samePlan(const Plan &a, const Plan &b)
+    {
+        if (a.waypoints.size() != b.waypoints.size())
+            return false;
+        for (std::size_t w = 0; w < a.waypoints.size(); ++w)
+            if (a.waypoints[w].t != b.waypoints[w].t || a.waypoints[w].x != b.waypoints[w].x ||
+                a.waypoints[w].y != b.waypoints[w].y || a.waypoints[w].yaw != b.waypoints[w].yaw)
+                return false;
+        return true;
+    }
+}
+
+TEST(PrioritizedPlanner, ConcurrentRobotsKeepOrSearchAgainAndStayCollisionFree)
+{
+    // With robots searched at once, robot r's plan is the one a search finds among the robots
+    // of ranks up to r - width (kept because it avoids the ones in between) or, when it met one
+    // of those, among all earlier robots; a robot without a plan has none among the fewer robots
+    // either. Each plan avoids all the others, the same options give the same plans, and on this
+    // crowded map some plans must be searched again.
+    const Grid g = shelves(40, 26);
+    const auto tasks = randomTasks(g, 60, 11);
+    std::size_t replanned = 0, kept = 0;
+    for (unsigned int width : {2u, 3u})
+    {
+        PrioritizedOptions opt;
+        opt.settings.connectedness = 3;
+        opt.concurrentRobots = width;
+        opt.reorderOnFailure = false;
+        const PrioritizedResult r = planPrioritized(g, {}, tasks, opt);
+        ASSERT_EQ(r.tries, 1u);
+        EXPECT_GE(r.solved, tasks.size() - 3) << "width " << width;
+        expectEachPlanValidAmongTheOthers(g, tasks, r, "width " + std::to_string(width) + ", ");
+        std::size_t searchedAgain = 0;
+        for (std::size_t rank = 0; rank < tasks.size(); ++rank)
+        {
+            const detail::SearchResult ahead = searchAmong(g, tasks, r, opt, rank, rank < width ? 0 : rank - width + 1);
+            if (!r.plans[r.order[rank]])
+            {
+                EXPECT_NE(ahead.outcome, detail::SearchOutcome::Solved) << "width " << width << " rank " << rank;
+                continue;
+            }
+            const Plan &got = *r.plans[r.order[rank]];
+            ASSERT_EQ(ahead.outcome, detail::SearchOutcome::Solved) << "width " << width << " rank " << rank;
+            if (samePlan(got, ahead.plan))
+            {
+                ++kept;
+                continue;
+            }
+            const detail::SearchResult all = searchAmong(g, tasks, r, opt, rank, rank);
+            ASSERT_EQ(all.outcome, detail::SearchOutcome::Solved) << "width " << width << " rank " << rank;
+            EXPECT_TRUE(samePlan(got, all.plan)) << "width " << width << " rank " << rank
+                                                 << ": neither the plan among the earlier robots nor the one searched ahead";
+            ++searchedAgain;
+        }
+        EXPECT_EQ(searchedAgain, r.replanned) << "width " << width;
+        replanned += r.replanned;
+
+        const PrioritizedResult again = planPrioritized(g, {}, tasks, opt);
+        ASSERT_EQ(again.solved, r.solved);
+        EXPECT_EQ(again.replanned, r.replanned);
+        for (std::size_t i = 0; i < tasks.size(); ++i)
+        {
+            ASSERT_EQ(again.plans[i].has_value(), r.plans[i].has_value()) << "width " << width << " robot " << i;
+            if (r.plans[i])
+            {
+                EXPECT_TRUE(samePlan(*again.plans[i], *r.plans[i])) << "width " << width << " robot " << i;
+            }
+        }
+    }
+    EXPECT_GT(replanned, 5u);
+    EXPECT_GT(kept, 90u);
+}
+
+TEST(PrioritizedPlanner, ConcurrentRobotsReorderReserveStopAndReportErrorsAsOneByOne)
+{
+    PrioritizedOptions opt;
+    opt.concurrentRobots = 2;
+
+    // The dead-end corridor of ReorderingRescuesABlockedRobot: "deep", searched while "near" is,
+    // meets it and is searched again among it, finds nothing, and goes first in the next try.
+    Grid corridor(6, 3);
+    for (int c = 0; c < 6; ++c)
+    {
+        corridor.setBlocked({c, 0}, true);
+        corridor.setBlocked({c, 2}, true);
+    }
+    RobotTask near, deep;
+    near.id = "near";
+    near.robot.start = {0, 1};
+    near.robot.goal = {4, 1};
+    deep.id = "deep";
+    deep.robot.start = {1, 1};
+    deep.robot.goal = {5, 1};
+    opt.reorderOnFailure = false;
+    EXPECT_EQ(planPrioritized(corridor, {}, {near, deep}, opt).solved, 1u);
+    opt.reorderOnFailure = true;
+    const auto rescued = planPrioritized(corridor, {}, {near, deep}, opt);
+    EXPECT_TRUE(rescued.allSolved());
+    EXPECT_EQ(rescued.tries, 2u);
+    EXPECT_EQ(rescued.order.front(), 1u);
+
+    // Mixed geometries and start reservations (tables of their own) on two threads.
+    const Grid g = shelves(40, 26);
+    auto tasks = randomTasks(g, 24, 23);
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+        if (i % 3 == 2)
+        {
+            tasks[i].robot.radius = 0.35;
+            tasks[i].robot.moveSpeed = 1.5;
+        }
+    opt.reorderOnFailure = false;
+    opt.startSafeInterval = 2.0;
+    const PrioritizedResult mixed = planPrioritized(g, {}, tasks, opt);
+    ASSERT_TRUE(mixed.allSolved()) << mixed.solved << " of " << tasks.size();
+    expectEachPlanValidAmongTheOthers(g, tasks, mixed, "two threads, mixed fleet with reservations, ");
+    opt.startSafeInterval = 0.0;
+
+    // The time limit stops the searches of every thread.
+    PrioritizedOptions quick = opt;
+    quick.timeLimit = 1e-9;
+    const PrioritizedResult stopped = planPrioritized(g, {}, tasks, quick);
+    EXPECT_TRUE(stopped.timedOut);
+    EXPECT_LT(stopped.solved, tasks.size());
+
+    // A robot that cannot be planned for on another thread: its error reaches the caller.
+    auto bad = tasks;
+    bad[1].robot.radius = -1.0;
+    for (unsigned int width : {1u, 2u})
+    {
+        opt.concurrentRobots = width;
+        try
+        {
+            planPrioritized(g, {}, bad, opt);
+            ADD_FAILURE() << "width " << width << ": no error for a negative radius";
+        }
+        catch (const ScenarioError &e)
+        {
+            EXPECT_EQ(std::string(e.what()), "SafeIntervalTable: robot radius must be positive and finite, got -1.000000");
+        }
+    }
+
+    opt.concurrentRobots = 0;
+    try
+    {
+        planPrioritized(g, {}, tasks, opt);
+        ADD_FAILURE() << "concurrentRobots = 0 accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_EQ(std::string(e.what()), "planPrioritized: PrioritizedOptions.concurrentRobots must be at least 1, got 0");
+    }
 }
