@@ -17,6 +17,9 @@ namespace ompl_aatsipp
         RobotSpec robot;  ///< start, goal, headings, radius, speeds
     };
 
+    /** @brief The largest PrioritizedOptions::concurrentRobots (each robot searched at once has a thread and a table). */
+    constexpr unsigned int kMaxConcurrentRobots = 64;
+
     /** @brief How the robots are ordered and how hard to try (AA-SIPP(m)'s options). */
     struct PrioritizedOptions
     {
@@ -43,6 +46,7 @@ namespace ompl_aatsipp
          * as one by one, and a kept plan was the search's best among fewer obstacles, so it is no
          * later than the one-by-one plan beyond the tolerance. The plans depend on this number,
          * never on the machine's cores: 1 searches strictly one by one, as AA-SIPP(m) does.
+         * At most kMaxConcurrentRobots.
          */
         unsigned int concurrentRobots = 1;
         PlannerSettings settings;        ///< any-angle, turns, connectedness, inflate

@@ -315,7 +315,7 @@ int main(int argc, char **argv)
     genCmd->add_option("--concurrent-robots", gen.concurrentRobots,
                        "obstacles searched at once, each on a thread (the obstacles depend on this number, not on the machine)")
         ->capture_default_str()
-        ->check(CLI::Range(1u, 64u));
+        ->check(CLI::Range(1u, kMaxConcurrentRobots));
     genCmd->add_option("--time-limit", gen.timeLimit, "s, wall time for planning the obstacles")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);

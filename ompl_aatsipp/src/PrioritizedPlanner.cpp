@@ -308,8 +308,10 @@ namespace ompl_aatsipp
         if (!(options.timeLimit > 0.0))
             throw std::invalid_argument("planPrioritized: PrioritizedOptions.timeLimit must be a positive number of seconds, got " +
                                         std::to_string(options.timeLimit));
-        if (options.concurrentRobots < 1)
-            throw std::invalid_argument("planPrioritized: PrioritizedOptions.concurrentRobots must be at least 1, got 0");
+        if (options.concurrentRobots < 1 || options.concurrentRobots > kMaxConcurrentRobots)
+            throw std::invalid_argument("planPrioritized: PrioritizedOptions.concurrentRobots must be 1 to " +
+                                        std::to_string(kMaxConcurrentRobots) + " (a thread and a table each), got " +
+                                        std::to_string(options.concurrentRobots));
         const auto begin = Clock::now();
         const Deadline deadline = begin + std::chrono::duration<double>(options.timeLimit);
 

@@ -416,14 +416,25 @@ TEST(PrioritizedPlanner, ConcurrentRobotsReorderReserveStopAndReportErrorsAsOneB
         }
     }
 
-    opt.concurrentRobots = 0;
-    try
+    for (unsigned int width : {0u, kMaxConcurrentRobots + 1})
     {
-        planPrioritized(g, {}, tasks, opt);
-        ADD_FAILURE() << "concurrentRobots = 0 accepted";
+        opt.concurrentRobots = width;
+        try
+        {
+            planPrioritized(g, {}, tasks, opt);
+            ADD_FAILURE() << "concurrentRobots = " << width << " accepted";
+        }
+        catch (const std::invalid_argument &e)
+        {
+            EXPECT_EQ(std::string(e.what()), "planPrioritized: PrioritizedOptions.concurrentRobots must be 1 to 64 (a thread and a table each), got " +
+                                                 std::to_string(width));
+        }
     }
-    catch (const std::invalid_argument &e)
-    {
-        EXPECT_EQ(std::string(e.what()), "planPrioritized: PrioritizedOptions.concurrentRobots must be at least 1, got 0");
-    }
+    // More lanes than robots, and no robots at all.
+    opt.concurrentRobots = kMaxConcurrentRobots;
+    const auto few = randomTasks(g, 5, 3);
+    const PrioritizedResult wide = planPrioritized(g, {}, few, opt);
+    EXPECT_TRUE(wide.allSolved());
+    expectEachPlanValidAmongTheOthers(g, few, wide, "64 lanes for 5 robots, ");
+    EXPECT_EQ(planPrioritized(g, {}, {}, opt).solved, 0u);
 }
