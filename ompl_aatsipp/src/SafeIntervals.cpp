@@ -551,18 +551,24 @@ namespace ompl_aatsipp
         {
             if (std::isfinite(s.t1) || s.v.x != 0.0 || s.v.y != 0.0)
                 continue;
-            // The box is convex: it lies inside the open disk when its farthest corner does.
+            // The box is convex: it lies inside the open disk when its farthest corner does. A cell
+            // k cells away (in columns or rows) from the one holding the centre has its farthest
+            // corner at least k cells away, so only k < R / cell size can be covered.
             const double r2 = (s.Rplain - 1e-9) * (s.Rplain - 1e-9);
-            detail::forEachCellNear(grid_, s.a, s.a, s.Rplain, [&](Cell c) {
-                if (!grid_.contains(c))
-                    return false;
-                const Point2 lo = grid_.cellMin(c), hi = detail::cellMax(grid_, c);
-                const double dx = std::max(std::abs(lo.x - s.a.x), std::abs(hi.x - s.a.x));
-                const double dy = std::max(std::abs(lo.y - s.a.y), std::abs(hi.y - s.a.y));
-                if (dx * dx + dy * dy < r2)
-                    covered_.emplace_back(static_cast<std::uint32_t>(grid_.index(c)), s.t0);
-                return false;
-            });
+            const Cell own = grid_.cellAt(s.a);
+            const int reach = static_cast<int>(std::ceil(s.Rplain / grid_.cellSize())) - 1;
+            for (int dr = -reach; dr <= reach; ++dr)
+                for (int dc = -reach; dc <= reach; ++dc)
+                {
+                    const Cell c{own.col + dc, own.row + dr};
+                    if (!grid_.contains(c))
+                        continue;
+                    const Point2 lo = grid_.cellMin(c), hi = detail::cellMax(grid_, c);
+                    const double dx = std::max(std::abs(lo.x - s.a.x), std::abs(hi.x - s.a.x));
+                    const double dy = std::max(std::abs(lo.y - s.a.y), std::abs(hi.y - s.a.y));
+                    if (dx * dx + dy * dy < r2)
+                        covered_.emplace_back(static_cast<std::uint32_t>(grid_.index(c)), s.t0);
+                }
         }
         // One entry per cell, with the earliest time.
         std::sort(covered_.begin(), covered_.end());

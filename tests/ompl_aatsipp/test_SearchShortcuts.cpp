@@ -390,6 +390,57 @@ TEST(SearchShortcuts, AnObstacleParkedForEverCoversItsCellFromItsArrival)
     EXPECT_TRUE(SafeIntervalTable(small, 0.1, 1.0, 0.0).permanentlyCoveredCells().empty());
 }
 
+TEST(SearchShortcuts, CoveredCellsAreExactlyThoseInsideAParkedDisk)
+{
+    // Against every cell of the grid: obstacles parked anywhere (cell centres, borders, corners,
+    // the map's edge), disks from smaller than a cell to several cells wide, two cell sizes, the
+    // robot's radius added; each covered cell listed once with the earliest parking time.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::size_t covered = 0;
+    for (double cs : {1.0, 0.5})
+        for (int trial = 0; trial < 40; ++trial)
+        {
+            Scenario s = test::openRoom(9, 7, 0.3, cs);
+            const double W = 9 * cs, H = 7 * cs;
+            for (int k = 0; k < 6; ++k)
+            {
+                double x = unit(rng) * W, y = unit(rng) * H;
+                if (k == 1)
+                    x = std::round(x / cs) * cs;  // on a column border
+                if (k == 2)
+                    y = std::round(y / cs) * cs;  // on a row border
+                if (k == 3)
+                    x = 0.0;  // the map's edge
+                const double r = 0.1 + unit(rng) * 2.4 * cs, arrive = std::round(unit(rng) * 20.0);
+                s.obstacles.push_back(test::obstacle("o" + std::to_string(k), r, {{0.0, x, y, 0.0}, {arrive, x, y, 0.0}}));
+            }
+            const SafeIntervalTable table(s, 0.3, 1.0, 0.0);
+            std::vector<std::pair<std::uint32_t, double>> expected;
+            for (int row = 0; row < 7; ++row)
+                for (int col = 0; col < 9; ++col)
+                {
+                    const Cell c{col, row};
+                    double since = std::numeric_limits<double>::infinity();
+                    for (const DynamicObstacle &o : s.obstacles)
+                    {
+                        const TimedPose &p = o.waypoints.back();
+                        const double R = o.radius + 0.3 - 1e-9;
+                        const Point2 lo = s.grid.cellMin(c);
+                        const double dx = std::max(std::abs(lo.x - p.x), std::abs(lo.x + cs - p.x));
+                        const double dy = std::max(std::abs(lo.y - p.y), std::abs(lo.y + cs - p.y));
+                        if (dx * dx + dy * dy < R * R)
+                            since = std::min(since, p.t);
+                    }
+                    if (std::isfinite(since))
+                        expected.emplace_back(static_cast<std::uint32_t>(s.grid.index(c)), since);
+                }
+            EXPECT_EQ(table.permanentlyCoveredCells(), expected) << "cell size " << cs << ", trial " << trial;
+            covered += expected.size();
+        }
+    EXPECT_GT(covered, 200u);
+}
+
 TEST(SearchShortcuts, HeuristicAndGoalFreeTimeKeepSippOptimal)
 {
     // SIPP is optimal: with the grid heuristic and the goal's free time as bounds it must find
