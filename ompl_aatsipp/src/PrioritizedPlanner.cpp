@@ -193,6 +193,14 @@ namespace ompl_aatsipp
             std::condition_variable changed;
             std::exception_ptr error;
             std::vector<Lane> lanes(std::min(width, std::max<std::size_t>(n, 1)));
+            // An error on any thread ends the try: every thread stops, the caller gets the first.
+            const auto stopWith = [&](std::exception_ptr e) {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (!error)
+                    error = e;
+                abort_ = true;
+                changed.notify_all();
+            };
 
             const auto laneWork = [&](std::size_t lane) {
                 try
@@ -217,11 +225,7 @@ namespace ompl_aatsipp
                 }
                 catch (...)
                 {
-                    std::lock_guard<std::mutex> lock(mutex);
-                    if (!error)
-                        error = std::current_exception();
-                    abort_ = true;
-                    changed.notify_all();
+                    stopWith(std::current_exception());
                 }
             };
             std::vector<std::thread> threads;
@@ -285,11 +289,7 @@ namespace ompl_aatsipp
             }
             catch (...)
             {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (!error)
-                    error = std::current_exception();
-                abort_ = true;
-                changed.notify_all();
+                stopWith(std::current_exception());
             }
             for (std::thread &t : threads)
                 t.join();

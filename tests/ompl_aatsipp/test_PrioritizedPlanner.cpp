@@ -240,15 +240,21 @@ TEST(PrioritizedPlanner, ReorderingRescuesABlockedRobot)
     deep.id = "deep";
     deep.robot.start = {1, 1};
     deep.robot.goal = {5, 1};
-    PrioritizedOptions opt;
-    opt.reorderOnFailure = false;
-    // near first parks at (4,1) forever: deep can never reach (5,1).
-    EXPECT_EQ(planPrioritized(g, {}, {near, deep}, opt).solved, 1u);
-    opt.reorderOnFailure = true;
-    const auto r = planPrioritized(g, {}, {near, deep}, opt);
-    EXPECT_TRUE(r.allSolved());
-    EXPECT_EQ(r.tries, 2u);
-    EXPECT_EQ(r.order.front(), 1u);
+    // One by one, and with both searched at once: "deep", searched while "near" is, meets it, is
+    // searched again among it and finds nothing, as one by one.
+    for (unsigned int width : {1u, 2u})
+    {
+        PrioritizedOptions opt;
+        opt.concurrentRobots = width;
+        opt.reorderOnFailure = false;
+        // near first parks at (4,1) forever: deep can never reach (5,1).
+        EXPECT_EQ(planPrioritized(g, {}, {near, deep}, opt).solved, 1u) << "width " << width;
+        opt.reorderOnFailure = true;
+        const auto r = planPrioritized(g, {}, {near, deep}, opt);
+        EXPECT_TRUE(r.allSolved()) << "width " << width;
+        EXPECT_EQ(r.tries, 2u) << "width " << width;
+        EXPECT_EQ(r.order.front(), 1u) << "width " << width;
+    }
 }
 
 namespace
@@ -348,33 +354,11 @@ TEST(PrioritizedPlanner, ConcurrentRobotsKeepOrSearchAgainAndStayCollisionFree)
     EXPECT_GT(kept, 90u);
 }
 
-TEST(PrioritizedPlanner, ConcurrentRobotsReorderReserveStopAndReportErrorsAsOneByOne)
+TEST(PrioritizedPlanner, ConcurrentRobotsReserveStopAndReportErrorsAsOneByOne)
 {
+    // Re-ordering with robots searched at once: ReorderingRescuesABlockedRobot.
     PrioritizedOptions opt;
     opt.concurrentRobots = 2;
-
-    // The dead-end corridor of ReorderingRescuesABlockedRobot: "deep", searched while "near" is,
-    // meets it and is searched again among it, finds nothing, and goes first in the next try.
-    Grid corridor(6, 3);
-    for (int c = 0; c < 6; ++c)
-    {
-        corridor.setBlocked({c, 0}, true);
-        corridor.setBlocked({c, 2}, true);
-    }
-    RobotTask near, deep;
-    near.id = "near";
-    near.robot.start = {0, 1};
-    near.robot.goal = {4, 1};
-    deep.id = "deep";
-    deep.robot.start = {1, 1};
-    deep.robot.goal = {5, 1};
-    opt.reorderOnFailure = false;
-    EXPECT_EQ(planPrioritized(corridor, {}, {near, deep}, opt).solved, 1u);
-    opt.reorderOnFailure = true;
-    const auto rescued = planPrioritized(corridor, {}, {near, deep}, opt);
-    EXPECT_TRUE(rescued.allSolved());
-    EXPECT_EQ(rescued.tries, 2u);
-    EXPECT_EQ(rescued.order.front(), 1u);
 
     // Mixed geometries and start reservations (tables of their own) on two threads.
     const Grid g = shelves(40, 26);
