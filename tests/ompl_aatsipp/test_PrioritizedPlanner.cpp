@@ -49,6 +49,18 @@ namespace
         return tasks;
     }
 
+    // 24 robots, every third one of 0.35 m at 1.5 m/s (the others 0.5 m at 1 m/s).
+    std::vector<RobotTask> mixedFleet(const Grid &g)
+    {
+        auto tasks = randomTasks(g, 24, 23);
+        for (std::size_t i = 2; i < tasks.size(); i += 3)
+        {
+            tasks[i].robot.radius = 0.35;
+            tasks[i].robot.moveSpeed = 1.5;
+        }
+        return tasks;
+    }
+
     // Every robot's plan passes the verifier with the other robots' plans as its obstacles.
     void expectEachPlanValidAmongTheOthers(const Grid &g, const std::vector<RobotTask> &tasks, const PrioritizedResult &r,
                                            const std::string &label)
@@ -66,6 +78,39 @@ namespace
             const VerificationReport v = verifyPlan(s, *r.plans[i]);
             EXPECT_TRUE(v.valid) << label << "robot " << i << ": " << (v.violations.empty() ? "" : v.violations.front());
         }
+    }
+
+    // The plan a fresh search finds for robot `rank` of `order` among the plans of the earlier
+    // ranks [0, upto).
+    detail::SearchResult searchAmong(const Grid &g, const std::vector<RobotTask> &tasks, const PrioritizedResult &r,
+                                     const PrioritizedOptions &opt, std::size_t rank, std::size_t upto)
+    {
+        Scenario before;
+        before.grid = g;
+        for (std::size_t k = 0; k < upto; ++k)
+            if (r.plans[r.order[k]])
+                before.obstacles.push_back(asObstacle(tasks[r.order[k]].id, tasks[r.order[k]].robot.radius, *r.plans[r.order[k]]));
+        const RobotSpec &spec = tasks[r.order[rank]].robot;
+        SafeIntervalTable table(before, spec.radius, spec.moveSpeed, opt.settings.inflate);
+        detail::SearchOptions so;
+        so.connectedness = static_cast<unsigned int>(opt.settings.connectedness);
+        so.moveSpeed = spec.moveSpeed;
+        so.rotationSpeed = spec.rotationSpeed;
+        so.radius = spec.radius;
+        so.arrivalTolerance = opt.arrivalTolerance;
+        detail::SippSearch fresh(g, table, so);
+        return fresh.run({spec.start, 0.0, spec.startHeading, spec.goal, spec.goalHeading}, {});
+    }
+
+    bool samePlan(const Plan &a, const Plan &b)
+    {
+        if (a.waypoints.size() != b.waypoints.size())
+            return false;
+        for (std::size_t w = 0; w < a.waypoints.size(); ++w)
+            if (a.waypoints[w].t != b.waypoints[w].t || a.waypoints[w].x != b.waypoints[w].x ||
+                a.waypoints[w].y != b.waypoints[w].y || a.waypoints[w].yaw != b.waypoints[w].yaw)
+                return false;
+        return true;
     }
 }
 
@@ -86,13 +131,7 @@ TEST(PrioritizedPlanner, MixedFleetsAndStartReservationsStayCollisionFree)
     // change, the search reused between robots of one geometry), and with start reservations
     // (a table and a search per robot): every plan is checked against all the others.
     const Grid g = shelves(40, 26);
-    auto tasks = randomTasks(g, 24, 23);
-    for (std::size_t i = 0; i < tasks.size(); ++i)
-        if (i % 3 == 2)
-        {
-            tasks[i].robot.radius = 0.35;
-            tasks[i].robot.moveSpeed = 1.5;
-        }
+    const auto tasks = mixedFleet(g);
     PrioritizedOptions opt;
     opt.reorderOnFailure = false;
     const PrioritizedResult mixed = planPrioritized(g, {}, tasks, opt);
@@ -104,30 +143,11 @@ TEST(PrioritizedPlanner, MixedFleetsAndStartReservationsStayCollisionFree)
     const auto same = randomTasks(g, 24, 23);
     const PrioritizedResult a = planPrioritized(g, {}, same, opt);
     ASSERT_TRUE(a.allSolved());
-    for (std::size_t i = 0; i < same.size(); ++i)
+    for (std::size_t rank = 0; rank < same.size(); ++rank)
     {
-        Scenario before;
-        before.grid = g;
-        for (std::size_t k = 0; k < i; ++k)
-            before.obstacles.push_back(asObstacle(same[k].id, same[k].robot.radius, *a.plans[k]));
-        const RobotSpec &r = same[i].robot;
-        SafeIntervalTable table(before, r.radius, r.moveSpeed, opt.settings.inflate);
-        detail::SearchOptions so;
-        so.connectedness = static_cast<unsigned int>(opt.settings.connectedness);
-        so.moveSpeed = r.moveSpeed;
-        so.rotationSpeed = r.rotationSpeed;
-        so.radius = r.radius;
-        so.arrivalTolerance = opt.arrivalTolerance;
-        detail::SippSearch fresh(g, table, so);
-        const detail::SearchResult sr = fresh.run({r.start, 0.0, r.startHeading, r.goal, r.goalHeading}, {});
-        ASSERT_EQ(sr.outcome, detail::SearchOutcome::Solved) << "robot " << i;
-        ASSERT_EQ(sr.plan.waypoints.size(), a.plans[i]->waypoints.size()) << "robot " << i;
-        for (std::size_t w = 0; w < sr.plan.waypoints.size(); ++w)
-        {
-            EXPECT_EQ(sr.plan.waypoints[w].t, a.plans[i]->waypoints[w].t) << "robot " << i << " waypoint " << w;
-            EXPECT_EQ(sr.plan.waypoints[w].x, a.plans[i]->waypoints[w].x) << "robot " << i << " waypoint " << w;
-            EXPECT_EQ(sr.plan.waypoints[w].y, a.plans[i]->waypoints[w].y) << "robot " << i << " waypoint " << w;
-        }
+        const detail::SearchResult sr = searchAmong(g, same, a, opt, rank, rank);
+        ASSERT_EQ(sr.outcome, detail::SearchOutcome::Solved) << "rank " << rank;
+        EXPECT_TRUE(samePlan(sr.plan, *a.plans[a.order[rank]])) << "rank " << rank;
     }
 
     opt.startSafeInterval = 2.0;
@@ -257,42 +277,6 @@ TEST(PrioritizedPlanner, ReorderingRescuesABlockedRobot)
     }
 }
 
-namespace
-{
-    // The plan a fresh search finds for robot `rank` of `order` among the plans of the earlier
-    // ranks [0, upto).
-    detail::SearchResult searchAmong(const Grid &g, const std::vector<RobotTask> &tasks, const PrioritizedResult &r,
-                                     const PrioritizedOptions &opt, std::size_t rank, std::size_t upto)
-    {
-        Scenario before;
-        before.grid = g;
-        for (std::size_t k = 0; k < upto; ++k)
-            if (r.plans[r.order[k]])
-                before.obstacles.push_back(asObstacle(tasks[r.order[k]].id, tasks[r.order[k]].robot.radius, *r.plans[r.order[k]]));
-        const RobotSpec &spec = tasks[r.order[rank]].robot;
-        SafeIntervalTable table(before, spec.radius, spec.moveSpeed, opt.settings.inflate);
-        detail::SearchOptions so;
-        so.connectedness = static_cast<unsigned int>(opt.settings.connectedness);
-        so.moveSpeed = spec.moveSpeed;
-        so.rotationSpeed = spec.rotationSpeed;
-        so.radius = spec.radius;
-        so.arrivalTolerance = opt.arrivalTolerance;
-        detail::SippSearch fresh(g, table, so);
-        return fresh.run({spec.start, 0.0, spec.startHeading, spec.goal, spec.goalHeading}, {});
-    }
-
-    bool samePlan(const Plan &a, const Plan &b)
-    {
-        if (a.waypoints.size() != b.waypoints.size())
-            return false;
-        for (std::size_t w = 0; w < a.waypoints.size(); ++w)
-            if (a.waypoints[w].t != b.waypoints[w].t || a.waypoints[w].x != b.waypoints[w].x ||
-                a.waypoints[w].y != b.waypoints[w].y || a.waypoints[w].yaw != b.waypoints[w].yaw)
-                return false;
-        return true;
-    }
-}
-
 TEST(PrioritizedPlanner, ConcurrentRobotsKeepOrSearchAgainAndStayCollisionFree)
 {
     // With robots searched at once, robot r's plan is the one a search finds among the robots
@@ -356,19 +340,12 @@ TEST(PrioritizedPlanner, ConcurrentRobotsKeepOrSearchAgainAndStayCollisionFree)
 
 TEST(PrioritizedPlanner, ConcurrentRobotsReserveStopAndReportErrorsAsOneByOne)
 {
-    // Re-ordering with robots searched at once: ReorderingRescuesABlockedRobot.
     PrioritizedOptions opt;
     opt.concurrentRobots = 2;
 
     // Mixed geometries and start reservations (tables of their own) on two threads.
     const Grid g = shelves(40, 26);
-    auto tasks = randomTasks(g, 24, 23);
-    for (std::size_t i = 0; i < tasks.size(); ++i)
-        if (i % 3 == 2)
-        {
-            tasks[i].robot.radius = 0.35;
-            tasks[i].robot.moveSpeed = 1.5;
-        }
+    const auto tasks = mixedFleet(g);
     opt.reorderOnFailure = false;
     opt.startSafeInterval = 2.0;
     const PrioritizedResult mixed = planPrioritized(g, {}, tasks, opt);
