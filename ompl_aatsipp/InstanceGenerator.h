@@ -23,8 +23,8 @@ namespace ompl_aatsipp
         PlannerSettings obstacleSettings;
         double timeLimit = 60.0;  ///< s, for planning the obstacles
         double arrivalTolerance = 0.05;  ///< s, PrioritizedOptions::arrivalTolerance for the obstacles
-        /// PrioritizedOptions::concurrentRobots for the obstacles: robots planned at once (the
-        /// obstacles depend on it, not on the machine)
+        /// PrioritizedOptions::concurrentRobots for the obstacles: robots searched at once, each on
+        /// a thread (the obstacles depend on it, not on the machine)
         unsigned int concurrentRobots = 1;
         /** Called with the number of obstacles fixed so far and the number wanted, after each batch. */
         std::function<void(std::size_t done, std::size_t total)> progress;

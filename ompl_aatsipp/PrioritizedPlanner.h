@@ -43,8 +43,8 @@ namespace ompl_aatsipp
          * is searched among the robots of ranks up to r - concurrentRobots, while the ones in
          * between are still being searched; its plan is kept if it avoids them too, and searched
          * again among all earlier robots if not. Either way each plan avoids every earlier robot,
-         * as one by one, and a kept plan was the search's best among fewer obstacles, so it is no
-         * later than the one-by-one plan beyond the tolerance. The plans depend on this number,
+         * as one by one, and a kept plan is the one the search returns among fewer obstacles
+         * (within the tolerance of the earliest it can prove there). The plans depend on this number,
          * never on the machine's cores: 1 searches strictly one by one, as AA-SIPP(m) does.
          * At most kMaxConcurrentRobots.
          */
