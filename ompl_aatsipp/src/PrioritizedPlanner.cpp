@@ -90,17 +90,6 @@ namespace ompl_aatsipp
         {
             const std::vector<std::size_t> &order = *order_;
             const RobotSpec &r = tasks_[order[rank]].robot;
-            if (!lane.table || r.radius != lane.radius || r.moveSpeed != lane.speed)
-            {
-                lane.search.reset();
-                lane.table = std::make_unique<SafeIntervalTable>(base_, r.radius, r.moveSpeed, options_.settings.inflate);
-                lane.radius = r.radius;
-                lane.speed = r.moveSpeed;
-                lane.added = 0;
-            }
-            for (; lane.added < upto; ++lane.added)
-                lane.table->addObstacle(obstacleOf(accepted_[lane.added]));
-
             detail::SearchOptions so;
             so.anyAngle = options_.settings.anyAngle;
             so.planForTurns = options_.settings.planForTurns;
@@ -126,6 +115,18 @@ namespace ompl_aatsipp
                 detail::SippSearch own(grid_, reserved, so);
                 return own.run(query, stop);
             }
+            // The lane's table is brought up to date only when it is searched: the accepted robots
+            // it lacks are added then (the table's answers do not depend on when they came).
+            if (!lane.table || r.radius != lane.radius || r.moveSpeed != lane.speed)
+            {
+                lane.search.reset();
+                lane.table = std::make_unique<SafeIntervalTable>(base_, r.radius, r.moveSpeed, options_.settings.inflate);
+                lane.radius = r.radius;
+                lane.speed = r.moveSpeed;
+                lane.added = 0;
+            }
+            for (; lane.added < upto; ++lane.added)
+                lane.table->addObstacle(obstacleOf(accepted_[lane.added]));
             if (!lane.search || !(lane.searchOptions == so))
             {
                 lane.search = std::make_unique<detail::SippSearch>(grid_, *lane.table, so);
