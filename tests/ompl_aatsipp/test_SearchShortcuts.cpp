@@ -30,6 +30,18 @@ namespace
         return search.run({s.robot.start, 0.0, s.robot.startHeading, s.robot.goal, s.robot.goalHeading}, {});
     }
 
+    // Two lists of intervals equal bit for bit; otherwise the first difference.
+    ::testing::AssertionResult sameIntervals(const std::vector<Interval> &a, const std::vector<Interval> &b)
+    {
+        if (a.size() != b.size())
+            return ::testing::AssertionFailure() << a.size() << " intervals against " << b.size();
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (a[i].begin != b[i].begin || a[i].end != b[i].end)
+                return ::testing::AssertionFailure() << "interval " << i << ": [" << a[i].begin << ", " << a[i].end
+                                                     << "] against [" << b[i].begin << ", " << b[i].end << "]";
+        return ::testing::AssertionSuccess();
+    }
+
     // A random cell of a w x h grid and another within `reach` cells of it in each axis (maybe
     // the same one), clamped to the grid.
     std::pair<Cell, Cell> randomMove(std::mt19937 &rng, std::uniform_real_distribution<double> &unit, int w, int h, int reach)
@@ -173,19 +185,9 @@ TEST(SearchShortcuts, CellListsDoNotDependOnTheOrderOfQueriesOrOfAdditions)
             for (SafeIntervalTable *t : {&reversed, &added})
             {
                 const std::vector<Interval> c = t->cellIntervals(a), m = t->edgeUnsafeDepartures(a, b);
-                ASSERT_EQ(c.size(), cellsA[k].size()) << "scenario " << sc << " cell " << a.col << "," << a.row;
-                for (std::size_t i = 0; i < c.size(); ++i)
-                {
-                    EXPECT_EQ(c[i].begin, cellsA[k][i].begin);
-                    EXPECT_EQ(c[i].end, cellsA[k][i].end);
-                }
-                ASSERT_EQ(m.size(), movesA[k].size()) << "scenario " << sc << " move " << a.col << "," << a.row << " to "
-                                                      << b.col << "," << b.row;
-                for (std::size_t i = 0; i < m.size(); ++i)
-                {
-                    EXPECT_EQ(m[i].begin, movesA[k][i].begin);
-                    EXPECT_EQ(m[i].end, movesA[k][i].end);
-                }
+                ASSERT_TRUE(sameIntervals(c, cellsA[k])) << "scenario " << sc << " cell " << a.col << "," << a.row;
+                ASSERT_TRUE(sameIntervals(m, movesA[k])) << "scenario " << sc << " move " << a.col << "," << a.row << " to "
+                                                         << b.col << "," << b.row;
                 ++compared;
                 unsafe += !m.empty();
             }
@@ -245,12 +247,7 @@ TEST(SearchShortcuts, RegionListsMissNoSectionOnMapsOfManyRegions)
         for (const Cell c : order)
         {
             const std::vector<Interval> a = built.cellIntervals(c), b = added.cellIntervals(c);
-            ASSERT_EQ(a.size(), b.size()) << "scenario " << sc << " cell " << c.col << "," << c.row;
-            for (std::size_t i = 0; i < a.size(); ++i)
-            {
-                EXPECT_EQ(a[i].begin, b[i].begin) << "scenario " << sc << " cell " << c.col << "," << c.row;
-                EXPECT_EQ(a[i].end, b[i].end) << "scenario " << sc << " cell " << c.col << "," << c.row;
-            }
+            ASSERT_TRUE(sameIntervals(a, b)) << "scenario " << sc << " cell " << c.col << "," << c.row;
             ++cells;
             nonTrivial += a.size() != 1 || a[0].begin != 0.0 || std::isfinite(a[0].end);
         }
@@ -259,14 +256,8 @@ TEST(SearchShortcuts, RegionListsMissNoSectionOnMapsOfManyRegions)
             const auto [a, b] = randomMove(rng, unit, w, h, k % 4 == 0 ? 9 : 2);
             if (a == b)
                 continue;
-            const std::vector<Interval> x = built.edgeUnsafeDepartures(a, b), y = added.edgeUnsafeDepartures(a, b);
-            ASSERT_EQ(x.size(), y.size()) << "scenario " << sc << " move " << a.col << "," << a.row << " to " << b.col << ","
-                                          << b.row;
-            for (std::size_t i = 0; i < x.size(); ++i)
-            {
-                EXPECT_EQ(x[i].begin, y[i].begin);
-                EXPECT_EQ(x[i].end, y[i].end);
-            }
+            ASSERT_TRUE(sameIntervals(built.edgeUnsafeDepartures(a, b), added.edgeUnsafeDepartures(a, b)))
+                << "scenario " << sc << " move " << a.col << "," << a.row << " to " << b.col << "," << b.row;
             ++moves;
         }
     }
