@@ -242,8 +242,9 @@ namespace ompl_aatsipp
         mutable std::vector<BucketEntry> cellEntries_;
         mutable std::vector<std::uint32_t> cellLong_;
         // Every cell list holds its long entries (time windows longer than kShortSpan: long
-        // rests, parked obstacles) first, in any order, then the short ones sorted
-        // by t0, so a query for a span of time [A, B] binary-searches the first short entry that
+        // rests, parked obstacles) first, by decreasing end, then the short ones sorted
+        // by t0, so a query for a span of time [A, B] reads the long entries until the first that
+        // ends before A, binary-searches the first short entry that
         // can still be active at A (t0 >= A - kShortSpan) and stops at the first one beginning
         // after B: a few entries instead of every section that ever passes the cell. Lists of
         // the scenario's sections up to kUnsortedList entries are left in section order and read
@@ -252,6 +253,7 @@ namespace ompl_aatsipp
         static constexpr std::ptrdiff_t kUnsortedList = 64;
         static bool isLong(const BucketEntry &e);
         static bool startsBefore(const BucketEntry &x, const BucketEntry &y);  // the order of the short entries
+        static bool endsAfter(const BucketEntry &x, const BucketEntry &y);     // the order of the long ones
         /** Sorts a cell list as described above; returns its number of long entries. */
         static std::uint32_t arrange(BucketEntry *begin, BucketEntry *end);
         template <typename F>

@@ -106,7 +106,7 @@ namespace ompl_aatsipp::detail
             double heading;  // rad, heading on arrival
             double depart;   // departure time from the parent's cell
             int parent;
-            int nextInCell;  // the previous node of the same cell (any interval), -1 at the end
+            int nextInState;  // the previous node of the same cell and safe interval, -1 at the end
             bool open;
             bool removed;    // dominated by a later node of its state: it no longer dominates others
             bool terminal;   // reached the goal in its last safe interval (cost includes the final turn)
@@ -182,7 +182,9 @@ namespace ompl_aatsipp::detail
         static double moveHeading(Cell from, Cell to, Point2 a, Point2 b);
         static constexpr int kHeadingReach = 15;
         std::vector<std::int8_t> moveClear_;                 // per cell and move: -1 unknown, 0 blocked, 1 clear
-        FlatKeyMap<std::uint8_t> sightCache_;  // parent shortcuts: 1 when clear
+        static constexpr int kSightReach = 3;  // shortcuts spanning at most this many cells each way: nearSight_
+        std::vector<std::int8_t> nearSight_;   // per lower cell and offset to the higher: -1 unknown, 0 blocked, 1 clear
+        FlatKeyMap<std::uint8_t> sightCache_;  // longer parent shortcuts: 1 when clear
         GoalDistance goalDistance_;
         Point2 goalPoint_;
         std::uint32_t goalCell_ = 0;
@@ -193,8 +195,16 @@ namespace ompl_aatsipp::detail
         std::vector<QueueItem> open_;  // a binary heap (std::push_heap), re-ordered once by useAStarOrder
         int incumbent_ = -1;           // the terminal node of least cost generated so far, -1 if none
         bool greedy_ = true;
-        std::vector<int> cellNodes_;              // per cell: its latest node, -1 if none (list via nextInCell)
-        std::vector<std::uint32_t> touchedCells_; // cells with nodes, reset at the next run
+        /** The latest node of the cell's safe interval, -1 if none (earlier ones via nextInState). */
+        int stateHead(std::uint32_t cell, std::uint32_t interval) const
+        {
+            return cellHeads_[cell] < 0 ? -1 : stateHeads_[static_cast<std::size_t>(cellHeads_[cell]) + interval];
+        }
+        /** The same, made for a cell that has none yet: a slot for each of its safe intervals. */
+        int &stateHeadSlot(std::uint32_t cell, std::uint32_t interval);
+        std::vector<int> cellHeads_;              // per cell: its first slot in stateHeads_, -1 if none
+        std::vector<int> stateHeads_;             // per safe interval of a cell with nodes: its latest node
+        std::vector<std::uint32_t> touchedCells_; // cells with slots, reset at the next run
         std::uint64_t generated_ = 0;
         std::uint64_t evaluated_ = 0;
     };

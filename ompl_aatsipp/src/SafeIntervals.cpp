@@ -296,6 +296,8 @@ namespace ompl_aatsipp
 
     bool SafeIntervalTable::startsBefore(const BucketEntry &x, const BucketEntry &y) { return x.t0 < y.t0; }
 
+    bool SafeIntervalTable::endsAfter(const BucketEntry &x, const BucketEntry &y) { return x.t1 > y.t1; }
+
     bool SafeIntervalTable::isLong(const BucketEntry &e)
     {
         return !(static_cast<double>(e.t1) - static_cast<double>(e.t0) <= kShortSpan);
@@ -307,6 +309,7 @@ namespace ompl_aatsipp
         if (end - begin <= kUnsortedList)
             return static_cast<std::uint32_t>(end - begin);
         BucketEntry *shortBegin = std::partition(begin, end, isLong);
+        std::sort(begin, shortBegin, endsAfter);
         std::sort(shortBegin, end, startsBefore);
         return static_cast<std::uint32_t>(shortBegin - begin);
     }
@@ -314,8 +317,17 @@ namespace ompl_aatsipp
     template <typename F>
     void SafeIntervalTable::visitMeeting(const BucketEntry *begin, std::uint32_t longs, std::uint32_t count, double A, double B, F &&f)
     {
-        for (const BucketEntry *e = begin, *end = begin + longs; e < end; ++e)
-            if (!(e->t1 < A || e->t0 > B))
+        // An arranged list's long entries end in decreasing order: they stop at the first one
+        // that ends before A. A list read whole (count == longs) is in no order.
+        if (longs == count)
+        {
+            for (const BucketEntry *e = begin, *end = begin + count; e < end; ++e)
+                if (!(e->t1 < A || e->t0 > B))
+                    f(*e);
+            return;
+        }
+        for (const BucketEntry *e = begin, *end = begin + longs; e < end && !(e->t1 < A); ++e)
+            if (!(e->t0 > B))
                 f(*e);
         // A short entry beginning before A - kShortSpan has ended before A (the margin covers
         // the rounding of the span's difference).
@@ -531,7 +543,7 @@ namespace ompl_aatsipp
             const BucketEntry entry = cellEntry(whole, idx);
             ExtraList &x = extra_[idx];
             if (isLong(entry))
-                x.entries.insert(x.entries.begin() + x.longs++, entry);
+                x.entries.insert(std::upper_bound(x.entries.begin(), x.entries.begin() + x.longs++, entry, endsAfter), entry);
             else
                 x.entries.insert(std::upper_bound(x.entries.begin() + x.longs, x.entries.end(), entry, startsBefore), entry);
             if (cellCached_[idx])

@@ -37,7 +37,8 @@ namespace ompl_aatsipp::detail
         goalDistance_(grid)
     {
         moveClear_.assign(grid_.numCells() * moves_.size(), -1);
-        cellNodes_.assign(grid_.numCells(), -1);
+        nearSight_.assign(grid_.numCells() * (2 * kSightReach + 1) * (2 * kSightReach + 1), -1);
+        cellHeads_.assign(grid_.numCells(), -1);
     }
 
     double SippSearch::moveHeading(Cell from, Cell to, Point2 a, Point2 b)
@@ -113,6 +114,19 @@ namespace ompl_aatsipp::detail
 
     bool SippSearch::lineOfSight(std::uint32_t a, std::uint32_t b)
     {
+        // Most shortcuts span a few cells (the parent next to the state, the target next to it):
+        // those answers sit in an array by the lower cell and the offset, the rest in the map.
+        const Cell lo = grid_.cellOf(std::min(a, b)), hi = grid_.cellOf(std::max(a, b));
+        const int dc = hi.col - lo.col, dr = hi.row - lo.row;
+        if (std::abs(dc) <= kSightReach && std::abs(dr) <= kSightReach)
+        {
+            constexpr int n = 2 * kSightReach + 1;
+            std::int8_t &known = nearSight_[static_cast<std::size_t>(std::min(a, b)) * n * n +
+                                            static_cast<std::size_t>((dc + kSightReach) * n + dr + kSightReach)];
+            if (known < 0)
+                known = sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)), options_.radius) ? 0 : 1;
+            return known != 0;
+        }
         const std::uint64_t key = static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b);
         bool inserted;
         std::uint8_t &clear = sightCache_.findOrInsert(key, 0, inserted);
@@ -130,8 +144,9 @@ namespace ompl_aatsipp::detail
         if (sightCache_.size() > kMaxCachedSights)
             sightCache_.clear();
         for (std::uint32_t c : touchedCells_)
-            cellNodes_[c] = -1;
+            cellHeads_[c] = -1;
         touchedCells_.clear();
+        stateHeads_.clear();
         open_.clear();
         incumbent_ = -1;
         greedy_ = options_.greedyTieExpansions > 0;
@@ -176,8 +191,7 @@ namespace ompl_aatsipp::detail
         const auto startInterval = static_cast<std::uint32_t>(si - startIntervals.begin());
         nodes_.push_back({startCell, startInterval, q.startTime, q.startHeading, q.startTime, -1, -1, true, false, false,
                           q.startTime});
-        cellNodes_[startCell] = 0;
-        touchedCells_.push_back(startCell);
+        stateHeadSlot(startCell, startInterval) = 0;
         if (options_.gridHeuristic)
         {
             std::vector<std::uint32_t> covered;  // by a resting obstacle from the start on, for ever
@@ -342,31 +356,41 @@ namespace ompl_aatsipp::detail
         if (!std::isfinite(h))
             return;  // the goal cannot be reached from there any more
         // Open states of the same (cell, interval) that this one dominates are dropped.
-        for (int id = cellNodes_[cell]; id >= 0; id = nodes_[id].nextInCell)
+        int &head = stateHeadSlot(cell, interval);
+        for (int id = head; id >= 0; id = nodes_[id].nextInState)
         {
             Node &o = nodes_[id];
-            if (o.interval == interval && !o.removed && o.open && o.g > g + turnTime(heading, o.heading) + kTimeEps)
+            if (!o.removed && o.open && o.g > g + turnTime(heading, o.heading) + kTimeEps)
             {
                 o.open = false;
                 o.removed = true;
             }
         }
         const int id = static_cast<int>(nodes_.size());
-        if (cellNodes_[cell] < 0)
-            touchedCells_.push_back(cell);
-        nodes_.push_back({cell, interval, g, heading, depart, parent, cellNodes_[cell], true, false, false, g});
-        cellNodes_[cell] = id;
+        nodes_.push_back({cell, interval, g, heading, depart, parent, head, true, false, false, g});
+        head = id;
         push(g, h, id);
+    }
+
+    int &SippSearch::stateHeadSlot(std::uint32_t cell, std::uint32_t interval)
+    {
+        if (cellHeads_[cell] < 0)
+        {
+            cellHeads_[cell] = static_cast<int>(stateHeads_.size());
+            stateHeads_.resize(stateHeads_.size() + table_.cellIntervals(grid_.cellOf(cell)).size(), -1);
+            touchedCells_.push_back(cell);
+        }
+        return stateHeads_[static_cast<std::size_t>(cellHeads_[cell]) + interval];
     }
 
     bool SippSearch::dominated(std::uint32_t cell, std::uint32_t interval, double heading, double g) const
     {
         // Lines 13-18 of Algorithm 1: a state is dominated by one that can turn to its heading and still be earlier.
-        for (int id = cellNodes_[cell]; id >= 0; id = nodes_[id].nextInCell)
+        for (int id = stateHead(cell, interval); id >= 0; id = nodes_[id].nextInState)
         {
             const Node &o = nodes_[id];
             // turnTime >= 0, so a state reached later than g cannot dominate: tested first, without the turn
-            if (o.interval == interval && !o.removed && g >= o.g - kTimeEps && g >= o.g + turnTime(o.heading, heading) - kTimeEps)
+            if (!o.removed && g >= o.g - kTimeEps && g >= o.g + turnTime(o.heading, heading) - kTimeEps)
                 return true;
         }
         return false;
