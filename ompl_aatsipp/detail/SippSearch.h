@@ -183,6 +183,7 @@ namespace ompl_aatsipp::detail
         static constexpr int kHeadingReach = 15;
         std::vector<std::int8_t> moveClear_;                 // per cell and move: -1 unknown, 0 blocked, 1 clear
         static constexpr int kSightReach = 3;  // shortcuts spanning at most this many cells each way: nearSight_
+        static constexpr std::size_t kSightOffsets = kSightReach * (2 * kSightReach + 2);  // offsets to a higher cell index
         std::vector<std::int8_t> nearSight_;   // per lower cell and offset to the higher: -1 unknown, 0 blocked, 1 clear
         FlatKeyMap<std::uint8_t> sightCache_;  // longer parent shortcuts: 1 when clear
         GoalDistance goalDistance_;

@@ -37,7 +37,7 @@ namespace ompl_aatsipp::detail
         goalDistance_(grid)
     {
         moveClear_.assign(grid_.numCells() * moves_.size(), -1);
-        nearSight_.assign(grid_.numCells() * (2 * kSightReach + 1) * (2 * kSightReach + 1), -1);
+        nearSight_.assign(grid_.numCells() * kSightOffsets, -1);
         cellHeads_.assign(grid_.numCells(), -1);
     }
 
@@ -115,14 +115,14 @@ namespace ompl_aatsipp::detail
     bool SippSearch::lineOfSight(std::uint32_t a, std::uint32_t b)
     {
         // Most shortcuts span a few cells (the parent next to the state, the target next to it):
-        // those answers sit in an array by the lower cell and the offset, the rest in the map.
+        // those answers sit in an array by the lower cell index and the offset to the higher
+        // (a later row, or the same row and a later column), the rest in the map.
         const Cell lo = grid_.cellOf(std::min(a, b)), hi = grid_.cellOf(std::max(a, b));
         const int dc = hi.col - lo.col, dr = hi.row - lo.row;
-        if (std::abs(dc) <= kSightReach && std::abs(dr) <= kSightReach)
+        if (std::abs(dc) <= kSightReach && dr <= kSightReach && (dr > 0 || dc > 0))
         {
-            constexpr int n = 2 * kSightReach + 1;
-            std::int8_t &known = nearSight_[static_cast<std::size_t>(std::min(a, b)) * n * n +
-                                            static_cast<std::size_t>((dc + kSightReach) * n + dr + kSightReach)];
+            const int offset = dr == 0 ? dc - 1 : kSightReach + (dr - 1) * (2 * kSightReach + 1) + dc + kSightReach;
+            std::int8_t &known = nearSight_[static_cast<std::size_t>(std::min(a, b)) * kSightOffsets + static_cast<std::size_t>(offset)];
             if (known < 0)
                 known = sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)), options_.radius) ? 0 : 1;
             return known != 0;
