@@ -333,7 +333,18 @@ namespace ompl_aatsipp
         // the rounding of the span's difference).
         const BucketEntry *end = begin + count;
         const double from = A - (kShortSpan + 1e-3);
-        const BucketEntry *e = std::partition_point(begin + longs, end, [&](const BucketEntry &x) { return x.t0 < from; });
+        // The first short entry with t0 >= from, by a binary search without branches on the
+        // entries (a conditional move each step): the lists are long and the steps unpredictable.
+        const BucketEntry *e = begin + longs;
+        std::uint32_t n = count - longs;
+        while (n > 1)
+        {
+            const std::uint32_t half = n / 2;
+            e = static_cast<double>(e[half].t0) < from ? e + half : e;
+            n -= half;
+        }
+        if (n == 1 && static_cast<double>(e->t0) < from)
+            ++e;
         for (; e < end && !(e->t0 > B); ++e)
             if (!(e->t1 < A))
                 f(*e);
@@ -702,14 +713,16 @@ namespace ompl_aatsipp
         };
 
         const double vs[4][2] = {{0.0, 0.0}, {T, 0.0}, {T - D, D}, {-D, D}};
+        const Point2 at[4] = {offset(vs[0][0], vs[0][1]), offset(vs[1][0], vs[1][1]), offset(vs[2][0], vs[2][1]),
+                              offset(vs[3][0], vs[3][1])};
         for (int k = 0; k < 4; ++k)
         {
             const double *P = vs[k], *Q = vs[(k + 1) % 4];
-            const Point2 dP = offset(P[0], P[1]);
+            const Point2 dP = at[k];
             if (dot(dP, dP) < R2 - 1e-12)
                 take(P[0]);
             double l1, l2;
-            if (!crossing(dP, detail::sub(offset(Q[0], Q[1]), dP), R2, l1, l2))
+            if (!crossing(dP, detail::sub(at[(k + 1) % 4], dP), R2, l1, l2))
                 continue;
             // A root at a vertex may land a rounding error outside the edge; the vertex is then an extreme.
             for (double l : {l1, l2})
