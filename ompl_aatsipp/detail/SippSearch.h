@@ -184,7 +184,8 @@ namespace ompl_aatsipp::detail
         std::vector<std::int8_t> moveClear_;                 // per cell and move: -1 unknown, 0 blocked, 1 clear
         static constexpr int kSightReach = 3;  // shortcuts spanning at most this many cells each way: nearSight_
         static constexpr std::size_t kSightOffsets = kSightReach * (2 * kSightReach + 2);  // offsets to a higher cell index
-        std::vector<std::int8_t> nearSight_;   // per lower cell and offset to the higher: -1 unknown, 0 blocked, 1 clear
+        static_assert(2 * kSightOffsets <= 64, "two bits an offset in one word a cell");
+        std::vector<std::uint64_t> nearSight_;  // per lower cell, two bits per offset to the higher: 0 unknown, 1 blocked, 2 clear
         FlatKeyMap<std::uint8_t> sightCache_;  // longer parent shortcuts: 1 when clear
         GoalDistance goalDistance_;
         Point2 goalPoint_;

@@ -37,7 +37,7 @@ namespace ompl_aatsipp::detail
         goalDistance_(grid)
     {
         moveClear_.assign(grid_.numCells() * moves_.size(), -1);
-        nearSight_.assign(grid_.numCells() * kSightOffsets, -1);
+        nearSight_.assign(grid_.numCells(), 0);
         cellHeads_.assign(grid_.numCells(), -1);
     }
 
@@ -122,10 +122,15 @@ namespace ompl_aatsipp::detail
         if (std::abs(dc) <= kSightReach && dr <= kSightReach && (dr > 0 || dc > 0))
         {
             const int offset = dr == 0 ? dc - 1 : kSightReach + (dr - 1) * (2 * kSightReach + 1) + dc + kSightReach;
-            std::int8_t &known = nearSight_[static_cast<std::size_t>(std::min(a, b)) * kSightOffsets + static_cast<std::size_t>(offset)];
-            if (known < 0)
-                known = sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)), options_.radius) ? 0 : 1;
-            return known != 0;
+            std::uint64_t &word = nearSight_[std::min(a, b)];
+            const unsigned shift = 2u * static_cast<unsigned>(offset);
+            std::uint64_t known = (word >> shift) & 3u;  // 0 unknown, 1 blocked, 2 clear
+            if (known == 0)
+            {
+                known = sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)), options_.radius) ? 1 : 2;
+                word |= known << shift;
+            }
+            return known == 2;
         }
         const std::uint64_t key = static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b);
         bool inserted;
