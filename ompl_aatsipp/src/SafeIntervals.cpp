@@ -317,8 +317,9 @@ namespace ompl_aatsipp
     template <typename F>
     void SafeIntervalTable::visitMeeting(const BucketEntry *begin, std::uint32_t longs, std::uint32_t count, double A, double B, F &&f)
     {
-        // An arranged list's long entries end in decreasing order: they stop at the first one
-        // that ends before A. A list read whole (count == longs) is in no order.
+        // The long entries of a list with short ones end in decreasing order (arrange): they stop
+        // at the first that ends before A. A list of long entries only is read whole: those of
+        // up to kUnsortedList entries are in no order.
         if (longs == count)
         {
             for (const BucketEntry *e = begin, *end = begin + count; e < end; ++e)
