@@ -555,7 +555,11 @@ namespace ompl_aatsipp
             const BucketEntry entry = cellEntry(whole, idx);
             ExtraList &x = extra_[idx];
             if (isLong(entry))
-                x.entries.insert(std::upper_bound(x.entries.begin(), x.entries.begin() + x.longs++, entry, endsAfter), entry);
+            {
+                const auto longsEnd = x.entries.begin() + x.longs;
+                x.entries.insert(std::upper_bound(x.entries.begin(), longsEnd, entry, endsAfter), entry);
+                ++x.longs;
+            }
             else
                 x.entries.insert(std::upper_bound(x.entries.begin() + x.longs, x.entries.end(), entry, startsBefore), entry);
             if (cellCached_[idx])

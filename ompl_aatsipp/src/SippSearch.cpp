@@ -117,6 +117,10 @@ namespace ompl_aatsipp::detail
         // Most shortcuts span a few cells (the parent next to the state, the target next to it):
         // those answers sit in an array by the lower cell index and the offset to the higher
         // (a later row, or the same row and a later column), the rest in the map.
+        // Computed once per pair, in the order of the first query.
+        const auto clear = [&] {
+            return !sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)), options_.radius);
+        };
         const Cell lo = grid_.cellOf(std::min(a, b)), hi = grid_.cellOf(std::max(a, b));
         const int dc = hi.col - lo.col, dr = hi.row - lo.row;
         if (std::abs(dc) <= kSightReach && dr <= kSightReach && (dr > 0 || dc > 0))
@@ -127,17 +131,17 @@ namespace ompl_aatsipp::detail
             std::uint64_t known = (word >> shift) & 3u;  // 0 unknown, 1 blocked, 2 clear
             if (known == 0)
             {
-                known = sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)), options_.radius) ? 1 : 2;
+                known = clear() ? 2 : 1;
                 word |= known << shift;
             }
             return known == 2;
         }
         const std::uint64_t key = static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b);
         bool inserted;
-        std::uint8_t &clear = sightCache_.findOrInsert(key, 0, inserted);
+        std::uint8_t &known = sightCache_.findOrInsert(key, 0, inserted);
         if (inserted)
-            clear = sweptDiskHitsBlocked(grid_, grid_.center(grid_.cellOf(a)), grid_.center(grid_.cellOf(b)), options_.radius) ? 0 : 1;
-        return clear != 0;
+            known = clear() ? 1 : 0;
+        return known != 0;
     }
 
     SearchResult SippSearch::run(const SearchQuery &q, const std::function<bool()> &stop)
