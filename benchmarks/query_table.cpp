@@ -85,7 +85,17 @@ namespace
         std::string instances;  // folder of task_NNN.json scenarios; empty: generate
         bool onePlanner = false;  // also: one SpaceInformation and one planner per configuration for all tasks
         std::vector<std::string> params;  // NAME=VALUE planner parameters for every configuration
+        bool omplSolve = false;  // solve through ompl::base::Planner::solve(double), as an ob::PlannerPtr would
     };
+
+    /**
+     * AATSIPP::solve(double), whose search reads the clock itself; with --ompl-solve the base
+     * class's, which for limits of 1 s or more evaluates the limit on a thread of its own.
+     */
+    ob::PlannerStatus solveQuery(AATSIPP &planner, const Options &opt)
+    {
+        return opt.omplSolve ? static_cast<ob::Planner &>(planner).solve(opt.timeLimit) : planner.solve(opt.timeLimit);
+    }
 
     /** The configuration `name` with the --param settings added. */
     bench::SippConfig configFor(const std::string &name, const Options &opt)
@@ -140,13 +150,13 @@ namespace
     // One query as a user runs it: allocate the planner on the SpaceInformation, set it up, solve.
     // The safe-interval table is built inside solve(), so its cost is included.
     [[gnu::noinline]] ob::PlannerStatus measuredQuery(const ob::SpaceInformationPtr &si, const ob::ProblemDefinitionPtr &pdef,
-                                                      const bench::SippConfig &cfg, double timeLimit, QueryResult &out,
+                                                      const bench::SippConfig &cfg, const Options &opt, QueryResult &out,
                                                       std::unique_ptr<Plan> &plan)
     {
         auto planner = bench::makePlanner(si, cfg);
         planner->setProblemDefinition(pdef);
         planner->setup();
-        const ob::PlannerStatus status = planner->solve(timeLimit);
+        const ob::PlannerStatus status = solveQuery(*planner, opt);
         out.expansions = planner->getExpansions();
         out.generated = planner->getGeneratedStates();
         out.waived = planner->getWaivedObstacles();
@@ -168,7 +178,7 @@ namespace
             g_heapPeak.store(before);
             const auto t0 = std::chrono::steady_clock::now();
             const double c0 = threadCpuSeconds();
-            const ob::PlannerStatus status = measuredQuery(si, pdef, cfg, opt.timeLimit, r, plan);
+            const ob::PlannerStatus status = measuredQuery(si, pdef, cfg, opt, r, plan);
             times.push_back(threadCpuSeconds() - c0);
             wallTimes.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
             r.peakHeap = g_heapPeak.load() - before;
@@ -200,12 +210,12 @@ namespace
             planner->setProblemDefinition(pdef);
             planner->setup();
             c0 = threadCpuSeconds();
-            planner->solve(opt.timeLimit);
+            solveQuery(*planner, opt);
             cold.push_back(threadCpuSeconds() - c0);
             planner->clear();  // drops the search, keeps the table and its caches
             pdef->clearSolutionPaths();
             c0 = threadCpuSeconds();
-            planner->solve(opt.timeLimit);
+            solveQuery(*planner, opt);
             warm.push_back(threadCpuSeconds() - c0);
         }
         return {bench::quantile(table, 0.5), bench::quantile(cold, 0.5), bench::quantile(warm, 0.5)};
@@ -287,7 +297,7 @@ namespace
                 const double c0 = threadCpuSeconds();
                 if (task == 0)
                     planner->setup();
-                const ob::PlannerStatus status = planner->solve(opt.timeLimit);
+                const ob::PlannerStatus status = solveQuery(*planner, opt);
                 const double seconds = threadCpuSeconds() - c0;
                 if (task == 0)
                     first = seconds;
@@ -331,6 +341,9 @@ int main(int argc, char **argv)
     app.add_flag("--one-planner", opt.onePlanner,
                  "also run every configuration as one planner on one SpaceInformation serving all tasks in turn "
                  "(clear() between queries): its safe-interval table and cached move windows carry over");
+    app.add_flag("--ompl-solve", opt.omplSolve,
+                 "solve through ompl::base::Planner::solve(double), as calls through an ob::PlannerPtr or SimpleSetup do "
+                 "(for limits of 1 s or more OMPL evaluates the limit on a thread of its own), instead of AATSIPP::solve(double)");
     app.add_option("--param", opt.params,
                    "NAME=VALUE: a planner parameter set by name on every configuration (repeatable), e.g. arrival_tolerance=0");
     CLI11_PARSE(app, argc, argv);

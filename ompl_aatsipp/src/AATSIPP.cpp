@@ -216,6 +216,12 @@ namespace ompl_aatsipp
         searchTable_ = table_.get();
     }
 
+    ob::PlannerStatus AATSIPP::solve(double solveTime)
+    {
+        // Without an evaluation thread: the search polls the condition every 32 expansions.
+        return solve(ob::timedPlannerTerminationCondition(solveTime));
+    }
+
     ob::PlannerStatus AATSIPP::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();

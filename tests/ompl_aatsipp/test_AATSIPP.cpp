@@ -1,11 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
 
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/PlanVerifier.h"
@@ -139,6 +143,78 @@ TEST(AATSIPP, HonoursTheTerminationCondition)
     AATSIPP planner(si);
     planner.setProblemDefinition(createProblemDefinition(si));
     EXPECT_EQ(planner.solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
+}
+
+namespace
+{
+    /** Threads of this process (Linux). */
+    int threadCount()
+    {
+        std::ifstream in("/proc/self/status");
+        for (std::string line; std::getline(in, line);)
+            if (line.rfind("Threads:", 0) == 0)
+                return std::stoi(line.substr(8));
+        return -1;
+    }
+
+    /** Counts the process's threads whenever OMPL logs, i.e. inside solve() when the planner reports its plan. */
+    class ThreadCountingHandler : public ompl::msg::OutputHandler
+    {
+    public:
+        void log(const std::string &, ompl::msg::LogLevel, const char *, int) override { threads.push_back(threadCount()); }
+        std::vector<int> threads;
+    };
+}
+
+TEST(AATSIPP, SolveWithATimeLimitStartsNoThreadAndHonoursTheLimit)
+{
+    Scenario s = open(20, 20, {0, 0}, {19, 17});
+    auto si = createSpaceInformation(std::make_shared<Scenario>(s));
+    auto pdef = createProblemDefinition(si);
+    AATSIPP planner(si);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+
+    ThreadCountingHandler handler;
+    ompl::msg::OutputHandler *previous = ompl::msg::getOutputHandler();
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::useOutputHandler(&handler);
+    ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+    const int before = threadCount();
+    // A limit of 1 s or more: the planner's own solve(double) polls the clock from the search.
+    const ob::PlannerStatus own = planner.solve(2.0);
+    const std::vector<int> ownThreads = handler.threads;
+    handler.threads.clear();
+    planner.clear();
+    pdef->clearSolutionPaths();
+    // The base class's, as an ob::PlannerPtr calls it, runs the search beside OMPL's evaluation thread.
+    const ob::PlannerStatus base = static_cast<ob::Planner &>(planner).solve(2.0);
+    const std::vector<int> baseThreads = handler.threads;
+    ompl::msg::setLogLevel(level);
+    ompl::msg::useOutputHandler(previous);
+
+    ASSERT_GT(before, 0);
+    EXPECT_EQ(own, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(base, ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_FALSE(ownThreads.empty());
+    ASSERT_FALSE(baseThreads.empty());
+    for (int n : ownThreads)
+        EXPECT_EQ(n, before);
+    for (int n : baseThreads)
+        EXPECT_EQ(n, before + 1);
+
+    // The limit still holds: a long serpentine is not searched through in 0.1 ms.
+    Scenario maze = open(200, 200, {0, 0}, {0, 198});
+    for (int r = 1; r < 200; r += 2)
+        for (int c = (r % 4 == 1 ? 0 : 1); c < (r % 4 == 1 ? 199 : 200); ++c)
+            maze.grid.setBlocked({c, r}, true);
+    auto mazeSi = createSpaceInformation(std::make_shared<Scenario>(maze));
+    AATSIPP slow(mazeSi);
+    slow.setProblemDefinition(createProblemDefinition(mazeSi));
+    slow.setup();
+    EXPECT_EQ(slow.solve(1e-4), ob::PlannerStatus::TIMEOUT);
+    EXPECT_FALSE(slow.searchExhausted());
+    EXPECT_EQ(slow.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
 }
 
 TEST(AATSIPP, RepeatedSolveClearAndPlannerData)
