@@ -226,8 +226,19 @@ namespace ompl_aatsipp
         /** Calls f(region index) for every region the box meets. */
         template <typename F>
         void forEachRegion(CellBox box, F &&f) const;
-        /** The grid cells of a box around the bands of chunk `chunk`'s sections (each band's box is in it). */
-        CellBox chunkBox(std::uint32_t chunk) const;
+        /** The extent of a chunk's paths (both ends of each section) and its largest band distance. */
+        struct ChunkBounds
+        {
+            double xmin = std::numeric_limits<double>::infinity(), xmax = -std::numeric_limits<double>::infinity();
+            double ymin = std::numeric_limits<double>::infinity(), ymax = -std::numeric_limits<double>::infinity();
+            double range = 0.0;
+            void add(Point2 a, Point2 e, double r);
+        };
+        /** The grid cells of a box around the bands of a chunk's sections (each band's box is in it). */
+        CellBox chunkBox(const ChunkBounds &b) const;
+        /** Calls f(section, its end point) for each section of an obstacle's timeline, numbered as the next obstacle. */
+        template <typename F>
+        void forEachSectionOf(const DynamicObstacle &o, F &&f);
         /** Lists the sections of region `region` (once): those of its chunks whose box meets it. */
         void buildRegion(std::size_t region) const;
         int blockCols_ = 0, regionCols_ = 0;
@@ -264,7 +275,6 @@ namespace ompl_aatsipp
             std::uint32_t longs = 0;
         };
         std::vector<ExtraList> extra_;
-        bool bulk_ = false;
         // Cells a move between two cell centres touches, as (dcol, drow) offsets from its start,
         // for every offset up to kPatternReach in each axis (the neighbourhoods and short shortcuts).
         static constexpr int kPatternReach = 3;

@@ -109,17 +109,22 @@ namespace ompl_aatsipp
         patterns_ = touchPatterns(grid_.cellSize());
         cellCache_.resize(grid_.numCells());
         cellCached_.assign(grid_.numCells(), 0);
-        // The scenario's obstacles are indexed in one go, by blocks of cells (below); obstacles
-        // added later go to per-cell lists.
-        bulk_ = true;
+        // The scenario's obstacles are indexed in one go, by blocks of cells (below), each chunk's
+        // extent gathered as its sections are made; obstacles added later go to per-cell lists.
         std::size_t pieces = 0;
         for (const DynamicObstacle &o : scenario.obstacles)
             pieces += o.waypoints.size() + 1;
         sections_.reserve(pieces);
-        stamp_.reserve(pieces);
+        std::vector<ChunkBounds> bounds;
+        bounds.reserve((pieces + kChunk - 1) / kChunk);
         for (const DynamicObstacle &o : scenario.obstacles)
-            addObstacle(o);
-        bulk_ = false;
+            forEachSectionOf(o, [&](const Section &sec, Point2 end) {
+                if (sections_.size() % kChunk == 0)
+                    bounds.emplace_back();
+                bounds.back().add(sec.a, end, sec.Rplain + inflate_);
+                sections_.push_back(sec);
+            });
+        stamp_.assign(sections_.size(), 0);
         // Each chunk of sections goes to the regions its box meets: counted, then placed in one
         // array by region, in chunk order; the regions' own lists of sections are made on demand.
         blockCols_ = (grid_.width() + kBlock - 1) / kBlock;
@@ -127,12 +132,12 @@ namespace ompl_aatsipp
         const int regionRows = (grid_.height() + kRegion - 1) / kRegion;
         const std::size_t regions = static_cast<std::size_t>(regionCols_) * static_cast<std::size_t>(regionRows);
         scenarioSections_ = static_cast<std::uint32_t>(sections_.size());
-        const std::uint32_t chunks = (scenarioSections_ + kChunk - 1) / kChunk;
+        const auto chunks = static_cast<std::uint32_t>(bounds.size());
         std::vector<CellBox> chunkBoxes(chunks);
         std::vector<std::uint32_t> count(regions + 1, 0);
         for (std::uint32_t c = 0; c < chunks; ++c)
         {
-            chunkBoxes[c] = chunkBox(c);
+            chunkBoxes[c] = chunkBox(bounds[c]);
             forEachRegion(chunkBoxes[c], [&](std::size_t r) { ++count[r + 1]; });
         }
         for (std::size_t i = 1; i < count.size(); ++i)
@@ -163,29 +168,26 @@ namespace ompl_aatsipp
                 f(static_cast<std::size_t>(rr * cols + rc));
     }
 
-    SafeIntervalTable::CellBox SafeIntervalTable::chunkBox(std::uint32_t chunk) const
+    void SafeIntervalTable::ChunkBounds::add(Point2 a, Point2 e, double r)
     {
-        // The bounding box of the chunk's paths (both ends of each section), widened by the
-        // largest band distance and one more cell against the rounding of the bands' own
-        // arithmetic (which divides the same coordinates by the cell size), clamped to the grid.
-        const auto [first, last] = chunkSections(chunk);
-        double xmin = kInf, xmax = -kInf, ymin = kInf, ymax = -kInf, range = 0.0;
-        for (std::uint32_t id = first; id < last; ++id)
-        {
-            const Section &s = sections_[id];
-            const Point2 e = sectionEnd(s);
-            xmin = std::min({xmin, s.a.x, e.x});
-            xmax = std::max({xmax, s.a.x, e.x});
-            ymin = std::min({ymin, s.a.y, e.y});
-            ymax = std::max({ymax, s.a.y, e.y});
-            range = std::max(range, s.Rplain + inflate_);
-        }
+        xmin = std::min(xmin, std::min(a.x, e.x));
+        xmax = std::max(xmax, std::max(a.x, e.x));
+        ymin = std::min(ymin, std::min(a.y, e.y));
+        ymax = std::max(ymax, std::max(a.y, e.y));
+        range = std::max(range, r);
+    }
+
+    SafeIntervalTable::CellBox SafeIntervalTable::chunkBox(const ChunkBounds &b) const
+    {
+        // The bounding box of the chunk's paths, widened by the largest band distance and one
+        // more cell against the rounding of the bands' own arithmetic (which divides the same
+        // coordinates by the cell size), clamped to the grid.
         const double cs = grid_.cellSize(), W = grid_.width(), H = grid_.height();
-        const int c0 = detail::floorIndex((xmin - range) / cs, -2.0, W + 1.0) - 1;
-        const int c1 = detail::floorIndex((xmax + range) / cs, -2.0, W + 1.0) + 1;
+        const int c0 = detail::floorIndex((b.xmin - b.range) / cs, -2.0, W + 1.0) - 1;
+        const int c1 = detail::floorIndex((b.xmax + b.range) / cs, -2.0, W + 1.0) + 1;
         // y = (H - row - 1) * cs .. (H - row) * cs: the top row from the largest y.
-        const int r0 = static_cast<int>(H) - 1 - detail::floorIndex((ymax + range) / cs, -2.0, H + 1.0) - 1;
-        const int r1 = static_cast<int>(H) - 1 - detail::floorIndex((ymin - range) / cs, -2.0, H + 1.0) + 1;
+        const int r0 = static_cast<int>(H) - 1 - detail::floorIndex((b.ymax + b.range) / cs, -2.0, H + 1.0) - 1;
+        const int r1 = static_cast<int>(H) - 1 - detail::floorIndex((b.ymin - b.range) / cs, -2.0, H + 1.0) + 1;
         return {std::max(c0, 0), std::min(c1, grid_.width() - 1), std::max(r0, 0), std::min(r1, grid_.height() - 1)};
     }
 
@@ -351,7 +353,8 @@ namespace ompl_aatsipp
                 f(*e);
     }
 
-    void SafeIntervalTable::addObstacle(const DynamicObstacle &o)
+    template <typename F>
+    void SafeIntervalTable::forEachSectionOf(const DynamicObstacle &o, F &&f)
     {
         if (o.waypoints.empty())
             return;
@@ -360,21 +363,27 @@ namespace ompl_aatsipp
         // Resting at the first waypoint before it: an obstacle already in contact at t = 0
         // must make t = 0 itself unsafe, not the open end of an interval.
         const TimedPose &first = o.waypoints.front();
-        addSection({{first.x, first.y}, {0.0, 0.0}, -kInf, first.t, R, Rplain, id});
+        f(Section{{first.x, first.y}, {0.0, 0.0}, -kInf, first.t, R, Rplain, id}, Point2{first.x, first.y});
         for (std::size_t k = 0; k < o.waypoints.size(); ++k)
         {
             const TimedPose &w = o.waypoints[k];
             if (k + 1 == o.waypoints.size())
             {
-                addSection({{w.x, w.y}, {0.0, 0.0}, w.t, kInf, R, Rplain, id});
+                f(Section{{w.x, w.y}, {0.0, 0.0}, w.t, kInf, R, Rplain, id}, Point2{w.x, w.y});
                 break;
             }
             const TimedPose &n = o.waypoints[k + 1];
             const double dt = n.t - w.t;
             if (dt <= 0.0)
                 continue;  // an instantaneous change of heading
-            addSection({{w.x, w.y}, {(n.x - w.x) / dt, (n.y - w.y) / dt}, w.t, n.t, R, Rplain, id});
+            const Section s{{w.x, w.y}, {(n.x - w.x) / dt, (n.y - w.y) / dt}, w.t, n.t, R, Rplain, id};
+            f(s, sectionEnd(s));
         }
+    }
+
+    void SafeIntervalTable::addObstacle(const DynamicObstacle &o)
+    {
+        forEachSectionOf(o, [&](const Section &s, Point2) { addSection(s); });
     }
 
     void SafeIntervalTable::addReservation(Point2 p, double radius, double t0, double t1)
@@ -546,8 +555,6 @@ namespace ompl_aatsipp
         const auto id = static_cast<std::uint32_t>(sections_.size());
         sections_.push_back(s);
         stamp_.push_back(0);
-        if (bulk_)
-            return;  // bucketed by the constructor
         if (extra_.empty())
             extra_.resize(grid_.numCells());  // first addition after construction
         const BucketEntry whole = BucketEntry::of(s, id);
