@@ -216,15 +216,21 @@ namespace ompl_aatsipp
 
     SafeIntervalTable::CellBox SafeIntervalTable::bandBox(const Section &s) const
     {
-        // The band's columns and the rows of all of them together, clamped to the grid. Over
-        // the whole span of columns the band's rows come from the path's two ends (the span
-        // reaches a full `range` beyond them), and every column's rows from points between
-        // them: rounding is monotone, so they lie within.
-        const detail::CellBand band(grid_, s.a, sectionEnd(s), s.Rplain + inflate_);
-        int top, bottom;
-        if (!band.rows(band.c0, band.c1, top, bottom))
-            return {0, -1, 0, -1};
-        return {std::max(band.c0, 0), std::min(band.c1, grid_.width() - 1), std::max(top, 0), std::min(bottom, grid_.height() - 1)};
+        // The band's columns (as CellBand makes them) and the rows of all of them together,
+        // clamped to the grid. Over the whole span of columns the band's rows come from the
+        // path's two ends, computed as CellBand::rows computes them (y = a.y + u dy for u = 0
+        // and 1: the span reaches a full `range` beyond the ends, unless clamped to the grid,
+        // where these rows hold its own), and every column's rows from points between them:
+        // rounding is monotone, so they lie within.
+        const Point2 e = sectionEnd(s);
+        const double range = s.Rplain + inflate_, cs = grid_.cellSize(), W = grid_.width(), H = grid_.height();
+        const int c0 = detail::floorIndex((std::min(s.a.x, e.x) - range) / cs, -1.0, W + 1.0);
+        const int c1 = detail::floorIndex((std::max(s.a.x, e.x) + range) / cs, -2.0, W);
+        const double yb = s.a.y + (e.y - s.a.y);
+        const double ylo = std::min(s.a.y, yb) - range, yhi = std::max(s.a.y, yb) + range;
+        const int top = static_cast<int>(H) - 1 - detail::floorIndex(yhi / cs, -2.0, H);
+        const int bottom = static_cast<int>(H) - 1 - detail::floorIndex(ylo / cs, -1.0, H + 1.0);
+        return {std::max(c0, 0), std::min(c1, grid_.width() - 1), std::max(top, 0), std::min(bottom, grid_.height() - 1)};
     }
 
     void SafeIntervalTable::buildBlockBuckets(std::size_t block) const
