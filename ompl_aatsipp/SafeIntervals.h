@@ -2,6 +2,7 @@
 #define OMPL_AATSIPP_SAFE_INTERVALS_H
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -197,9 +198,11 @@ namespace ompl_aatsipp
         // regionBegin_[i] to regionEnd_[i]). The cells' own lists are made by blocks of kBlock x
         // kBlock cells, the first time one of a block's cells is asked about: the band of each
         // section of the block's region whose box meets the block is walked over the block, into
-        // cellEntries_ (cell i's: cellCount_[i] entries from cellStart_[i], kUnbuilt before, the
-        // first cellLong_[i] of them long). A query touches a few hundred of the cells, in a few
-        // dozen blocks of a fraction of the regions. Later additions go to extra_.
+        // one of entryChunks_ (cell i's: cellCount_[i] entries from cellFirst_[i], kUnbuilt
+        // before, the first cellLong_[i] of them long; a block's lists lie in one chunk, and
+        // chunks never move, so no list is copied as more blocks are built). A query touches a
+        // few hundred of the cells, in a few dozen blocks of a fraction of the regions. Later
+        // additions go to extra_.
         static constexpr int kBlock = 4;
         static constexpr int kRegion = 8;
         static_assert(kRegion % kBlock == 0, "a block lies in one region");
@@ -247,10 +250,13 @@ namespace ompl_aatsipp
         mutable std::vector<CellBox> boxes_;       // of the scenario's sections, by section, valid where boxKnown_
         mutable std::vector<std::uint8_t> boxKnown_;
         mutable std::vector<std::uint32_t> regionBegin_, regionEnd_, regionSections_;  // regionBegin_ = kUnbuilt before
-        mutable std::vector<std::uint32_t> cellStart_, cellCount_;
+        mutable std::vector<const BucketEntry *> cellFirst_;
+        mutable std::vector<std::uint32_t> cellCount_;
         mutable std::vector<std::pair<std::uint32_t, std::uint32_t>> blockScratch_;  // (cell in block, entry in blockEntries_)
         mutable std::vector<BucketEntry> blockEntries_;                              // the block's sections, whole
-        mutable std::vector<BucketEntry> cellEntries_;
+        static constexpr std::size_t kEntryChunk = 4096;  // entries (48 KB); a larger block gets a chunk of its own
+        mutable std::vector<std::unique_ptr<BucketEntry[]>> entryChunks_;
+        mutable std::size_t chunkUsed_ = 0, chunkSize_ = 0;  // of the last chunk
         mutable std::vector<std::uint32_t> cellLong_;
         // Every cell list holds its long entries (time windows longer than kShortSpan: long
         // rests, parked obstacles) first, by decreasing end, then the short ones sorted
@@ -286,6 +292,14 @@ namespace ompl_aatsipp
         mutable std::uint32_t stampValue_ = 0;
         std::vector<std::vector<Interval>> cellCache_;
         std::vector<std::uint8_t> cellCached_;
+        std::vector<std::uint32_t> restingForever_;  // the sections at rest from their t0 for ever, in order
+        /** Appends a section (bulk or not): the one place sections_ grows. */
+        void pushSection(const Section &s)
+        {
+            if (!std::isfinite(s.t1) && s.v.x == 0.0 && s.v.y == 0.0)
+                restingForever_.push_back(static_cast<std::uint32_t>(sections_.size()));
+            sections_.push_back(s);
+        }
         mutable std::vector<std::pair<std::uint32_t, double>> covered_;  // permanentlyCoveredCells, cached
         mutable bool coveredValid_ = false;
         struct EdgeWindow

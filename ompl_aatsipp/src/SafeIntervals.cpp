@@ -115,6 +115,7 @@ namespace ompl_aatsipp
         for (const DynamicObstacle &o : scenario.obstacles)
             pieces += o.waypoints.size() + 1;
         sections_.reserve(pieces);
+        restingForever_.reserve(scenario.obstacles.size());
         std::vector<ChunkBounds> bounds;
         bounds.reserve((pieces + kChunk - 1) / kChunk);
         for (const DynamicObstacle &o : scenario.obstacles)
@@ -122,7 +123,7 @@ namespace ompl_aatsipp
                 if (sections_.size() % kChunk == 0)
                     bounds.emplace_back();
                 bounds.back().add(sec.a, end, sec.Rplain + inflate_);
-                sections_.push_back(sec);
+                pushSection(sec);
             });
         stamp_.assign(sections_.size(), 0);
         // Each chunk of sections goes to the regions its box meets: counted, then placed in one
@@ -150,7 +151,7 @@ namespace ompl_aatsipp
         boxKnown_.assign(scenarioSections_, 0);
         regionBegin_.assign(regions, kUnbuilt);
         regionEnd_.assign(regions, 0);
-        cellStart_.assign(grid_.numCells(), 0);
+        cellFirst_.assign(grid_.numCells(), nullptr);
         cellCount_.assign(grid_.numCells(), kUnbuilt);
         cellLong_.assign(grid_.numCells(), 0);
     }
@@ -276,25 +277,34 @@ namespace ompl_aatsipp
         }
         for (int i = 1; i <= kBlock * kBlock; ++i)
             count[i] += count[i - 1];
-        const auto base = static_cast<std::uint32_t>(cellEntries_.size());
-        cellEntries_.resize(cellEntries_.size() + blockScratch_.size());
+        const std::size_t n = blockScratch_.size();
+        if (chunkSize_ - chunkUsed_ < n)
+        {
+            chunkSize_ = std::max(kEntryChunk, n);
+            entryChunks_.emplace_back(new BucketEntry[chunkSize_]);
+            chunkUsed_ = 0;
+        }
+        BucketEntry *const base = n == 0 ? nullptr : entryChunks_.back().get() + chunkUsed_;
+        chunkUsed_ += n;
         for (int row = rowLo; row <= rowHi; ++row)
             for (int col = colLo; col <= colHi; ++col)
             {
                 const std::size_t local = static_cast<std::size_t>((row - rowLo) * kBlock + (col - colLo));
                 const std::size_t idx = grid_.index(Cell{col, row});
-                cellStart_[idx] = base + count[local];
+                cellFirst_[idx] = base + count[local];
                 cellCount_[idx] = count[local + 1] - count[local];
             }
         for (const auto &[local, k] : blockScratch_)
-            cellEntries_[base + count[local]++] = blockEntries_[k];
+            base[count[local]++] = blockEntries_[k];
         // Lists long enough to be sorted get each section's window for their cell; short ones
         // are read whole, where the narrower windows would save less than they cost.
         for (int row = rowLo; row <= rowHi; ++row)
             for (int col = colLo; col <= colHi; ++col)
             {
+                const std::size_t local = static_cast<std::size_t>((row - rowLo) * kBlock + (col - colLo));
                 const std::size_t idx = grid_.index(Cell{col, row});
-                BucketEntry *first = cellEntries_.data() + cellStart_[idx], *last = first + cellCount_[idx];
+                // The fill above moved count[local] to the end of the cell's list.
+                BucketEntry *const last = base + count[local], *const first = last - cellCount_[idx];
                 if (last - first > kUnsortedList)
                     for (BucketEntry *e = first; e < last; ++e)
                         *e = cellEntry(*e, idx);
@@ -533,8 +543,8 @@ namespace ompl_aatsipp
     {
         if (cellCount_[idx] == kUnbuilt)
             buildBlockBuckets(blockOf(grid_.cellOf(idx)));
-        for (std::uint32_t k = cellStart_[idx], end = k + cellCount_[idx]; k < end; ++k)
-            f(cellEntries_[k]);
+        for (const BucketEntry *e = cellFirst_[idx], *end = e + cellCount_[idx]; e < end; ++e)
+            f(*e);
         if (!extra_.empty())
             for (const BucketEntry &e : extra_[idx].entries)
                 f(e);
@@ -545,7 +555,7 @@ namespace ompl_aatsipp
     {
         if (cellCount_[idx] == kUnbuilt)
             buildBlockBuckets(blockOf(grid_.cellOf(idx)));
-        visitMeeting(cellEntries_.data() + cellStart_[idx], cellLong_[idx], cellCount_[idx], A, B, f);
+        visitMeeting(cellFirst_[idx], cellLong_[idx], cellCount_[idx], A, B, f);
         if (!extra_.empty())
         {
             const ExtraList &x = extra_[idx];
@@ -559,7 +569,7 @@ namespace ompl_aatsipp
         if (windowIndex_.size() > 0)
             clearWindows();
         const auto id = static_cast<std::uint32_t>(sections_.size());
-        sections_.push_back(s);
+        pushSection(s);
         stamp_.push_back(0);
         if (extra_.empty())
             extra_.resize(grid_.numCells());  // first addition after construction
@@ -588,10 +598,11 @@ namespace ompl_aatsipp
         if (coveredValid_)
             return covered_;
         covered_.clear();
-        for (const Section &s : sections_)
+        // Only the obstacles' last rests (and reservations without end) stay for ever: a list
+        // of them, not a pass over every section.
+        for (const std::uint32_t id : restingForever_)
         {
-            if (std::isfinite(s.t1) || s.v.x != 0.0 || s.v.y != 0.0)
-                continue;
+            const Section &s = sections_[id];
             // The box is convex: it lies inside the open disk when its farthest corner does. A cell
             // k cells away (in columns or rows) from the one holding the centre has its farthest
             // corner at least k cells away, so only k < R / cell size can be covered.
