@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -56,6 +57,10 @@ namespace ompl_aatsipp
          * anywhere on the ramp's stretch (rampDistance = v^2 / 2a long) for the ramp's duration.
          */
         SafeIntervalTable(const Scenario &scenario, double robotRadius, const MotionTiming &timing, double inflate);
+        /** @brief Movable, not copyable: the references cellIntervals() returned stay valid across a move. */
+        SafeIntervalTable(SafeIntervalTable &&) = default;
+        SafeIntervalTable(const SafeIntervalTable &) = delete;
+        SafeIntervalTable &operator=(const SafeIntervalTable &) = delete;
 
         /**
          * @brief Checks the given obstacles (indices into the scenario's list, in order of
@@ -290,7 +295,12 @@ namespace ompl_aatsipp
         mutable std::vector<std::uint32_t> stamp_;
         mutable std::vector<std::uint32_t> scratch_;  // sections near the query, reused to avoid allocations
         mutable std::uint32_t stampValue_ = 0;
-        std::vector<std::vector<Interval>> cellCache_;
+        // A cell's safe intervals, made on first use: cellLists_[cellSlot_[i]] (kUnbuilt before),
+        // valid while cellCached_[i]. A deque grows without moving its lists, so the references
+        // cellIntervals() returns stay valid, and a table pays only for the cells its queries
+        // touched: in memory, when built and when destroyed.
+        std::vector<std::uint32_t> cellSlot_;
+        std::deque<std::vector<Interval>> cellLists_;
         std::vector<std::uint8_t> cellCached_;
         std::vector<std::uint32_t> restingForever_;  // the sections at rest from their t0 for ever, in order
         /** Appends a section (bulk or not): the one place sections_ grows. */

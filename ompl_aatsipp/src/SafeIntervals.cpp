@@ -107,7 +107,7 @@ namespace ompl_aatsipp
             throw ScenarioError("SafeIntervalTable: inflate must be non-negative and finite, got " + std::to_string(inflate));
 
         patterns_ = touchPatterns(grid_.cellSize());
-        cellCache_.resize(grid_.numCells());
+        cellSlot_.assign(grid_.numCells(), kUnbuilt);
         cellCached_.assign(grid_.numCells(), 0);
         // The scenario's obstacles are indexed in one go, by blocks of cells (below), each chunk's
         // extent gathered as its sections are made; obstacles added later go to per-cell lists.
@@ -417,7 +417,7 @@ namespace ompl_aatsipp
             s.R = waived[s.obstacle] ? s.Rplain : s.Rplain + inflate_;
         std::fill(cellCached_.begin(), cellCached_.end(), 0);
         clearWindows();
-        for (auto &c : cellCache_)
+        for (auto &c : cellLists_)
             c.clear();
     }
 
@@ -588,7 +588,7 @@ namespace ompl_aatsipp
             if (cellCached_[idx])
             {
                 cellCached_[idx] = 0;
-                cellCache_[idx].clear();
+                cellLists_[cellSlot_[idx]].clear();
             }
         });
     }
@@ -947,8 +947,13 @@ namespace ompl_aatsipp
     {
         const std::size_t idx = grid_.index(c);
         if (cellCached_[idx])
-            return cellCache_[idx];
-        std::vector<Interval> &safe = cellCache_[idx];
+            return cellLists_[cellSlot_[idx]];
+        if (cellSlot_[idx] == kUnbuilt)
+        {
+            cellSlot_[idx] = static_cast<std::uint32_t>(cellLists_.size());
+            cellLists_.emplace_back();  // a deque: no list moves
+        }
+        std::vector<Interval> &safe = cellLists_[cellSlot_[idx]];
         unsafeAtRest(grid_.center(c), restScratch_);
         safe.reserve(restScratch_.size() + 1);
         double cur = 0.0;
