@@ -295,11 +295,11 @@ namespace ompl_aatsipp
         mutable std::vector<std::uint32_t> stamp_;
         mutable std::vector<std::uint32_t> scratch_;  // sections near the query, reused to avoid allocations
         mutable std::uint32_t stampValue_ = 0;
-        // A cell's safe intervals, made on first use: cellLists_[cellSlot_[i]] (kUnbuilt before),
-        // valid while cellCached_[i]. A deque grows without moving its lists, so the references
-        // cellIntervals() returns stay valid, and a table pays only for the cells its queries
-        // touched: in memory, when built and when destroyed.
-        std::vector<std::uint32_t> cellSlot_;
+        // A cell's safe intervals, made on first use: *cellList_[i] (null before), an element of
+        // cellLists_, valid while cellCached_[i]. A deque grows without moving its lists, so the
+        // pointers and the references cellIntervals() returns stay valid, and a table pays only
+        // for the cells its queries touched: in memory, when built and when destroyed.
+        std::vector<std::vector<Interval> *> cellList_;
         std::deque<std::vector<Interval>> cellLists_;
         std::vector<std::uint8_t> cellCached_;
         std::vector<std::uint32_t> restingForever_;  // the sections at rest from their t0 for ever, in order

@@ -107,7 +107,7 @@ namespace ompl_aatsipp
             throw ScenarioError("SafeIntervalTable: inflate must be non-negative and finite, got " + std::to_string(inflate));
 
         patterns_ = touchPatterns(grid_.cellSize());
-        cellSlot_.assign(grid_.numCells(), kUnbuilt);
+        cellList_.assign(grid_.numCells(), nullptr);
         cellCached_.assign(grid_.numCells(), 0);
         // The scenario's obstacles are indexed in one go, by blocks of cells (below), each chunk's
         // extent gathered as its sections are made; obstacles added later go to per-cell lists.
@@ -588,7 +588,7 @@ namespace ompl_aatsipp
             if (cellCached_[idx])
             {
                 cellCached_[idx] = 0;
-                cellLists_[cellSlot_[idx]].clear();
+                cellList_[idx]->clear();
             }
         });
     }
@@ -947,13 +947,10 @@ namespace ompl_aatsipp
     {
         const std::size_t idx = grid_.index(c);
         if (cellCached_[idx])
-            return cellLists_[cellSlot_[idx]];
-        if (cellSlot_[idx] == kUnbuilt)
-        {
-            cellSlot_[idx] = static_cast<std::uint32_t>(cellLists_.size());
-            cellLists_.emplace_back();  // a deque: no list moves
-        }
-        std::vector<Interval> &safe = cellLists_[cellSlot_[idx]];
+            return *cellList_[idx];
+        if (cellList_[idx] == nullptr)
+            cellList_[idx] = &cellLists_.emplace_back();  // a deque: no list moves
+        std::vector<Interval> &safe = *cellList_[idx];
         unsafeAtRest(grid_.center(c), restScratch_);
         safe.reserve(restScratch_.size() + 1);
         double cur = 0.0;
