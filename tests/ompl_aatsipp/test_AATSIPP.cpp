@@ -32,13 +32,20 @@ namespace
         Plan plan;
     };
 
-    Query solve(const Scenario &s, const std::map<std::string, std::string> &params = {}, double seconds = 5.0)
+    /** A planner on a SpaceInformation and problem definition of its own for the scenario. */
+    Query plannerFor(const Scenario &s)
     {
         Query q;
         q.si = createSpaceInformation(std::make_shared<Scenario>(s));
         q.pdef = createProblemDefinition(q.si);
         q.planner = std::make_shared<AATSIPP>(q.si);
         q.planner->setProblemDefinition(q.pdef);
+        return q;
+    }
+
+    Query solve(const Scenario &s, const std::map<std::string, std::string> &params = {}, double seconds = 5.0)
+    {
+        Query q = plannerFor(s);
         EXPECT_TRUE(q.planner->params().setParams(params, false));
         q.planner->setup();
         q.status = q.planner->solve(seconds);
@@ -53,6 +60,16 @@ namespace
         s.grid = Grid(w, h);
         s.robot.start = start;
         s.robot.goal = goal;
+        return s;
+    }
+
+    /** A long serpentine corridor on an n x n grid, from (0, 0) to (0, n - 2). */
+    Scenario serpentine(int n)
+    {
+        Scenario s = open(n, n, {0, 0}, {0, n - 2});
+        for (int r = 1; r < n; r += 2)
+            for (int c = (r % 4 == 1 ? 0 : 1); c < (r % 4 == 1 ? n - 1 : n); ++c)
+                s.grid.setBlocked({c, r}, true);
         return s;
     }
 }
@@ -135,14 +152,8 @@ TEST(AATSIPP, StatusCodes)
 
 TEST(AATSIPP, HonoursTheTerminationCondition)
 {
-    Scenario s = open(200, 200, {0, 0}, {0, 198});
-    for (int r = 1; r < 200; r += 2)
-        for (int c = (r % 4 == 1 ? 0 : 1); c < (r % 4 == 1 ? 199 : 200); ++c)
-            s.grid.setBlocked({c, r}, true);  // a long serpentine
-    auto si = createSpaceInformation(std::make_shared<Scenario>(s));
-    AATSIPP planner(si);
-    planner.setProblemDefinition(createProblemDefinition(si));
-    EXPECT_EQ(planner.solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
+    const Query q = plannerFor(serpentine(200));
+    EXPECT_EQ(q.planner->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
 }
 
 namespace
@@ -168,11 +179,8 @@ namespace
 
 TEST(AATSIPP, SolveWithATimeLimitStartsNoThreadAndHonoursTheLimit)
 {
-    Scenario s = open(20, 20, {0, 0}, {19, 17});
-    auto si = createSpaceInformation(std::make_shared<Scenario>(s));
-    auto pdef = createProblemDefinition(si);
-    AATSIPP planner(si);
-    planner.setProblemDefinition(pdef);
+    const Query q = plannerFor(open(20, 20, {0, 0}, {19, 17}));
+    AATSIPP &planner = *q.planner;
     planner.setup();
 
     ThreadCountingHandler handler;
@@ -186,7 +194,7 @@ TEST(AATSIPP, SolveWithATimeLimitStartsNoThreadAndHonoursTheLimit)
     const std::vector<int> ownThreads = handler.threads;
     handler.threads.clear();
     planner.clear();
-    pdef->clearSolutionPaths();
+    q.pdef->clearSolutionPaths();
     // The base class's, as an ob::PlannerPtr calls it, runs the search beside OMPL's evaluation thread.
     const ob::PlannerStatus base = static_cast<ob::Planner &>(planner).solve(2.0);
     const std::vector<int> baseThreads = handler.threads;
@@ -204,13 +212,8 @@ TEST(AATSIPP, SolveWithATimeLimitStartsNoThreadAndHonoursTheLimit)
         EXPECT_EQ(n, before + 1);
 
     // The limit still holds: a long serpentine is not searched through in 0.1 ms.
-    Scenario maze = open(200, 200, {0, 0}, {0, 198});
-    for (int r = 1; r < 200; r += 2)
-        for (int c = (r % 4 == 1 ? 0 : 1); c < (r % 4 == 1 ? 199 : 200); ++c)
-            maze.grid.setBlocked({c, r}, true);
-    auto mazeSi = createSpaceInformation(std::make_shared<Scenario>(maze));
-    AATSIPP slow(mazeSi);
-    slow.setProblemDefinition(createProblemDefinition(mazeSi));
+    const Query maze = plannerFor(serpentine(200));
+    AATSIPP &slow = *maze.planner;
     slow.setup();
     EXPECT_EQ(slow.solve(1e-4), ob::PlannerStatus::TIMEOUT);
     EXPECT_FALSE(slow.searchExhausted());
@@ -319,11 +322,8 @@ TEST(AATSIPP, RandomScenariosPassTheVerifier)
 
 TEST(AATSIPP, SolveTwiceWithoutClearPlansAgainAndHugeValuesAreRefused)
 {
-    Scenario s = open(10, 10, {0, 0}, {9, 9});
-    auto si = createSpaceInformation(std::make_shared<Scenario>(s));
-    auto pdef = createProblemDefinition(si);
-    AATSIPP planner(si);
-    planner.setProblemDefinition(pdef);
+    const Query q = plannerFor(open(10, 10, {0, 0}, {9, 9}));
+    AATSIPP &planner = *q.planner;
     ASSERT_EQ(planner.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     const double first = planner.getSolutionCost();
     ASSERT_EQ(planner.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
