@@ -7,6 +7,7 @@
 #include <deque>
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -95,7 +96,9 @@ namespace ompl_aatsipp
          * found and its arrival lie inside it), so a move that is free soon after `lo` costs a few
          * section tests whatever the length of the timeline; each move keeps its span and the
          * unsafe departures found in it for the next query (cleared when obstacles change).
-         * Equal to earliestSafeDeparture(edgeUnsafeDepartures(from, to), lo, hi).
+         * Before a span is examined, a departure at `lo` itself is tried against each section's
+         * closest approach during the move (uniform motion): one that clears every obstacle by
+         * a margin is returned at once. Equal to earliestSafeDeparture(edgeUnsafeDepartures(from, to), lo, hi).
          */
         double earliestSafeDeparture(Cell from, Cell to, double lo, double hi);
 
@@ -160,9 +163,12 @@ namespace ompl_aatsipp
         /** Calls f(entry) for every entry of a cell's bucket. */
         template <typename F>
         void forEachEntry(std::size_t idx, F &&f) const;
-        /** Calls f(entry) for exactly the entries of a cell's bucket whose time window meets [A, B]. */
+        /**
+         * Calls f(entry) for exactly the entries of a cell's bucket whose time window meets [A, B];
+         * an f that returns bool stops the visit by returning true (then so does this).
+         */
         template <typename F>
-        void forEachEntryMeeting(std::size_t idx, double A, double B, F &&f) const;
+        bool forEachEntryMeeting(std::size_t idx, double A, double B, F &&f) const;
         /** Lists, for every cell of a block, the scenario's sections whose band holds it. */
         void buildBlockBuckets(std::size_t block) const;
         std::size_t blockOf(Cell c) const
@@ -171,7 +177,7 @@ namespace ompl_aatsipp
                    static_cast<std::size_t>(c.col / kBlock);
         }
         Move makeMove(Point2 a, Point2 b) const;
-        /** Calls f(cell index) for every grid cell the closed segment [a, b] touches. */
+        /** Calls f(cell index) for every grid cell the closed segment [a, b] touches (until an f returning bool says true). */
         template <typename F>
         void forEachTouchedCell(Point2 a, Point2 b, F &&f) const;
         /** The same for the segment between two cell centres, from the precomputed patterns when short. */
@@ -183,6 +189,11 @@ namespace ompl_aatsipp
         void unsafeAtRest(Point2 p, std::vector<Interval> &out) const;
         static void moveUnsafe(const Section &s, Point2 p, Point2 u, double duration, std::vector<Interval> &out);
         static void capsuleUnsafe(const Section &s, Point2 A, Point2 B, double off0, double off1, std::vector<Interval> &out);
+        /** True when departing at tau on move m clears every obstacle by a margin (uniform motion only). */
+        bool departsClear(Cell from, Cell to, const Move &m, double tau) const;
+        /** Whether departsClear has answered often enough lately to be tried first. */
+        bool worthTryingClear();
+        std::uint32_t clearCalls_ = 0, clearTries_ = 0, clearHits_ = 0;
         /** Appends the unsafe departures of move m that section s causes. */
         void sectionDepartures(const Section &s, const Move &m, std::vector<Interval> &out) const;
         static void mergeIntervals(std::vector<Interval> &v);
@@ -213,6 +224,18 @@ namespace ompl_aatsipp
         static_assert(kRegion % kBlock == 0, "a block lies in one region");
         static constexpr std::uint32_t kChunk = 4;
         static constexpr std::uint32_t kUnbuilt = 0xffffffffu;
+        /** f(x), and whether it asks to stop: an f that returns bool stops a visit by returning true. */
+        template <typename F, typename T>
+        static bool stops(F &f, const T &x)
+        {
+            if constexpr (std::is_void_v<decltype(f(x))>)
+            {
+                f(x);
+                return false;
+            }
+            else
+                return f(x);
+        }
         /** Cells [c0, c1] x [r0, r1] of the grid (empty when c0 > c1 or r0 > r1). */
         struct CellBox
         {
@@ -279,7 +302,7 @@ namespace ompl_aatsipp
         /** Sorts a cell list as described above; returns its number of long entries. */
         static std::uint32_t arrange(BucketEntry *begin, BucketEntry *end);
         template <typename F>
-        static void visitMeeting(const BucketEntry *begin, std::uint32_t longs, std::uint32_t count, double A, double B, F &&f);
+        static bool visitMeeting(const BucketEntry *begin, std::uint32_t longs, std::uint32_t count, double A, double B, F &&f);
         struct ExtraList
         {
             std::vector<BucketEntry> entries;  // arranged as the cell lists

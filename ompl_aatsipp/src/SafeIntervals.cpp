@@ -333,7 +333,7 @@ namespace ompl_aatsipp
     }
 
     template <typename F>
-    void SafeIntervalTable::visitMeeting(const BucketEntry *begin, std::uint32_t longs, std::uint32_t count, double A, double B, F &&f)
+    bool SafeIntervalTable::visitMeeting(const BucketEntry *begin, std::uint32_t longs, std::uint32_t count, double A, double B, F &&f)
     {
         // The long entries of a list with short ones end in decreasing order (arrange): they stop
         // at the first that ends before A. A list of long entries only is read whole: those of
@@ -341,13 +341,13 @@ namespace ompl_aatsipp
         if (longs == count)
         {
             for (const BucketEntry *e = begin, *end = begin + count; e < end; ++e)
-                if (!(e->t1 < A || e->t0 > B))
-                    f(*e);
-            return;
+                if (!(e->t1 < A || e->t0 > B) && stops(f, *e))
+                    return true;
+            return false;
         }
         for (const BucketEntry *e = begin, *end = begin + longs; e < end && !(e->t1 < A); ++e)
-            if (!(e->t0 > B))
-                f(*e);
+            if (!(e->t0 > B) && stops(f, *e))
+                return true;
         // A short entry beginning before A - kShortSpan has ended before A (the margin covers
         // the rounding of the span's difference).
         const BucketEntry *end = begin + count;
@@ -365,8 +365,9 @@ namespace ompl_aatsipp
         if (n == 1 && static_cast<double>(e->t0) < from)
             ++e;
         for (; e < end && !(e->t0 > B); ++e)
-            if (!(e->t1 < A))
-                f(*e);
+            if (!(e->t1 < A) && stops(f, *e))
+                return true;
+        return false;
     }
 
     template <typename F>
@@ -551,16 +552,16 @@ namespace ompl_aatsipp
     }
 
     template <typename F>
-    void SafeIntervalTable::forEachEntryMeeting(std::size_t idx, double A, double B, F &&f) const
+    bool SafeIntervalTable::forEachEntryMeeting(std::size_t idx, double A, double B, F &&f) const
     {
         if (cellCount_[idx] == kUnbuilt)
             buildBlockBuckets(blockOf(grid_.cellOf(idx)));
-        visitMeeting(cellFirst_[idx], cellLong_[idx], cellCount_[idx], A, B, f);
-        if (!extra_.empty())
-        {
-            const ExtraList &x = extra_[idx];
-            visitMeeting(x.entries.data(), x.longs, static_cast<std::uint32_t>(x.entries.size()), A, B, f);
-        }
+        if (visitMeeting(cellFirst_[idx], cellLong_[idx], cellCount_[idx], A, B, f))
+            return true;
+        if (extra_.empty())
+            return false;
+        const ExtraList &x = extra_[idx];
+        return visitMeeting(x.entries.data(), x.longs, static_cast<std::uint32_t>(x.entries.size()), A, B, f);
     }
 
     void SafeIntervalTable::addSection(const Section &s)
@@ -646,10 +647,9 @@ namespace ompl_aatsipp
         // Any point of the robot's path lies in a cell the segment touches; a section that comes
         // within R of that point is registered in that cell.
         detail::forEachCellNear(grid_, a, b, 0.0, [&](Cell c) {
-            if (grid_.contains(c) &&
-                detail::segmentBoxDistance2(a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) <= 1e-18)
-                f(grid_.index(c));
-            return false;
+            return grid_.contains(c) &&
+                   detail::segmentBoxDistance2(a, b, grid_.cellMin(c), detail::cellMax(grid_, c)) <= 1e-18 &&
+                   stops(f, grid_.index(c));
         });
     }
 
@@ -663,8 +663,8 @@ namespace ompl_aatsipp
         for (const auto &[oc, orow] : (*patterns_)[static_cast<std::size_t>((dc + kPatternReach) * n + dr + kPatternReach)])
         {
             const Cell c{from.col + oc, from.row + orow};
-            if (grid_.contains(c))
-                f(grid_.index(c));
+            if (grid_.contains(c) && stops(f, grid_.index(c)))
+                return;
         }
     }
 
@@ -874,12 +874,22 @@ namespace ompl_aatsipp
         if (from == to)
             return earliestSafeDeparture(unsafeAtRest(a), lo, hi);
         const Move m = makeMove(a, b);
+        // Most departures the search asks about are either clear at once or not: a departure at
+        // lo that keeps every obstacle clearly beyond its distance is the answer, found from
+        // the closest approach of each section active during the move, without the window.
         // The move's unsafe departures are kept per move, exact for every departure tau whose
         // whole motion [tau, tau + D] lies in the examined span [A, B] of time: the sections
         // active at some time of the span are all in.
         if (windowIndex_.size() > kMaxCachedMoves)
             clearWindows();  // bounded across many queries
         EdgeWindow &w = window(static_cast<std::uint64_t>(grid_.index(from)) << 32 | grid_.index(to));
+        if (!(w.A <= lo && lo + m.duration <= w.B) && m.phases.rampTime == 0.0 && worthTryingClear())
+        {
+            const bool clear = departsClear(from, to, m, lo);
+            clearHits_ += clear;
+            if (clear)
+                return lo;
+        }
         const auto extend = [&](double A, double B) {
             // Grows the span to cover [A, B] (and any gap to the old span): adds the sections
             // active in the new span that were not active in the old one.
@@ -924,6 +934,58 @@ namespace ompl_aatsipp
                 return t;
             extend(w.A, std::max(w.B, t + m.duration) + (w.B - w.A));
         }
+    }
+
+    bool SafeIntervalTable::departsClear(Cell from, Cell to, const Move &m, double tau) const
+    {
+        // The closest approach of each section to the robot during [tau, tau + D], against its
+        // distance plus a margin: a departure that clears every section by the margin lies
+        // outside each section's unsafe departures (open intervals found to within rounding,
+        // far below the margin), so it is what the window would return. Sections near the
+        // margin leave the answer to the window.
+        constexpr double kMargin = 1e-6;  // m^2
+        const double D = m.length / timing_.moveSpeed, end = tau + D;
+        const Point2 u = scale(m.dir, timing_.moveSpeed);
+        bool clear = true;
+        nextStamp();
+        forEachTouchedCell(from, to, [&](std::size_t idx) {
+            return forEachEntryMeeting(idx, tau, end, [&](const BucketEntry &e) {
+                if (stamp_[e.section] == stampValue_)
+                    return false;
+                stamp_[e.section] = stampValue_;
+                const Section &s = sections_[e.section];
+                const double T0 = std::max(s.t0, tau), T1 = std::min(s.t1, end);
+                if (T0 > T1)
+                    return false;
+                const bool rests = s.v.x == 0.0 && s.v.y == 0.0;  // t0 may be -inf then
+                const Point2 at = rests ? s.a : add(s.a, scale(s.v, T0 - s.t0));
+                const Point2 d = detail::sub(at, add(m.a, scale(u, T0 - tau)));
+                const Point2 w = detail::sub(s.v, u);
+                const double ww = dot(w, w);
+                const double k = ww > 0.0 ? std::clamp(-dot(d, w) / ww, 0.0, T1 - T0) : 0.0;
+                const Point2 c = add(d, scale(w, k));
+                clear = dot(c, c) > s.R * s.R + kMargin;
+                return !clear;
+            });
+        });
+        return clear;
+    }
+
+    bool SafeIntervalTable::worthTryingClear()
+    {
+        // A failed try costs its sections again in the window: tried while at least a quarter of
+        // the recent tries answered (one in 16 is tried anyway, to notice a change), the counts
+        // halved every 1,024 tries. Only the cost depends on it, never an answer.
+        if (++clearCalls_ == 1024)
+        {
+            clearCalls_ /= 2;
+            clearTries_ /= 2;
+            clearHits_ /= 2;
+        }
+        if (4 * clearHits_ < clearTries_ && clearCalls_ % 16 != 0)
+            return false;
+        ++clearTries_;
+        return true;
     }
 
     void SafeIntervalTable::clearWindows() { windowIndex_.clear(); }
