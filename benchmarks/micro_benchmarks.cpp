@@ -1,8 +1,11 @@
 // ompl_aatsipp_micro_benchmarks: Google Benchmark timings of the pieces of a query on the paper's
 // warehouse set-up (seed 1, 128 obstacles, 100 tasks): safe intervals of a cell and of an edge,
 // one whole OMPL solve, obstacle generation, and one execution of a ~100 s plan by the tracker.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -120,6 +123,49 @@ namespace
         state.counters["windows per edge"] = benchmark::Counter(static_cast<double>(windows), benchmark::Counter::kAvgIterations);
     }
     BENCHMARK(BM_EdgeSafeIntervals)->Args({1, 0})->Args({1, 1})->Args({3, 1});
+
+    // The search's own question about a move: the earliest safe departure at or after lo (no
+    // later bound), each move asked once per table at a time drawn in [0, 60] s with a fixed
+    // seed, from every free cell to the free cell at offset (dcol, drow). Counters: the share of
+    // answers that are lo itself (departsClear's case) and of moves never safe again.
+    void BM_EarliestDeparture(benchmark::State &state)
+    {
+        const int dc = static_cast<int>(state.range(0)), dr = static_cast<int>(state.range(1));
+        const Grid &g = scenario0().grid;
+        std::vector<std::pair<Cell, Cell>> edges;
+        for (const Cell c : freeCells())
+        {
+            const Cell to{c.col + dc, c.row + dr};
+            if (!g.isBlocked(to))
+                edges.push_back({c, to});
+        }
+        std::mt19937 rng(kSeed);
+        std::uniform_real_distribution<double> when(0.0, 60.0);
+        std::vector<double> los(edges.size());
+        for (double &lo : los)
+            lo = when(rng);
+        auto table = freshTable();
+        std::size_t next = 0, atOnce = 0, never = 0, asked = 0;
+        for (auto _ : state)
+        {
+            if (next == edges.size())
+            {
+                state.PauseTiming();
+                table = freshTable();
+                next = 0;
+                state.ResumeTiming();
+            }
+            const double t = table->earliestSafeDeparture(edges[next].first, edges[next].second, los[next],
+                                                          std::numeric_limits<double>::infinity());
+            atOnce += t == los[next];
+            never += !std::isfinite(t);
+            ++asked;
+            ++next;
+        }
+        state.counters["at lo"] = static_cast<double>(atOnce) / static_cast<double>(std::max<std::size_t>(asked, 1));
+        state.counters["never"] = static_cast<double>(never) / static_cast<double>(std::max<std::size_t>(asked, 1));
+    }
+    BENCHMARK(BM_EarliestDeparture)->Args({1, 0})->Args({1, 1})->Args({3, 1});
 
     struct TaskSetup
     {
