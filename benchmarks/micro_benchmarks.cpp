@@ -1,6 +1,7 @@
 // ompl_aatsipp_micro_benchmarks: Google Benchmark timings of the pieces of a query on the paper's
 // warehouse set-up (seed 1, 128 obstacles, 100 tasks): safe intervals of a cell and of an edge,
-// one whole OMPL solve, obstacle generation, and one execution of a ~100 s plan by the tracker.
+// the search's earliest-departure question about a move, one whole OMPL solve, obstacle
+// generation, and one execution of a ~100 s plan by the tracker.
 #include <algorithm>
 #include <cmath>
 #include <limits>
