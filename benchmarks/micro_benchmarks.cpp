@@ -72,99 +72,86 @@ namespace
     }
     BENCHMARK(BM_SafeIntervalTableConstruction)->Unit(benchmark::kMicrosecond);
 
-    // Each iteration computes one cell's intervals for the first time: the cells are visited in turn
-    // and the table is replaced (untimed) once all have been asked for, so no answer comes from the cache.
-    void BM_CellSafeIntervals(benchmark::State &state)
+    // Asks ask(table, i) for i = 0, 1, ... of n questions, one per iteration, on a fresh table
+    // that is replaced (untimed) once all n have been asked, so no answer comes from the cache.
+    template <class F>
+    void askEachOnce(benchmark::State &state, std::size_t n, F &&ask)
     {
-        const std::vector<Cell> cells = freeCells();
         auto table = freshTable();
-        std::size_t next = 0, intervals = 0;
+        std::size_t next = 0;
         for (auto _ : state)
         {
-            if (next == cells.size())
+            if (next == n)
             {
                 state.PauseTiming();
                 table = freshTable();
                 next = 0;
                 state.ResumeTiming();
             }
-            intervals += table->cellIntervals(cells[next++]).size();
+            ask(*table, next++);
         }
-        state.counters["intervals per cell"] = benchmark::Counter(static_cast<double>(intervals), benchmark::Counter::kAvgIterations);
     }
-    BENCHMARK(BM_CellSafeIntervals);
 
-    // Unsafe departure windows of edges never asked for before, from every free cell to the free cell
-    // at offset (dcol, drow): (1, 0) and (1, 1) are grid moves, (3, 1) a typical any-angle shortcut.
-    void BM_EdgeSafeIntervals(benchmark::State &state)
+    // The moves from every free cell to the free cell at offset (dcol, drow) of the benchmark's
+    // arguments: (1, 0) and (1, 1) are grid moves, (3, 1) a typical any-angle shortcut.
+    std::vector<std::pair<Cell, Cell>> movesAt(const benchmark::State &state)
     {
         const int dc = static_cast<int>(state.range(0)), dr = static_cast<int>(state.range(1));
         const Grid &g = scenario0().grid;
-        std::vector<std::pair<Cell, Cell>> edges;
+        std::vector<std::pair<Cell, Cell>> moves;
         for (const Cell c : freeCells())
         {
             const Cell to{c.col + dc, c.row + dr};
             if (!g.isBlocked(to))
-                edges.push_back({c, to});
+                moves.push_back({c, to});
         }
-        auto table = freshTable();
-        std::size_t next = 0, windows = 0;
-        for (auto _ : state)
-        {
-            if (next == edges.size())
-            {
-                state.PauseTiming();
-                table = freshTable();
-                next = 0;
-                state.ResumeTiming();
-            }
-            windows += table->edgeUnsafeDepartures(edges[next].first, edges[next].second).size();
-            ++next;
-        }
+        return moves;
+    }
+
+    // Each iteration computes one cell's intervals for the first time (the cells in turn).
+    void BM_CellSafeIntervals(benchmark::State &state)
+    {
+        const std::vector<Cell> cells = freeCells();
+        std::size_t intervals = 0;
+        askEachOnce(state, cells.size(), [&](SafeIntervalTable &t, std::size_t i) { intervals += t.cellIntervals(cells[i]).size(); });
+        state.counters["intervals per cell"] = benchmark::Counter(static_cast<double>(intervals), benchmark::Counter::kAvgIterations);
+    }
+    BENCHMARK(BM_CellSafeIntervals);
+
+    // Unsafe departure windows over the whole timeline of moves never asked about before.
+    void BM_EdgeSafeIntervals(benchmark::State &state)
+    {
+        const std::vector<std::pair<Cell, Cell>> moves = movesAt(state);
+        std::size_t windows = 0;
+        askEachOnce(state, moves.size(), [&](SafeIntervalTable &t, std::size_t i) {
+            windows += t.edgeUnsafeDepartures(moves[i].first, moves[i].second).size();
+        });
         state.counters["windows per edge"] = benchmark::Counter(static_cast<double>(windows), benchmark::Counter::kAvgIterations);
     }
     BENCHMARK(BM_EdgeSafeIntervals)->Args({1, 0})->Args({1, 1})->Args({3, 1});
 
     // The search's own question about a move: the earliest safe departure at or after lo (no
     // later bound), each move asked once per table at a time drawn in [0, 60] s with a fixed
-    // seed, from every free cell to the free cell at offset (dcol, drow). Counters: the share of
-    // answers that are lo itself (departsClear's case) and of moves never safe again.
+    // seed. Counters: the share of answers that are lo itself (departsClear's case) and of
+    // moves never safe again.
     void BM_EarliestDeparture(benchmark::State &state)
     {
-        const int dc = static_cast<int>(state.range(0)), dr = static_cast<int>(state.range(1));
-        const Grid &g = scenario0().grid;
-        std::vector<std::pair<Cell, Cell>> edges;
-        for (const Cell c : freeCells())
-        {
-            const Cell to{c.col + dc, c.row + dr};
-            if (!g.isBlocked(to))
-                edges.push_back({c, to});
-        }
+        const std::vector<std::pair<Cell, Cell>> moves = movesAt(state);
         std::mt19937 rng(kSeed);
         std::uniform_real_distribution<double> when(0.0, 60.0);
-        std::vector<double> los(edges.size());
+        std::vector<double> los(moves.size());
         for (double &lo : los)
             lo = when(rng);
-        auto table = freshTable();
-        std::size_t next = 0, atOnce = 0, never = 0, asked = 0;
-        for (auto _ : state)
-        {
-            if (next == edges.size())
-            {
-                state.PauseTiming();
-                table = freshTable();
-                next = 0;
-                state.ResumeTiming();
-            }
-            const double t = table->earliestSafeDeparture(edges[next].first, edges[next].second, los[next],
-                                                          std::numeric_limits<double>::infinity());
-            atOnce += t == los[next];
-            never += !std::isfinite(t);
+        std::size_t atOnce = 0, never = 0, asked = 0;
+        askEachOnce(state, moves.size(), [&](SafeIntervalTable &t, std::size_t i) {
+            const double d = t.earliestSafeDeparture(moves[i].first, moves[i].second, los[i], std::numeric_limits<double>::infinity());
+            atOnce += d == los[i];
+            never += !std::isfinite(d);
             ++asked;
-            ++next;
-        }
-        state.counters["at lo"] = static_cast<double>(atOnce) / static_cast<double>(std::max<std::size_t>(asked, 1));
-        state.counters["never"] = static_cast<double>(never) / static_cast<double>(std::max<std::size_t>(asked, 1));
+        });
+        const double n = static_cast<double>(std::max<std::size_t>(asked, 1));
+        state.counters["at lo"] = static_cast<double>(atOnce) / n;
+        state.counters["never"] = static_cast<double>(never) / n;
     }
     BENCHMARK(BM_EarliestDeparture)->Args({1, 0})->Args({1, 1})->Args({3, 1});
 
