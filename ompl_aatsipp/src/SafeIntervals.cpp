@@ -942,9 +942,14 @@ namespace ompl_aatsipp
         // distance plus a margin: a departure that clears every section by the margin lies
         // outside each section's unsafe departures (open intervals found to within rounding,
         // far below the margin), so it is what the window would return. Sections near the
-        // margin leave the answer to the window.
-        constexpr double kMargin = 1e-6;  // m^2
+        // margin leave the answer to the window. The margin is 5e-7 m plus what 1e-9 s moves
+        // the two disks apart at their relative speed: below kLatest a time's rounding is
+        // under 1e-10 s. Later motions are left to the window, which works relative to each
+        // section's start (a move of 1 s does not change a time of 1e299 s).
+        constexpr double kLatest = 1e6;  // s
         const double D = m.length / timing_.moveSpeed, end = tau + D;
+        if (!(end < kLatest))
+            return false;
         const Point2 u = scale(m.dir, timing_.moveSpeed);
         bool clear = true;
         nextStamp();
@@ -964,7 +969,8 @@ namespace ompl_aatsipp
                 const double ww = dot(w, w);
                 const double k = ww > 0.0 ? std::clamp(-dot(d, w) / ww, 0.0, T1 - T0) : 0.0;
                 const Point2 c = add(d, scale(w, k));
-                clear = dot(c, c) > s.R * s.R + kMargin;
+                const double margin = 5e-7 + 1e-9 * (std::abs(w.x) + std::abs(w.y));
+                clear = dot(c, c) > (s.R + margin) * (s.R + margin);
                 return !clear;
             });
         });

@@ -279,6 +279,10 @@ TEST(SearchShortcuts, BucketTimesBeyondTheFloatRangeStayConservative)
         const double expected = SafeIntervalTable::earliestSafeDeparture(table.edgeUnsafeDepartures(a, b), lo, kInf);
         EXPECT_EQ(table.earliestSafeDeparture(a, b, lo, kInf), expected) << "lo " << lo;
         EXPECT_GT(expected, lo) << "lo " << lo;  // the obstacle rests on b, then crawls away through it
+        // A fresh table has no window from the earlier questions: its first answer is tried
+        // without one, where a move of 1 s no longer changes a time of 1e299 s.
+        SafeIntervalTable fresh(s, 0.5, 1.0, 0.0);
+        EXPECT_EQ(fresh.earliestSafeDeparture(a, b, lo, kInf), expected) << "fresh table, lo " << lo;
     }
 }
 
