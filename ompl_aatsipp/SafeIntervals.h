@@ -97,7 +97,7 @@ namespace ompl_aatsipp
          * section tests whatever the length of the timeline; each move keeps its span and the
          * unsafe departures found in it for the next query (cleared when obstacles change).
          * Before a span is examined, a departure at `lo` itself is tried against each section's
-         * closest approach during the move (uniform motion ending before 1e6 s): one that clears
+         * closest approach during the move (uniform motion within 1e6 s of time 0): one that clears
          * every obstacle by a margin is returned at once. Equal to earliestSafeDeparture(edgeUnsafeDepartures(from, to), lo, hi).
          */
         double earliestSafeDeparture(Cell from, Cell to, double lo, double hi);

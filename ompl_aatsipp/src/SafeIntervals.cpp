@@ -943,12 +943,12 @@ namespace ompl_aatsipp
         // outside each section's unsafe departures (open intervals found to within rounding,
         // far below the margin), so it is what the window would return. Sections near the
         // margin leave the answer to the window. The margin is 5e-7 m plus what 1e-9 s moves
-        // the two disks apart at their relative speed: below kLatest a time's rounding is
-        // under 1e-10 s. Later motions are left to the window, which works relative to each
-        // section's start (a move of 1 s does not change a time of 1e299 s).
+        // the two disks apart at their relative speed: within kLatest of 0 a time's rounding is
+        // under 1e-10 s. Motions further from 0 are left to the window, which works relative to
+        // each section's start (a move of 1 s does not change a time of 1e299 s).
         constexpr double kLatest = 1e6;  // s
         const double D = m.length / timing_.moveSpeed, end = tau + D;
-        if (!(end < kLatest))
+        if (!(tau > -kLatest && end < kLatest))
             return false;
         const Point2 u = scale(m.dir, timing_.moveSpeed);
         bool clear = true;

@@ -284,6 +284,16 @@ TEST(SearchShortcuts, BucketTimesBeyondTheFloatRangeStayConservative)
         SafeIntervalTable fresh(s, 0.5, 1.0, 0.0);
         EXPECT_EQ(fresh.earliestSafeDeparture(a, b, lo, kInf), expected) << "fresh table, lo " << lo;
     }
+    // As far back: the obstacle rests on (2, 1) before its first waypoint, in the middle of a
+    // 4 m move whose end a time of -1e299 s cannot tell from its start.
+    const Cell from{0, 1}, to{4, 1};
+    for (double lo : {-1e299, -1e30})
+    {
+        SafeIntervalTable fresh(s, 0.5, 1.0, 0.0);
+        const double expected = SafeIntervalTable::earliestSafeDeparture(fresh.edgeUnsafeDepartures(from, to), lo, kInf);
+        EXPECT_GT(expected, lo) << "lo " << lo;
+        EXPECT_EQ(fresh.earliestSafeDeparture(from, to, lo, kInf), expected) << "fresh table, lo " << lo;
+    }
 }
 
 TEST(SearchShortcuts, GridDistanceIsTheWeightedOctileDistanceOnAnOpenGrid)
