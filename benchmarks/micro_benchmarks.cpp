@@ -2,7 +2,6 @@
 // warehouse set-up (seed 1, 128 obstacles, 100 tasks): safe intervals of a cell and of an edge,
 // the search's earliest-departure question about a move, one whole OMPL solve, obstacle
 // generation, and one execution of a ~100 s plan by the tracker.
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -142,16 +141,14 @@ namespace
         std::vector<double> los(moves.size());
         for (double &lo : los)
             lo = when(rng);
-        std::size_t atOnce = 0, never = 0, asked = 0;
+        std::size_t atOnce = 0, never = 0;
         askEachOnce(state, moves.size(), [&](SafeIntervalTable &t, std::size_t i) {
             const double d = t.earliestSafeDeparture(moves[i].first, moves[i].second, los[i], std::numeric_limits<double>::infinity());
             atOnce += d == los[i];
             never += !std::isfinite(d);
-            ++asked;
         });
-        const double n = static_cast<double>(std::max<std::size_t>(asked, 1));
-        state.counters["at lo"] = static_cast<double>(atOnce) / n;
-        state.counters["never"] = static_cast<double>(never) / n;
+        state.counters["at lo"] = benchmark::Counter(static_cast<double>(atOnce), benchmark::Counter::kAvgIterations);
+        state.counters["never"] = benchmark::Counter(static_cast<double>(never), benchmark::Counter::kAvgIterations);
     }
     BENCHMARK(BM_EarliestDeparture)->Args({1, 0})->Args({1, 1})->Args({3, 1});
 

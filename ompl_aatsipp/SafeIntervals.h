@@ -189,7 +189,7 @@ namespace ompl_aatsipp
         void unsafeAtRest(Point2 p, std::vector<Interval> &out) const;
         static void moveUnsafe(const Section &s, Point2 p, Point2 u, double duration, std::vector<Interval> &out);
         static void capsuleUnsafe(const Section &s, Point2 A, Point2 B, double off0, double off1, std::vector<Interval> &out);
-        /** True when departing at tau on move m clears every obstacle by a margin (uniform motion only). */
+        /** True when departing at tau on move m clears every obstacle by a margin (uniform motion within 1e6 s of time 0 only). */
         bool departsClear(Cell from, Cell to, const Move &m, double tau) const;
         /** Whether departsClear has answered often enough lately to be tried first. */
         bool worthTryingClear();

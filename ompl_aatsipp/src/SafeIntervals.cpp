@@ -874,9 +874,9 @@ namespace ompl_aatsipp
         if (from == to)
             return earliestSafeDeparture(unsafeAtRest(a), lo, hi);
         const Move m = makeMove(a, b);
-        // Most departures the search asks about are either clear at once or not: a departure at
-        // lo that keeps every obstacle clearly beyond its distance is the answer, found from
-        // the closest approach of each section active during the move, without the window.
+        // Many departures the search asks about are safe at lo itself: one that keeps every
+        // obstacle clearly beyond its distance is the answer, found from the closest approach of
+        // each section active during the move, without a window (departsClear).
         // The move's unsafe departures are kept per move, exact for every departure tau whose
         // whole motion [tau, tau + D] lies in the examined span [A, B] of time: the sections
         // active at some time of the span are all in.
