@@ -375,15 +375,22 @@ int main(int argc, char **argv)
             const InstanceSet set = generateInstances(grid, gen);
             bar.finish();
             std::filesystem::create_directories(genDir);
+            // Every task file holds the same obstacles: rendered once for all of them.
+            const io::SharedObstaclesJson obstacles(set.obstacles);
             for (std::size_t i = 0; i < set.tasks.size(); ++i)
             {
                 char name[32];
                 std::snprintf(name, sizeof name, "task_%03zu", i);
-                Scenario s = set.scenario(i);
+                Scenario s;
                 s.name = name;
-                io::writeScenarioJson(genDir + "/" + name + ".json", s);
+                s.grid = set.grid;
+                s.robot = set.tasks[i];
+                obstacles.write(genDir + "/" + name + ".json", s);
                 if (genXml)
+                {
+                    s.obstacles = set.obstacles;
                     io::writeAASippM(genDir + "/" + name + ".xml", s);
+                }
             }
             std::printf("%zu obstacles planned in %.3f s (%zu prioritized calls), %zu tasks written to %s\n", set.obstacles.size(),
                         set.obstaclePlanningTime, set.obstacleTries, set.tasks.size(), genDir.c_str());

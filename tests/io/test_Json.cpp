@@ -1,5 +1,7 @@
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -98,6 +100,67 @@ TEST(ScenarioJsonTest, RoundTripIsExact)
     const Scenario back = readScenarioJson(path);
     expectIdentical(s, back);
     EXPECT_EQ(scenarioToJson(back), scenarioToJson(s));
+}
+
+TEST(ScenarioJsonTest, SharedObstaclesGiveTheTextOfEachScenario)
+{
+    // Several obstacles, one of them without waypoints, none at all, and scenarios that differ
+    // in all the rest: the spliced text is scenarioToJson's, byte for byte.
+    Scenario full = awkwardScenario();
+    full.obstacles.push_back(DynamicObstacle{"still", 0.5, {}});
+    for (const std::vector<DynamicObstacle> &obstacles : {full.obstacles, std::vector<DynamicObstacle>{}})
+    {
+        const SharedObstaclesJson shared(obstacles);
+        for (const bool other : {false, true})
+        {
+            Scenario s = full;
+            if (other)
+            {
+                s.name = "line\nbreak \"obstacles\": null";
+                s.grid = Grid(2, 3, 1.0);
+                s.robot.goalHeading.reset();
+                s.settings = PlannerSettings{};
+            }
+            s.obstacles = obstacles;
+            const std::string expected = scenarioToJson(s);
+            s.obstacles.clear();
+            EXPECT_EQ(shared.toJson(s), expected) << (other ? "other scenario" : "awkward scenario") << ", "
+                                                  << obstacles.size() << " obstacles";
+        }
+    }
+    TempDir dir;
+    const SharedObstaclesJson shared(full.obstacles);
+    Scenario own = full;
+    own.obstacles.clear();
+    shared.write(dir.path("shared.json"), own);
+    expectIdentical(full, readScenarioJson(dir.path("shared.json")));
+}
+
+TEST(ScenarioJsonTest, SharedObstaclesRefuseAScenarioWithItsOwn)
+{
+    const Scenario s = awkwardScenario();
+    const SharedObstaclesJson shared(s.obstacles);
+    try
+    {
+        shared.toJson(s);
+        FAIL();
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "SharedObstaclesJson::toJson: scenario \"awkward \"quoted\" name\" has 2 obstacles of its own; "
+                               "it is written with the shared ones only");
+    }
+    Scenario bad = s;
+    bad.obstacles[1].radius = std::numeric_limits<double>::infinity();
+    try
+    {
+        SharedObstaclesJson refused(bad.obstacles);
+        FAIL();
+    }
+    catch (const ScenarioError &e)
+    {
+        EXPECT_STREQ(e.what(), "cannot write obstacles[1].radius = inf to JSON: not finite");
+    }
 }
 
 TEST(ScenarioJsonTest, AnyGoalHeadingIsNull)

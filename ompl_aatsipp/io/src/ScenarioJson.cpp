@@ -1,6 +1,8 @@
 #include "ompl_aatsipp/io/ScenarioJson.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string_view>
 
 #include "JsonNode.h"
 #include "Text.h"
@@ -135,53 +137,102 @@ namespace ompl_aatsipp::io
         }
     }
 
-    std::string scenarioToJson(const Scenario &s)
+    namespace
     {
-        Json rows = Json::array();
-        for (int r = 0; r < s.grid.height(); ++r)
+        Json obstaclesJson(const std::vector<DynamicObstacle> &list)
         {
-            std::string row;
-            for (int c = 0; c < s.grid.width(); ++c)
-                row += s.grid.isBlocked({c, r}) ? '@' : '.';
-            rows.push_back(row);
-        }
-        const RobotSpec &r = s.robot;
-        Json robot = {{"radius", finite(r.radius, "robot.radius")},
-                      {"moveSpeed", finite(r.moveSpeed, "robot.moveSpeed")},
-                      {"rotationSpeed", finite(r.rotationSpeed, "robot.rotationSpeed")},
-                      {"start", cellJson(r.start)},
-                      {"goal", cellJson(r.goal)},
-                      {"startHeading", finite(r.startHeading, "robot.startHeading")},
-                      {"goalHeading", r.goalHeading ? Json(finite(*r.goalHeading, "robot.goalHeading")) : Json(nullptr)}};
-        Json obstacles = Json::array();
-        for (std::size_t i = 0; i < s.obstacles.size(); ++i)
-        {
-            const DynamicObstacle &o = s.obstacles[i];
-            const std::string name = "obstacles[" + std::to_string(i) + "]";
-            Json waypoints = Json::array();
-            for (std::size_t k = 0; k < o.waypoints.size(); ++k)
+            Json obstacles = Json::array();
+            for (std::size_t i = 0; i < list.size(); ++i)
             {
-                const TimedPose &w = o.waypoints[k];
-                const std::string at = name + ".waypoints[" + std::to_string(k) + "]";
-                waypoints.push_back({{"t", finite(w.t, at + ".t")},
-                                     {"x", finite(w.x, at + ".x")},
-                                     {"y", finite(w.y, at + ".y")},
-                                     {"yaw", finite(w.yaw, at + ".yaw")}});
+                const DynamicObstacle &o = list[i];
+                const std::string name = "obstacles[" + std::to_string(i) + "]";
+                Json waypoints = Json::array();
+                for (std::size_t k = 0; k < o.waypoints.size(); ++k)
+                {
+                    const TimedPose &w = o.waypoints[k];
+                    const std::string at = name + ".waypoints[" + std::to_string(k) + "]";
+                    waypoints.push_back({{"t", finite(w.t, at + ".t")},
+                                         {"x", finite(w.x, at + ".x")},
+                                         {"y", finite(w.y, at + ".y")},
+                                         {"yaw", finite(w.yaw, at + ".yaw")}});
+                }
+                obstacles.push_back({{"id", o.id}, {"radius", finite(o.radius, name + ".radius")}, {"waypoints", waypoints}});
             }
-            obstacles.push_back({{"id", o.id}, {"radius", finite(o.radius, name + ".radius")}, {"waypoints", waypoints}});
+            return obstacles;
         }
-        const Json doc = {{"format", kScenarioJsonFormat},
-                          {"version", kScenarioJsonVersion},
-                          {"name", s.name},
-                          {"grid", {{"cellSize", finite(s.grid.cellSize(), "grid.cellSize")}, {"rows", rows}}},
-                          {"robot", robot},
-                          {"obstacles", obstacles},
-                          {"settings",
-                           {{"anyAngle", s.settings.anyAngle},
-                            {"planForTurns", s.settings.planForTurns},
-                            {"connectedness", s.settings.connectedness},
-                            {"inflate", finite(s.settings.inflate, "settings.inflate")}}}};
-        return doc.dump(2) + "\n";
+
+        /** The document of everything but the obstacles, which are `obstacles` (null for a placeholder). */
+        Json documentJson(const Scenario &s, Json obstacles)
+        {
+            Json rows = Json::array();
+            for (int r = 0; r < s.grid.height(); ++r)
+            {
+                std::string row;
+                for (int c = 0; c < s.grid.width(); ++c)
+                    row += s.grid.isBlocked({c, r}) ? '@' : '.';
+                rows.push_back(row);
+            }
+            const RobotSpec &r = s.robot;
+            Json robot = {{"radius", finite(r.radius, "robot.radius")},
+                          {"moveSpeed", finite(r.moveSpeed, "robot.moveSpeed")},
+                          {"rotationSpeed", finite(r.rotationSpeed, "robot.rotationSpeed")},
+                          {"start", cellJson(r.start)},
+                          {"goal", cellJson(r.goal)},
+                          {"startHeading", finite(r.startHeading, "robot.startHeading")},
+                          {"goalHeading", r.goalHeading ? Json(finite(*r.goalHeading, "robot.goalHeading")) : Json(nullptr)}};
+            return {{"format", kScenarioJsonFormat},
+                    {"version", kScenarioJsonVersion},
+                    {"name", s.name},
+                    {"grid", {{"cellSize", finite(s.grid.cellSize(), "grid.cellSize")}, {"rows", rows}}},
+                    {"robot", robot},
+                    {"obstacles", std::move(obstacles)},
+                    {"settings",
+                     {{"anyAngle", s.settings.anyAngle},
+                      {"planForTurns", s.settings.planForTurns},
+                      {"connectedness", s.settings.connectedness},
+                      {"inflate", finite(s.settings.inflate, "settings.inflate")}}}};
+        }
+
+        // The top-level key as dump(2) writes it: strings are dumped with their newlines escaped,
+        // so a raw newline followed by this can only be the key itself.
+        constexpr std::string_view kObstaclesKey = "\n  \"obstacles\": ";
+    }
+
+    std::string scenarioToJson(const Scenario &s) { return documentJson(s, obstaclesJson(s.obstacles)).dump(2) + "\n"; }
+
+    SharedObstaclesJson::SharedObstaclesJson(const std::vector<DynamicObstacle> &obstacles)
+    {
+        // Rendered as dump(2) renders the array one level down: every line after the first
+        // indented by two more spaces.
+        const std::string alone = obstaclesJson(obstacles).dump(2);
+        rendered_.reserve(alone.size() + alone.size() / 8);
+        for (const char c : alone)
+        {
+            rendered_ += c;
+            if (c == '\n')
+                rendered_ += "  ";
+        }
+    }
+
+    std::string SharedObstaclesJson::toJson(const Scenario &scenario) const
+    {
+        if (!scenario.obstacles.empty())
+            throw std::invalid_argument("SharedObstaclesJson::toJson: scenario \"" + scenario.name + "\" has " +
+                                        std::to_string(scenario.obstacles.size()) +
+                                        " obstacles of its own; it is written with the shared ones only");
+        const std::string text = documentJson(scenario, Json(nullptr)).dump(2) + "\n";
+        const std::size_t key = text.find(kObstaclesKey);
+        const std::size_t value = key + kObstaclesKey.size();
+        // documentJson always writes the key, with null in its place here.
+        std::string out;
+        out.reserve(text.size() + rendered_.size());
+        out.append(text, 0, value).append(rendered_).append(text, value + 4, std::string::npos);
+        return out;
+    }
+
+    void SharedObstaclesJson::write(const std::string &path, const Scenario &scenario) const
+    {
+        detail::writeFile(path, toJson(scenario));
     }
 
     void writeScenarioJson(const std::string &path, const Scenario &scenario)
