@@ -26,6 +26,9 @@ namespace ompl_aatsipp
         /// PrioritizedOptions::concurrentRobots for the obstacles: robots searched at once, each on
         /// a thread (the obstacles depend on it, not on the machine)
         unsigned int concurrentRobots = 1;
+        /// PrioritizedOptions::robotsAhead for the obstacles (0: concurrentRobots); the obstacles
+        /// depend on it, not on concurrentRobots
+        unsigned int robotsAhead = 0;
         /** Called with the number of obstacles fixed so far and the number wanted, after each batch. */
         std::function<void(std::size_t done, std::size_t total)> progress;
     };
@@ -38,6 +41,7 @@ namespace ompl_aatsipp
         std::vector<RobotSpec> tasks;            ///< start heading 0, any goal heading
         std::size_t obstacleTries = 0;           ///< prioritized planning calls spent on the obstacles
         double obstaclePlanningTime = 0.0;       ///< s
+        std::size_t obstaclesSearchedAgain = 0;  ///< PrioritizedResult::replanned over those calls
 
         /** @brief The query of task i: the grid, the obstacles and that robot. */
         Scenario scenario(std::size_t i) const;

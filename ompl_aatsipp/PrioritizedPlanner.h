@@ -39,16 +39,23 @@ namespace ompl_aatsipp
         /** s (>= 0): each robot's plan may arrive this much later than the best its search can prove (AATSIPP's arrival_tolerance). */
         double arrivalTolerance = 0.05;
         /**
-         * Robots searched at once, each on a thread of its own (at least 1). The robot of rank r
-         * is searched among the robots of ranks up to r - concurrentRobots, while the ones in
-         * between are still being searched; its plan is kept if it avoids them too, and searched
-         * again among all earlier robots if not. Either way each plan avoids every earlier robot,
-         * as one by one, and a kept plan is the one the search returns among fewer obstacles
-         * (within the tolerance of the earliest it can prove there). The plans depend on this number,
-         * never on the machine's cores: 1 searches strictly one by one, as AA-SIPP(m) does.
-         * At most kMaxConcurrentRobots.
+         * Robots searched at once, each on a thread of its own (at least 1, at most
+         * kMaxConcurrentRobots), taking the ranks in order. See robotsAhead for what each search
+         * is given; with robotsAhead = 0 the robot of rank r is searched among the robots of
+         * ranks up to r - concurrentRobots, and 1 searches strictly one by one, as AA-SIPP(m) does.
          */
         unsigned int concurrentRobots = 1;
+        /**
+         * The robot of rank r is searched among the robots of ranks up to r - robotsAhead
+         * (0: concurrentRobots), while the ones in between are still being searched or decided;
+         * its plan is kept if it avoids them too, and searched again among all earlier robots if
+         * not. Either way each plan avoids every earlier robot, as one by one, and a kept plan is
+         * the one the search returns among fewer obstacles (within the tolerance of the earliest
+         * it can prove there). The plans depend on this number alone, never on concurrentRobots
+         * or the machine's cores: more robots ahead keep more threads busy past a long search,
+         * at the cost of more searches made again.
+         */
+        unsigned int robotsAhead = 0;
         PlannerSettings settings;        ///< any-angle, turns, connectedness, inflate
     };
 
@@ -59,7 +66,7 @@ namespace ompl_aatsipp
         std::vector<std::size_t> order;  ///< the priority order of the last try
         unsigned int tries = 0;
         std::size_t solved = 0;
-        /// robots searched again, over all tries, because their plan met a robot planned at the same time (concurrentRobots > 1)
+        /// robots searched again, over all tries, because their plan met a robot decided after its search began (robots ahead > 1)
         std::size_t replanned = 0;
         bool timedOut = false;
         double runtime = 0.0;            ///< s

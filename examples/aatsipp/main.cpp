@@ -312,10 +312,13 @@ int main(int argc, char **argv)
     genCmd->add_option("--arrival-tolerance", gen.arrivalTolerance,
                        "s: each obstacle's plan may arrive this much later than the best its search can prove (0 = exact)")
         ->capture_default_str();
-    genCmd->add_option("--concurrent-robots", gen.concurrentRobots,
-                       "obstacles searched at once, each on a thread (the obstacles depend on this number, not on the machine)")
+    genCmd->add_option("--concurrent-robots", gen.concurrentRobots, "obstacles searched at once, each on a thread")
         ->capture_default_str()
         ->check(CLI::Range(1u, kMaxConcurrentRobots));
+    genCmd->add_option("--robots-ahead", gen.robotsAhead,
+                       "obstacle r is searched among those of ranks up to r - this, its plan kept if the ones between avoid it "
+                       "(0: --concurrent-robots; the obstacles depend on this number, not on the threads or the machine)")
+        ->capture_default_str();
     genCmd->add_option("--time-limit", gen.timeLimit, "s, wall time for planning the obstacles")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
@@ -392,8 +395,9 @@ int main(int argc, char **argv)
                     io::writeAASippM(genDir + "/" + name + ".xml", s);
                 }
             }
-            std::printf("%zu obstacles planned in %.3f s (%zu prioritized calls), %zu tasks written to %s\n", set.obstacles.size(),
-                        set.obstaclePlanningTime, set.obstacleTries, set.tasks.size(), genDir.c_str());
+            std::printf("%zu obstacles planned in %.3f s (%zu prioritized calls, %zu searched again), %zu tasks written to %s\n",
+                        set.obstacles.size(), set.obstaclePlanningTime, set.obstacleTries, set.obstaclesSearchedAgain,
+                        set.tasks.size(), genDir.c_str());
             return 0;
         }
         if (*renderCmd)

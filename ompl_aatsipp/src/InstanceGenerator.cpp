@@ -56,6 +56,7 @@ namespace ompl_aatsipp
         po.timeLimit = options.timeLimit;
         po.arrivalTolerance = options.arrivalTolerance;
         po.concurrentRobots = options.concurrentRobots;
+        po.robotsAhead = options.robotsAhead;
         while (set.obstacles.size() < options.numObstacles)
         {
             // Fresh obstacles are planned among the ones already fixed; failures are dropped and redrawn.
@@ -69,6 +70,7 @@ namespace ompl_aatsipp
             const PrioritizedResult r = planPrioritized(grid, set.obstacles, batch, po);
             ++set.obstacleTries;
             set.obstaclePlanningTime += r.runtime;
+            set.obstaclesSearchedAgain += r.replanned;
             if (r.timedOut)
                 throw ScenarioError("generateInstances: planning the obstacles exceeded the time limit of " +
                                     std::to_string(options.timeLimit) + " s");

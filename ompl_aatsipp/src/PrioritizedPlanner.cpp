@@ -173,14 +173,16 @@ namespace ompl_aatsipp
             order_ = &order;
             result_ = &result;
             const std::size_t n = order.size(), width = std::max(1u, options_.concurrentRobots);
+            const std::size_t ahead = options_.robotsAhead == 0 ? width : options_.robotsAhead;
             accepted_.clear();
             accepted_.reserve(n);  // never reallocated while the lanes read it
             result.plans.assign(tasks_.size(), std::nullopt);
             result.solved = 0;
             abort_ = false;
 
-            // Robot r is searched on lane r % width among the robots of ranks up to r - width,
-            // as soon as they are decided; the lane's thread then waits for r to be decided.
+            // Robot r is searched among the robots of ranks up to r - ahead, as soon as they are
+            // decided, by whichever thread is free: the threads take the ranks in order, so each
+            // lane's table only grows, and what a search is given depends on r alone.
             struct Slot
             {
                 bool done = false;
@@ -189,11 +191,13 @@ namespace ompl_aatsipp
             };
             std::vector<Slot> slots(n);
             std::size_t decided = 0;                 // ranks [0, decided) are decided
+            std::size_t next = 0;                    // the next rank a thread takes
             std::vector<std::size_t> acceptedBy(n);  // accepted robots once rank r is decided
             std::mutex mutex;
             std::condition_variable changed;
             std::exception_ptr error;
             std::vector<Lane> lanes(std::min(width, std::max<std::size_t>(n, 1)));
+            Lane again;  // the deciding thread's, for the robots searched again among all earlier ones
             // An error on any thread ends the try: every thread stops, the caller gets the first.
             const auto stopWith = [&](std::exception_ptr e) {
                 std::lock_guard<std::mutex> lock(mutex);
@@ -206,15 +210,16 @@ namespace ompl_aatsipp
             const auto laneWork = [&](std::size_t lane) {
                 try
                 {
-                    for (std::size_t r = lane; r < n; r += width)
+                    for (;;)
                     {
-                        std::size_t upto;
+                        std::size_t r, upto;
                         {
                             std::unique_lock<std::mutex> lock(mutex);
-                            changed.wait(lock, [&] { return abort_ || r < width || decided > r - width; });
-                            if (abort_)
+                            changed.wait(lock, [&] { return abort_ || next >= n || next < ahead || decided > next - ahead; });
+                            if (abort_ || next >= n)
                                 return;
-                            upto = r < width ? 0 : acceptedBy[r - width];
+                            r = next++;
+                            upto = r < ahead ? 0 : acceptedBy[r - ahead];
                         }
                         detail::SearchResult found = planOne(lanes[lane], r, upto);
                         std::lock_guard<std::mutex> lock(mutex);
@@ -235,8 +240,7 @@ namespace ompl_aatsipp
 
             // Decides the ranks in order, as if one by one. A search among fewer robots that finds
             // nothing finds nothing among more either; a plan that meets a robot accepted after
-            // its search began is searched again among all the earlier robots, on its lane (whose
-            // thread waits for this decision).
+            // its search began is searched again among all the earlier robots, on this thread.
             std::optional<std::size_t> failed;
             try
             {
@@ -256,7 +260,7 @@ namespace ompl_aatsipp
                         meetsAccepted(i, sr.plan, slot->upto))
                     {
                         ++result.replanned;
-                        sr = planOne(lanes[r % width], r, accepted_.size());
+                        sr = planOne(again, r, accepted_.size());
                     }
                     bool stop = false;
                     if (sr.outcome == detail::SearchOutcome::Timeout)

@@ -280,62 +280,77 @@ TEST(PrioritizedPlanner, ReorderingRescuesABlockedRobot)
 TEST(PrioritizedPlanner, ConcurrentRobotsKeepOrSearchAgainAndStayCollisionFree)
 {
     // With robots searched at once, robot r's plan is the one a search finds among the robots
-    // of ranks up to r - width (kept because it avoids the ones in between) or, when it met one
+    // of ranks up to r - ahead (kept because it avoids the ones in between) or, when it met one
     // of those, among all earlier robots; a robot without a plan has none among the fewer robots
     // either. Each plan avoids all the others, the same options give the same plans, and on this
-    // crowded map some plans must be searched again.
+    // crowded map some plans must be searched again. Robots ahead default to the threads.
     const Grid g = shelves(40, 26);
     const auto tasks = randomTasks(g, 60, 11);
     std::size_t replanned = 0, kept = 0;
-    for (unsigned int width : {2u, 3u})
+    struct Setting
     {
+        unsigned int threads, ahead;
+    };
+    for (const Setting setting : {Setting{2, 0}, Setting{3, 0}, Setting{2, 5}})
+    {
+        const std::string label = std::to_string(setting.threads) + " threads, " + std::to_string(setting.ahead) + " ahead";
+        const std::size_t ahead = setting.ahead == 0 ? setting.threads : setting.ahead;
         PrioritizedOptions opt;
         opt.settings.connectedness = 3;
-        opt.concurrentRobots = width;
+        opt.concurrentRobots = setting.threads;
+        opt.robotsAhead = setting.ahead;
         opt.reorderOnFailure = false;
         const PrioritizedResult r = planPrioritized(g, {}, tasks, opt);
         ASSERT_EQ(r.tries, 1u);
-        EXPECT_GE(r.solved, tasks.size() - 3) << "width " << width;
-        expectEachPlanValidAmongTheOthers(g, tasks, r, "width " + std::to_string(width) + ", ");
+        EXPECT_GE(r.solved, tasks.size() - 3) << label;
+        expectEachPlanValidAmongTheOthers(g, tasks, r, label + ", ");
         std::size_t searchedAgain = 0;
         for (std::size_t rank = 0; rank < tasks.size(); ++rank)
         {
-            const detail::SearchResult ahead = searchAmong(g, tasks, r, opt, rank, rank < width ? 0 : rank - width + 1);
+            const detail::SearchResult early = searchAmong(g, tasks, r, opt, rank, rank < ahead ? 0 : rank - ahead + 1);
             if (!r.plans[r.order[rank]])
             {
-                EXPECT_NE(ahead.outcome, detail::SearchOutcome::Solved) << "width " << width << " rank " << rank;
+                EXPECT_NE(early.outcome, detail::SearchOutcome::Solved) << label << ", rank " << rank;
                 continue;
             }
             const Plan &got = *r.plans[r.order[rank]];
-            ASSERT_EQ(ahead.outcome, detail::SearchOutcome::Solved) << "width " << width << " rank " << rank;
-            if (samePlan(got, ahead.plan))
+            ASSERT_EQ(early.outcome, detail::SearchOutcome::Solved) << label << ", rank " << rank;
+            if (samePlan(got, early.plan))
             {
                 ++kept;
                 continue;
             }
             const detail::SearchResult all = searchAmong(g, tasks, r, opt, rank, rank);
-            ASSERT_EQ(all.outcome, detail::SearchOutcome::Solved) << "width " << width << " rank " << rank;
-            EXPECT_TRUE(samePlan(got, all.plan)) << "width " << width << " rank " << rank
+            ASSERT_EQ(all.outcome, detail::SearchOutcome::Solved) << label << ", rank " << rank;
+            EXPECT_TRUE(samePlan(got, all.plan)) << label << ", rank " << rank
                                                  << ": neither the plan among the earlier robots nor the one searched ahead";
             ++searchedAgain;
         }
-        EXPECT_EQ(searchedAgain, r.replanned) << "width " << width;
+        EXPECT_EQ(searchedAgain, r.replanned) << label;
         replanned += r.replanned;
 
-        const PrioritizedResult again = planPrioritized(g, {}, tasks, opt);
-        ASSERT_EQ(again.solved, r.solved);
-        EXPECT_EQ(again.replanned, r.replanned);
-        for (std::size_t i = 0; i < tasks.size(); ++i)
+        // The same plans again, and with the robots ahead given explicitly and other numbers of
+        // threads: the plans depend on the robots ahead alone.
+        for (const unsigned int threads : {setting.threads, 1u, 4u})
         {
-            ASSERT_EQ(again.plans[i].has_value(), r.plans[i].has_value()) << "width " << width << " robot " << i;
-            if (r.plans[i])
+            PrioritizedOptions other = opt;
+            other.concurrentRobots = threads;
+            other.robotsAhead = static_cast<unsigned int>(ahead);
+            const PrioritizedResult again = planPrioritized(g, {}, tasks, other);
+            ASSERT_EQ(again.solved, r.solved) << label << ", again on " << threads << " threads";
+            EXPECT_EQ(again.replanned, r.replanned) << label << ", again on " << threads << " threads";
+            for (std::size_t i = 0; i < tasks.size(); ++i)
             {
-                EXPECT_TRUE(samePlan(*again.plans[i], *r.plans[i])) << "width " << width << " robot " << i;
+                ASSERT_EQ(again.plans[i].has_value(), r.plans[i].has_value()) << label << ", robot " << i;
+                if (r.plans[i])
+                {
+                    EXPECT_TRUE(samePlan(*again.plans[i], *r.plans[i])) << label << ", again on " << threads << " threads, robot " << i;
+                }
             }
         }
     }
     EXPECT_GT(replanned, 5u);
-    EXPECT_GT(kept, 90u);
+    EXPECT_GT(kept, 130u);
 }
 
 TEST(PrioritizedPlanner, ConcurrentRobotsReserveStopAndReportErrorsAsOneByOne)
