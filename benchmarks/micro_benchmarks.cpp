@@ -203,9 +203,10 @@ namespace
     BENCHMARK_CAPTURE(BM_Query, SIPP, "SIPP", true)->Iterations(kTasks)->Unit(benchmark::kMillisecond);
     BENCHMARK_CAPTURE(BM_Query, AATSIPP_static_grid, "AATSIPP", false)->Iterations(kTasks)->Unit(benchmark::kMillisecond);
 
-    // The whole experiment set-up: 128 obstacles planned one by one with AAt-SIPP (the argument:
-    // PrioritizedOptions::concurrentRobots, robots searched at once on threads), then 100 tasks.
-    // Wall time, since the searches run on other threads too.
+    // The whole experiment set-up: 128 obstacles planned one by one with AAt-SIPP (the arguments:
+    // PrioritizedOptions::concurrentRobots, robots searched at once on threads, and robotsAhead,
+    // 0 for as many as the threads), then 100 tasks. Wall time, since the searches run on other
+    // threads too.
     void BM_GenerateInstances128(benchmark::State &state)
     {
         const Grid grid = io::readAASippMMap(bench::defaultMapPath());
@@ -214,10 +215,17 @@ namespace
         options.numObstacles = kObstacles;
         options.numTasks = kTasks;
         options.concurrentRobots = static_cast<unsigned int>(state.range(0));
+        options.robotsAhead = static_cast<unsigned int>(state.range(1));
         for (auto _ : state)
             benchmark::DoNotOptimize(generateInstances(grid, options));
     }
-    BENCHMARK(BM_GenerateInstances128)->Arg(1)->Arg(2)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+    BENCHMARK(BM_GenerateInstances128)
+        ->Args({1, 0})
+        ->Args({2, 0})
+        ->Args({2, 5})
+        ->Iterations(3)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
 
     // The AAt-SIPP plan of the task whose arrival time is closest to 100 s.
     const std::pair<std::shared_ptr<const Scenario>, Plan> &plan100s()
