@@ -26,13 +26,21 @@ namespace ompl_aatsipp
         enum class Order
         {
             AsGiven,        ///< fifo
-            ShortestFirst,  ///< by straight-line start-goal distance
+            ShortestFirst,  ///< by straight-line start-goal distance, shortest first (ties as given)
+            LongestFirst,   ///< by straight-line start-goal distance, longest first (ties as given)
             Random          ///< shuffled with `seed`
+        };
+        /** How the next order is made after a failure, when reorderOnFailure (AA-SIPP-m's rescheduling). */
+        enum class Reorder
+        {
+            FailedFirst,  ///< the failed robot moves to the front ("rules")
+            Shuffle       ///< a fresh random order, from the generator seeded with `seed` ("random")
         };
         Order order = Order::AsGiven;
         std::uint32_t seed = 1;
-        /** On a failure, move the failed robot to the front and start over (at most maxTries orders in all). */
+        /** On a failure, make a new order (see reorder) and start over (at most maxTries orders in all). */
         bool reorderOnFailure = true;
+        Reorder reorder = Reorder::FailedFirst;
         unsigned int maxTries = 10;
         double timeLimit = 60.0;         ///< s, wall time for the whole query
         double startSafeInterval = 0.0;  ///< s, start cells of robots not yet planned are reserved during [0, this]

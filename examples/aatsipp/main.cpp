@@ -1,4 +1,5 @@
 // aatsipp: plan, verify and execute on a scenario from the command line, using the public API only.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -16,9 +17,11 @@
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/ControlAdapter.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
+#include "ompl_aatsipp/PrioritizedPlanner.h"
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/AASippMPrioritized.h"
 #include "ompl_aatsipp/io/AASippMWriter.h"
 #include "ompl_aatsipp/io/MovingAi.h"
 #include "ompl_aatsipp/io/ScenarioJson.h"
@@ -247,6 +250,126 @@ namespace
         std::printf("wrote %s\n", path.c_str());
     }
 
+    /** The prioritized command's overrides of what the AA-SIPP-m instance says. */
+    struct PrioritizedCli
+    {
+        std::optional<std::string> order, rescheduling;
+        std::optional<double> timeLimit, startSafeInterval, inflate, arrivalTolerance;
+        std::optional<bool> anyAngle, planForTurns;
+        std::optional<unsigned int> connectedness;
+        std::uint32_t seed = 1;
+        unsigned int maxTries = 10, concurrentRobots = 1, robotsAhead = 0;
+        std::string log, outDir;
+    };
+
+    /** Plans every agent of an AA-SIPP-m instance in priority order; 0 when all have a plan. */
+    int planAgents(const InputOptions &in, const PrioritizedCli &c)
+    {
+        const bool split = !in.split.map.empty() || !in.split.task.empty();
+        if (split == !in.scenario.empty())
+            throw std::invalid_argument("give an AA-SIPP-m all-in-one file or --map and --task, exactly one of them");
+        if (split && (in.split.map.empty() || in.split.task.empty()))
+            throw std::invalid_argument("a split AA-SIPP-m instance needs both --map and --task");
+        if (!split && std::filesystem::path(in.scenario).extension() != ".xml")
+            throw std::invalid_argument("prioritized planning reads AA-SIPP-m instances (.xml), got " + in.scenario);
+        const io::AASippMInstance inst = split ? io::readAASippM(in.split) : io::readAASippM(in.scenario);
+        io::AASippMInstance tuned = inst;
+        if (c.order)
+            tuned.searchOptions.prioritization = *c.order;
+        if (c.rescheduling)
+            tuned.searchOptions.rescheduling = *c.rescheduling;
+        if (c.startSafeInterval)
+            tuned.searchOptions.startSafeInterval = *c.startSafeInterval;
+        if (c.timeLimit)
+            tuned.searchOptions.timeLimit = *c.timeLimit;
+        PrioritizedOptions opt = io::prioritizedOptions(tuned);
+        if (c.anyAngle)
+            opt.settings.anyAngle = *c.anyAngle;
+        if (c.planForTurns)
+            opt.settings.planForTurns = *c.planForTurns;
+        if (c.connectedness)
+            opt.settings.connectedness = static_cast<int>(*c.connectedness);
+        if (c.inflate)
+            opt.settings.inflate = *c.inflate;
+        if (c.arrivalTolerance)
+            opt.arrivalTolerance = *c.arrivalTolerance;
+        opt.seed = c.seed;
+        opt.maxTries = c.maxTries;
+        opt.concurrentRobots = c.concurrentRobots;
+        opt.robotsAhead = c.robotsAhead;
+        const std::vector<RobotTask> tasks = io::robotTasks(inst);
+        // Each agent's query as a scenario checks its start, goal and size before anything is planned.
+        for (std::size_t i = 0; i < tasks.size(); ++i)
+        {
+            Scenario s = io::scenarioForAgent(inst, i, false);
+            s.settings = opt.settings;
+            s.validate();
+        }
+
+        const PrioritizedResult r = planPrioritized(inst.grid, inst.obstacles, tasks, opt);
+        double sum = 0.0, makespan = 0.0;
+        for (std::size_t i = 0; i < tasks.size(); ++i)
+        {
+            if (r.plans[i])
+            {
+                sum += r.plans[i]->cost();
+                makespan = std::max(makespan, r.plans[i]->cost());
+                std::printf("agent %s: arrival %.6f s, %zu waypoints\n", tasks[i].id.c_str(), r.plans[i]->cost(),
+                            r.plans[i]->waypoints.size());
+            }
+            else
+                std::printf("agent %s: no plan\n", tasks[i].id.c_str());
+        }
+        std::string order;
+        for (const std::size_t i : r.order)
+            order += (order.empty() ? "" : " ") + tasks[i].id;
+        std::printf("priority order: %s\n", order.c_str());
+        std::printf("%zu of %zu agents planned in %.3f s (%u %s, %zu searched again%s); sum of arrivals %.6f s, makespan %.6f s\n",
+                    r.solved, tasks.size(), r.runtime, r.tries, r.tries == 1 ? "order" : "orders", r.replanned,
+                    r.timedOut ? ", time limit reached" : "", sum, makespan);
+
+        if (!c.outDir.empty())
+        {
+            // Agent i's query among the instance's obstacles and every other agent's trajectory,
+            // with its plan beside it: `aatsipp verify agent_NNN.json --plan agent_NNN.plan.json`
+            // checks it against all of them.
+            std::filesystem::create_directories(c.outDir);
+            for (std::size_t i = 0; i < tasks.size(); ++i)
+            {
+                char name[32];
+                std::snprintf(name, sizeof name, "agent_%03zu", i);
+                Scenario s = io::scenarioForAgent(inst, i, false);
+                s.settings = opt.settings;
+                for (std::size_t k = 0; k < tasks.size(); ++k)
+                    if (k != i && r.plans[k])
+                        s.obstacles.push_back(asObstacle("agent " + tasks[k].id, tasks[k].robot.radius, *r.plans[k]));
+                io::writeScenarioJson(c.outDir + "/" + name + ".json", s);
+                if (r.plans[i])
+                {
+                    io::PlanMetadata m;
+                    m.planner = "AATSIPP (prioritized)";
+                    m.cost = r.plans[i]->cost();
+                    io::writePlanJson(c.outDir + "/" + name + ".plan.json", *r.plans[i], m);
+                }
+            }
+            std::printf("wrote %zu agent scenarios (agent_NNN.json) and %zu plans (agent_NNN.plan.json) to %s\n", tasks.size(),
+                        r.solved, c.outDir.c_str());
+        }
+        if (!c.log.empty())
+        {
+            std::vector<io::AASippMAgent> agents;
+            std::vector<Plan> plans;
+            for (std::size_t i = 0; i < tasks.size(); ++i)
+            {
+                agents.push_back(inst.agents[i]);
+                plans.push_back(r.plans[i] ? *r.plans[i] : Plan{});
+            }
+            io::writeAASippMLog(c.log, inst.grid, agents, plans);
+            std::printf("wrote %s\n", c.log.c_str());
+        }
+        return r.allSolved() ? 0 : 1;
+    }
+
     io::PlanMetadata metadata(const PlanOutcome &o)
     {
         io::PlanMetadata m;
@@ -325,6 +448,40 @@ int main(int argc, char **argv)
     genCmd->add_option("--output", genDir, "folder for task_NNN.json scenarios")->required();
     genCmd->add_flag("--xml", genXml, "also write each task as an AA-SIPP-m all-in-one task_NNN.xml");
 
+    CLI::App *prioCmd = app.add_subcommand(
+        "prioritized", "plan every agent of an AA-SIPP-m instance in priority order, as AA-SIPP-m does; write its log");
+    PrioritizedCli prio;
+    prioCmd->add_option("scenario", in.scenario, "AA-SIPP-m all-in-one .xml (or --map and --task)");
+    prioCmd->add_option("--map", in.split.map, "AA-SIPP-m map file (split instance)");
+    prioCmd->add_option("--task", in.split.task, "AA-SIPP-m task file (split instance)");
+    prioCmd->add_option("--config", in.split.config, "AA-SIPP-m config file (split instance)");
+    prioCmd->add_option("--obstacles", in.split.obstacles, "AA-SIPP-m dynamic obstacles file (split instance)");
+    prioCmd->add_option("--order", prio.order, "priority order; default: the instance's <prioritization>")
+        ->check(CLI::IsMember({"fifo", "shortest_first", "longest_first", "random"}));
+    prioCmd->add_option("--rescheduling", prio.rescheduling,
+                        "after a failure: no, rules (the failed agent first), random (a new random order); default: the instance's")
+        ->check(CLI::IsMember({"no", "rules", "random"}));
+    prioCmd->add_option("--seed", prio.seed, "seed of the random orders")->capture_default_str();
+    prioCmd->add_option("--max-tries", prio.maxTries, "orders tried at most")->capture_default_str()->check(CLI::PositiveNumber);
+    prioCmd->add_option("--time-limit", prio.timeLimit, "s for the whole query, negative for none; default: the instance's <timelimit>");
+    prioCmd->add_option("--start-safe-interval", prio.startSafeInterval,
+                        "s: start cells of agents not yet planned are reserved during [0, this]; default: the instance's");
+    prioCmd->add_option("--any-angle", prio.anyAngle, "any-angle shortcuts (0 = SIPP); default: the instance's");
+    prioCmd->add_option("--plan-for-turns", prio.planForTurns, "count turn durations (0 = AA-SIPP); default: the instance's");
+    prioCmd->add_option("--connectedness", prio.connectedness, "2^k neighbourhood, k in 2..5; default: the instance's");
+    prioCmd->add_option("--inflate", prio.inflate, "extra clearance from dynamic obstacles and agents, m; default: the instance's");
+    prioCmd->add_option("--arrival-tolerance", prio.arrivalTolerance,
+                        "s: each plan may arrive this much later than the best its search can prove (0 = exact); default 0.05");
+    prioCmd->add_option("--concurrent-robots", prio.concurrentRobots, "agents searched at once, each on a thread")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, kMaxConcurrentRobots));
+    prioCmd->add_option("--robots-ahead", prio.robotsAhead,
+                        "agent r is searched among those of ranks up to r - this (0: --concurrent-robots), see generate")
+        ->capture_default_str();
+    prioCmd->add_option("--log", prio.log, "AA-SIPP-m log to write (<log> with a <path> per agent)");
+    prioCmd->add_option("--output", prio.outDir,
+                        "folder for agent_NNN.json (the agent's query among the obstacles and the other agents) and agent_NNN.plan.json");
+
     CLI::App *renderCmd = app.add_subcommand(
         "render", "pictures: an animated HTML page (grid, obstacles, planned and executed robot, collisions) and SVG figures");
     std::string renderDir;
@@ -369,6 +526,8 @@ int main(int argc, char **argv)
             writeReport(r, csvOut, jsonOut);
             return r.success ? 0 : 3;
         }
+        if (*prioCmd)
+            return planAgents(in, prio);
         if (*genCmd)
         {
             const std::string ext = std::filesystem::path(genMap).extension().string();

@@ -8,6 +8,7 @@ add_library(ompl_aatsipp_io
   src/AASippMSections.cpp
   src/AASippMReader.cpp
   src/AASippMWriter.cpp
+  src/AASippMPrioritized.cpp
   src/MovingAi.cpp
   src/JsonNode.cpp
   src/ScenarioJson.cpp

@@ -323,18 +323,17 @@ namespace ompl_aatsipp
         PrioritizedResult result;
         std::vector<std::size_t> order(tasks.size());
         std::iota(order.begin(), order.end(), 0);
+        const auto len = [&](std::size_t i) {
+            return detail::norm(detail::sub(grid.center(tasks[i].robot.start), grid.center(tasks[i].robot.goal)));
+        };
+        // One generator for the first order and the shuffles after failures: deterministic for a seed.
+        std::mt19937 rng(options.seed);
         if (options.order == PrioritizedOptions::Order::ShortestFirst)
-            std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-                const auto len = [&](std::size_t i) {
-                    return detail::norm(detail::sub(grid.center(tasks[i].robot.start), grid.center(tasks[i].robot.goal)));
-                };
-                return len(a) < len(b);
-            });
+            std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return len(a) < len(b); });
+        else if (options.order == PrioritizedOptions::Order::LongestFirst)
+            std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return len(a) > len(b); });
         else if (options.order == PrioritizedOptions::Order::Random)
-        {
-            std::mt19937 rng(options.seed);
             std::shuffle(order.begin(), order.end(), rng);
-        }
 
         Planner planner(grid, obstacles, tasks, options, deadline);
         for (unsigned int attempt = 0; attempt < std::max(1u, options.maxTries); ++attempt)
@@ -344,6 +343,11 @@ namespace ompl_aatsipp
             result.order = order;
             if (result.timedOut || !failed || !options.reorderOnFailure)
                 break;
+            if (options.reorder == PrioritizedOptions::Reorder::Shuffle)
+            {
+                std::shuffle(order.begin(), order.end(), rng);
+                continue;
+            }
             // Re-order: the robot that failed goes first next time.
             const std::size_t f = order[*failed];
             order.erase(order.begin() + static_cast<std::ptrdiff_t>(*failed));

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
-#include <set>
 
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/PrioritizedPlanner.h"
@@ -229,17 +229,29 @@ TEST(PrioritizedPlanner, OrdersAreDeterministicForASeed)
         {
             EXPECT_EQ(a.plans[i]->cost(), b.plans[i]->cost());
         }
+    const auto len = [&](std::size_t i) {
+        const Point2 p = g.center(tasks[i].robot.start), q = g.center(tasks[i].robot.goal);
+        return std::hypot(p.x - q.x, p.y - q.y);
+    };
+    opt.reorderOnFailure = false;  // the first order is the one returned
     opt.order = PrioritizedOptions::Order::ShortestFirst;
     const auto c = planPrioritized(g, {}, tasks, opt);
-    for (std::size_t k = 1; k < c.order.size(); ++k)
+    ASSERT_EQ(c.order.size(), tasks.size());
+    opt.order = PrioritizedOptions::Order::LongestFirst;
+    const auto d = planPrioritized(g, {}, tasks, opt);
+    ASSERT_EQ(d.order.size(), tasks.size());
+    for (std::size_t k = 1; k < tasks.size(); ++k)
     {
-        const auto len = [&](std::size_t i) {
-            const Point2 p = g.center(tasks[i].robot.start), q = g.center(tasks[i].robot.goal);
-            return std::hypot(p.x - q.x, p.y - q.y);
-        };
-        if (c.tries == 1)
+        EXPECT_LE(len(c.order[k - 1]), len(c.order[k])) << "shortest first, rank " << k;
+        EXPECT_GE(len(d.order[k - 1]), len(d.order[k])) << "longest first, rank " << k;
+        // Equal lengths keep the given order in both.
+        if (len(c.order[k - 1]) == len(c.order[k]))
         {
-            EXPECT_LE(len(c.order[k - 1]), len(c.order[k]));
+            EXPECT_LT(c.order[k - 1], c.order[k]);
+        }
+        if (len(d.order[k - 1]) == len(d.order[k]))
+        {
+            EXPECT_LT(d.order[k - 1], d.order[k]);
         }
     }
 }
@@ -275,6 +287,25 @@ TEST(PrioritizedPlanner, ReorderingRescuesABlockedRobot)
         EXPECT_EQ(r.tries, 2u) << "width " << width;
         EXPECT_EQ(r.order.front(), 1u) << "width " << width;
     }
+    // Shuffled after each failure (AA-SIPP-m's rescheduling "random"): tries until an order with
+    // "deep" first comes up, the same ones for the same seed.
+    PrioritizedOptions shuffled;
+    shuffled.reorder = PrioritizedOptions::Reorder::Shuffle;
+    std::set<unsigned int> tries;
+    for (std::uint32_t seed = 1; seed <= 8; ++seed)
+    {
+        shuffled.seed = seed;
+        const auto r = planPrioritized(g, {}, {near, deep}, shuffled);
+        ASSERT_TRUE(r.allSolved()) << "seed " << seed;
+        EXPECT_EQ(r.order, (std::vector<std::size_t>{1, 0})) << "seed " << seed;
+        EXPECT_GE(r.tries, 2u) << "seed " << seed;
+        const auto again = planPrioritized(g, {}, {near, deep}, shuffled);
+        EXPECT_EQ(again.tries, r.tries) << "seed " << seed;
+        tries.insert(r.tries);
+    }
+    EXPECT_GT(tries.size(), 1u) << "every seed took as many tries: the orders are not shuffled";
+    shuffled.maxTries = 1;
+    EXPECT_EQ(planPrioritized(g, {}, {near, deep}, shuffled).solved, 1u);
 }
 
 TEST(PrioritizedPlanner, ConcurrentRobotsKeepOrSearchAgainAndStayCollisionFree)

@@ -1,0 +1,36 @@
+#ifndef OMPL_AATSIPP_IO_AASIPPM_PRIORITIZED_H
+#define OMPL_AATSIPP_IO_AASIPPM_PRIORITIZED_H
+
+#include <vector>
+
+#include "ompl_aatsipp/PrioritizedPlanner.h"
+#include "ompl_aatsipp/io/AASippM.h"
+
+/**
+ * @file
+ * An AA-SIPP-m instance as a prioritized query: its agents as tasks and its <algorithm> as
+ * PrioritizedOptions, so that planPrioritized() plans it as AA-SIPP-m does (`aatsipp prioritized`).
+ */
+namespace ompl_aatsipp::io
+{
+    /** @brief The agents as prioritized-planning tasks, in file order, with their ids (toRobotSpec()). */
+    std::vector<RobotTask> robotTasks(const AASippMInstance &instance);
+
+    /**
+     * @brief The options with which AA-SIPP-m plans the instance.
+     *
+     * - settings: the instance's (<allowanyangle>, <connectedness>, <planforturns>,
+     *   <inflatecollisionintervals>);
+     * - <prioritization>: fifo, shortest_first, longest_first or random (PrioritizedOptions::Order);
+     * - <rescheduling>: no (no new order after a failure), rules (the failed agent first) or
+     *   random (a fresh random order) (reorderOnFailure, PrioritizedOptions::Reorder);
+     * - <startsafeinterval>: time units, seconds at AA-SIPP-m's unit speeds (startSafeInterval);
+     * - <timelimit>: seconds, none when negative (timeLimit +infinity).
+     *
+     * <waitbeforemove> has no counterpart: a value other than 0 is refused with
+     * std::invalid_argument naming it. The rest keep PrioritizedOptions' defaults.
+     */
+    PrioritizedOptions prioritizedOptions(const AASippMInstance &instance);
+}
+
+#endif

@@ -1,0 +1,27 @@
+# The command-line tool on the bundled data: the exit code and the lines a user reads.
+if(TARGET aatsipp)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/prioritized)
+  # The authors' example planned as AA-SIPP-m plans it; then one agent's file checked against
+  # the obstacles and every other agent.
+  add_test(NAME cli_prioritized_plans_the_authors_example
+    COMMAND aatsipp prioritized ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/all_in_one_example.xml --log ${out}/log.xml --output ${out})
+  set_tests_properties(cli_prioritized_plans_the_authors_example PROPERTIES LABELS cli FIXTURES_SETUP prioritized_out
+    PASS_REGULAR_EXPRESSION "7 of 7 agents planned in [0-9.]+ s \\(1 order, 0 searched again\\); sum of arrivals [0-9.]+ s.*wrote 7 agent scenarios.*wrote [^\n]*log.xml")
+  add_test(NAME cli_prioritized_agent_plan_verifies
+    COMMAND aatsipp verify ${out}/agent_004.json --plan ${out}/agent_004.plan.json)
+  set_tests_properties(cli_prioritized_agent_plan_verifies PROPERTIES LABELS cli FIXTURES_REQUIRED prioritized_out
+    PASS_REGULAR_EXPRESSION "verified: +valid")
+  # The split files of the same example, with options that override the instance's.
+  add_test(NAME cli_prioritized_split_instance_and_overrides
+    COMMAND aatsipp prioritized --map ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/map_example.xml
+      --task ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/task_example.xml --config ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/config_example.xml
+      --obstacles ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/obstacles_example.xml --order longest_first --rescheduling rules
+      --time-limit -1 --concurrent-robots 2 --robots-ahead 3)
+  set_tests_properties(cli_prioritized_split_instance_and_overrides PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "7 of 7 agents planned")
+  # A scenario file is not a multi-agent instance: refused by name.
+  add_test(NAME cli_prioritized_refuses_a_scenario_file
+    COMMAND aatsipp prioritized ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json)
+  set_tests_properties(cli_prioritized_refuses_a_scenario_file PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: prioritized planning reads AA-SIPP-m instances \\(.xml\\), got [^\n]*warehouse-demo.json")
+endif()
