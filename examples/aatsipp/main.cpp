@@ -1,6 +1,7 @@
 // aatsipp: plan, verify and execute on a scenario from the command line, using the public API only.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -273,6 +274,12 @@ namespace
         if (!split && std::filesystem::path(in.scenario).extension() != ".xml")
             throw std::invalid_argument("prioritized planning reads AA-SIPP-m instances (.xml), got " + in.scenario);
         const io::AASippMInstance inst = split ? io::readAASippM(in.split) : io::readAASippM(in.scenario);
+        if (c.timeLimit && (std::isnan(*c.timeLimit) || *c.timeLimit == 0.0))
+            throw std::invalid_argument("--time-limit " + std::to_string(*c.timeLimit) +
+                                        ": give a positive number of seconds, or a negative one for none");
+        if (c.startSafeInterval && !(*c.startSafeInterval >= 0.0 && std::isfinite(*c.startSafeInterval)))
+            throw std::invalid_argument("--start-safe-interval " + std::to_string(*c.startSafeInterval) +
+                                        ": give a finite number of seconds >= 0");
         io::AASippMInstance tuned = inst;
         if (c.order)
             tuned.searchOptions.prioritization = *c.order;

@@ -24,4 +24,8 @@ if(TARGET aatsipp)
     COMMAND aatsipp prioritized ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json)
   set_tests_properties(cli_prioritized_refuses_a_scenario_file PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "aatsipp: error: prioritized planning reads AA-SIPP-m instances \\(.xml\\), got [^\n]*warehouse-demo.json")
+  add_test(NAME cli_prioritized_refuses_a_zero_time_limit
+    COMMAND aatsipp prioritized ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/all_in_one_example.xml --time-limit 0)
+  set_tests_properties(cli_prioritized_refuses_a_zero_time_limit PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: --time-limit 0.000000: give a positive number of seconds, or a negative one for none")
 endif()
