@@ -306,11 +306,19 @@ namespace
         opt.robotsAhead = c.robotsAhead;
         const std::vector<RobotTask> tasks = io::robotTasks(inst);
         // Each agent's query as a scenario checks its start, goal and size before anything is planned.
+        const std::string source = split ? in.split.task : in.scenario;
         for (std::size_t i = 0; i < tasks.size(); ++i)
         {
             Scenario s = io::scenarioForAgent(inst, i, false);
             s.settings = opt.settings;
-            s.validate();
+            try
+            {
+                s.validate();
+            }
+            catch (const ScenarioError &e)
+            {
+                throw ScenarioError(source + ": agent " + tasks[i].id + ": " + e.what());
+            }
         }
 
         const PrioritizedResult r = planPrioritized(inst.grid, inst.obstacles, tasks, opt);

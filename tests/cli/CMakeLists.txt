@@ -28,4 +28,9 @@ if(TARGET aatsipp)
     COMMAND aatsipp prioritized ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/all_in_one_example.xml --time-limit 0)
   set_tests_properties(cli_prioritized_refuses_a_zero_time_limit PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "aatsipp: error: --time-limit 0.000000: give a positive number of seconds, or a negative one for none")
+  # An agent that does not fit at its start: named with its file, before anything is planned.
+  add_test(NAME cli_prioritized_names_an_agent_that_does_not_fit
+    COMMAND aatsipp prioritized ${PROJECT_SOURCE_DIR}/tests/bad_inputs/aasippm/agent_too_big.xml)
+  set_tests_properties(cli_prioritized_names_an_agent_that_does_not_fit PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: [^\n]*agent_too_big.xml: agent 0: robot of radius 0.8 m does not fit at robot.start \\(col 0, row 3\\)")
 endif()
