@@ -372,14 +372,10 @@ namespace
         }
         if (!c.log.empty())
         {
-            std::vector<io::AASippMAgent> agents;
-            std::vector<Plan> plans;
-            for (std::size_t i = 0; i < tasks.size(); ++i)
-            {
-                agents.push_back(inst.agents[i]);
-                plans.push_back(r.plans[i] ? *r.plans[i] : Plan{});
-            }
-            io::writeAASippMLog(c.log, inst.grid, agents, plans);
+            std::vector<Plan> plans;  // an empty plan: no path found
+            for (const std::optional<Plan> &p : r.plans)
+                plans.push_back(p ? *p : Plan{});
+            io::writeAASippMLog(c.log, inst.grid, inst.agents, plans);
             std::printf("wrote %s\n", c.log.c_str());
         }
         return r.allSolved() ? 0 : 1;
