@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "Text.h"
 
@@ -24,26 +27,31 @@ namespace ompl_aatsipp::io
         const auto refuse = [&](const std::string &tag, const std::string &value, const std::string &why) {
             throw std::invalid_argument("AA-SIPP-m instance '" + instance.name + "': <" + tag + "> = '" + value + "' " + why);
         };
+        // The value's entry among a tag's choices, or a refusal that lists them.
+        const auto choose = [&](const std::string &tag, const std::string &value, const auto &choices) {
+            std::string names;
+            for (const auto &[name, meaning] : choices)
+            {
+                if (value == name)
+                    return meaning;
+                names += (names.empty() ? "" : ", ") + std::string(name);
+            }
+            refuse(tag, value, "is not one of " + names);
+            return choices.front().second;  // not reached: refuse throws
+        };
+        using Order = PrioritizedOptions::Order;
+        using Reorder = std::optional<PrioritizedOptions::Reorder>;  // none: no new order after a failure
+        const std::vector<std::pair<const char *, Order>> orders = {
+            {"fifo", Order::AsGiven}, {"shortest_first", Order::ShortestFirst}, {"longest_first", Order::LongestFirst}, {"random", Order::Random}};
+        const std::vector<std::pair<const char *, Reorder>> reschedulings = {
+            {"no", std::nullopt}, {"rules", PrioritizedOptions::Reorder::FailedFirst}, {"random", PrioritizedOptions::Reorder::Shuffle}};
+
         PrioritizedOptions o;
         o.settings = instance.settings;
-        if (s.prioritization == "fifo")
-            o.order = PrioritizedOptions::Order::AsGiven;
-        else if (s.prioritization == "shortest_first")
-            o.order = PrioritizedOptions::Order::ShortestFirst;
-        else if (s.prioritization == "longest_first")
-            o.order = PrioritizedOptions::Order::LongestFirst;
-        else if (s.prioritization == "random")
-            o.order = PrioritizedOptions::Order::Random;
-        else
-            refuse("prioritization", s.prioritization, "is not one of fifo, shortest_first, longest_first, random");
-        if (s.rescheduling == "no")
-            o.reorderOnFailure = false;
-        else if (s.rescheduling == "rules")
-            o.reorder = PrioritizedOptions::Reorder::FailedFirst;
-        else if (s.rescheduling == "random")
-            o.reorder = PrioritizedOptions::Reorder::Shuffle;
-        else
-            refuse("rescheduling", s.rescheduling, "is not one of no, rules, random");
+        o.order = choose("prioritization", s.prioritization, orders);
+        const Reorder reorder = choose("rescheduling", s.rescheduling, reschedulings);
+        o.reorderOnFailure = reorder.has_value();
+        o.reorder = reorder.value_or(PrioritizedOptions::Reorder::FailedFirst);
         if (!(s.startSafeInterval >= 0.0) || !std::isfinite(s.startSafeInterval))
             refuse("startsafeinterval", detail::formatNumber(s.startSafeInterval), "is not a finite number >= 0");
         o.startSafeInterval = s.startSafeInterval;
