@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/PrioritizedPlanner.h"
@@ -400,28 +401,35 @@ TEST(PrioritizedPlanner, ConcurrentRobotsReserveStopAndReportErrorsAsOneByOne)
     opt.startSafeInterval = 0.0;
 
     // The time limit stops the searches of every thread.
-    PrioritizedOptions quick = opt;
-    quick.timeLimit = 1e-9;
-    const PrioritizedResult stopped = planPrioritized(g, {}, tasks, quick);
-    EXPECT_TRUE(stopped.timedOut);
-    EXPECT_LT(stopped.solved, tasks.size());
+    // The same with robots searched further ahead than the threads.
+    for (const unsigned int ahead : {0u, 5u})
+    {
+        PrioritizedOptions quick = opt;
+        quick.robotsAhead = ahead;
+        quick.timeLimit = 1e-9;
+        const PrioritizedResult stopped = planPrioritized(g, {}, tasks, quick);
+        EXPECT_TRUE(stopped.timedOut) << ahead << " ahead";
+        EXPECT_LT(stopped.solved, tasks.size()) << ahead << " ahead";
+    }
 
     // A robot that cannot be planned for on another thread: its error reaches the caller.
     auto bad = tasks;
     bad[1].robot.radius = -1.0;
-    for (unsigned int width : {1u, 2u})
+    for (const auto &[width, ahead] : {std::pair{1u, 0u}, std::pair{2u, 0u}, std::pair{2u, 5u}})
     {
         opt.concurrentRobots = width;
+        opt.robotsAhead = ahead;
         try
         {
             planPrioritized(g, {}, bad, opt);
-            ADD_FAILURE() << "width " << width << ": no error for a negative radius";
+            ADD_FAILURE() << "width " << width << ", " << ahead << " ahead: no error for a negative radius";
         }
         catch (const ScenarioError &e)
         {
             EXPECT_EQ(std::string(e.what()), "SafeIntervalTable: robot radius must be positive and finite, got -1.000000");
         }
     }
+    opt.robotsAhead = 0;
 
     for (unsigned int width : {0u, kMaxConcurrentRobots + 1})
     {
