@@ -192,6 +192,7 @@ namespace ompl_aatsipp
             std::vector<Slot> slots(n);
             std::size_t decided = 0;                 // ranks [0, decided) are decided
             std::size_t next = 0;                    // the next rank a thread takes
+            std::size_t searching = 0;               // searches running, the deciding thread's included
             std::vector<std::size_t> acceptedBy(n);  // accepted robots once rank r is decided
             std::mutex mutex;
             std::condition_variable changed;
@@ -215,14 +216,21 @@ namespace ompl_aatsipp
                         std::size_t r, upto;
                         {
                             std::unique_lock<std::mutex> lock(mutex);
-                            changed.wait(lock, [&] { return abort_ || next >= n || next < ahead || decided > next - ahead; });
+                            // At most `width` searches at once: one the deciding thread makes
+                            // again (which the next decisions wait for) keeps a thread's core.
+                            changed.wait(lock, [&] {
+                                return abort_ || next >= n ||
+                                       ((next < ahead || decided > next - ahead) && searching < width);
+                            });
                             if (abort_ || next >= n)
                                 return;
                             r = next++;
                             upto = r < ahead ? 0 : acceptedBy[r - ahead];
+                            ++searching;
                         }
                         detail::SearchResult found = planOne(lanes[lane], r, upto);
                         std::lock_guard<std::mutex> lock(mutex);
+                        --searching;
                         slots[r].upto = upto;
                         slots[r].found = std::move(found);
                         slots[r].done = true;
@@ -260,7 +268,14 @@ namespace ompl_aatsipp
                         meetsAccepted(i, sr.plan, slot->upto))
                     {
                         ++result.replanned;
+                        {
+                            std::lock_guard<std::mutex> lock(mutex);
+                            ++searching;
+                        }
                         sr = planOne(again, r, accepted_.size());
+                        std::lock_guard<std::mutex> lock(mutex);
+                        --searching;
+                        changed.notify_all();
                     }
                     bool stop = false;
                     if (sr.outcome == detail::SearchOutcome::Timeout)
