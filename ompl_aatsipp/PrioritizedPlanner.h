@@ -48,7 +48,8 @@ namespace ompl_aatsipp
         double arrivalTolerance = 0.05;
         /**
          * Robots searched at once, each on a thread of its own (at least 1, at most
-         * kMaxConcurrentRobots), taking the ranks in order. See robotsAhead for what each search
+         * kMaxConcurrentRobots), taking the ranks in order; a robot searched again by the
+         * deciding thread counts among them. See robotsAhead for what each search
          * is given; with robotsAhead = 0 the robot of rank r is searched among the robots of
          * ranks up to r - concurrentRobots, and 1 searches strictly one by one, as AA-SIPP(m) does.
          */
