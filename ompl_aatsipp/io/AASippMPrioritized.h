@@ -27,8 +27,9 @@ namespace ompl_aatsipp::io
      * - <startsafeinterval>: time units, seconds at AA-SIPP-m's unit speeds (startSafeInterval);
      * - <timelimit>: seconds, none when negative (timeLimit +infinity).
      *
-     * <waitbeforemove> has no counterpart: a value other than 0 is refused with
-     * std::invalid_argument naming it. The rest keep PrioritizedOptions' defaults.
+     * Refused with std::invalid_argument naming the tag and its value: a name not listed, a
+     * negative or infinite start safe interval, a time limit of 0 or NaN, and <waitbeforemove>
+     * other than 0, which has no counterpart here. The rest keep PrioritizedOptions' defaults.
      */
     PrioritizedOptions prioritizedOptions(const AASippMInstance &instance);
 }
