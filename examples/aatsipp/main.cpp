@@ -307,13 +307,14 @@ namespace
         const std::vector<RobotTask> tasks = io::robotTasks(inst);
         // Each agent's query as a scenario checks its start, goal and size before anything is planned.
         const std::string source = split ? in.split.task : in.scenario;
+        std::vector<Scenario> queries;
         for (std::size_t i = 0; i < tasks.size(); ++i)
         {
-            Scenario s = io::scenarioForAgent(inst, i, false);
-            s.settings = opt.settings;
+            queries.push_back(io::scenarioForAgent(inst, i, false));
+            queries.back().settings = opt.settings;
             try
             {
-                s.validate();
+                queries.back().validate();
             }
             catch (const ScenarioError &e)
             {
@@ -353,8 +354,7 @@ namespace
             {
                 char name[32];
                 std::snprintf(name, sizeof name, "agent_%03zu", i);
-                Scenario s = io::scenarioForAgent(inst, i, false);
-                s.settings = opt.settings;
+                Scenario &s = queries[i];
                 for (std::size_t k = 0; k < tasks.size(); ++k)
                     if (k != i && r.plans[k])
                         s.obstacles.push_back(asObstacle("agent " + tasks[k].id, tasks[k].robot.radius, *r.plans[k]));
