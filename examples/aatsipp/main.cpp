@@ -550,6 +550,8 @@ int main(int argc, char **argv)
             std::filesystem::create_directories(genDir);
             // Every task file holds the same obstacles: rendered once for all of them.
             const io::SharedObstaclesJson obstacles(set.obstacles);
+            const std::optional<io::SharedObstaclesXml> obstaclesXml =
+                genXml ? std::make_optional<io::SharedObstaclesXml>(set.grid, set.obstacles) : std::nullopt;
             for (std::size_t i = 0; i < set.tasks.size(); ++i)
             {
                 char name[32];
@@ -559,11 +561,8 @@ int main(int argc, char **argv)
                 s.grid = set.grid;
                 s.robot = set.tasks[i];
                 obstacles.write(genDir + "/" + name + ".json", s);
-                if (genXml)
-                {
-                    s.obstacles = set.obstacles;
-                    io::writeAASippM(genDir + "/" + name + ".xml", s);
-                }
+                if (obstaclesXml)
+                    obstaclesXml->write(genDir + "/" + name + ".xml", s);
             }
             std::printf("%zu obstacles planned in %.3f s (%zu prioritized calls, %zu searched again), %zu tasks written to %s\n",
                         set.obstacles.size(), set.obstaclePlanningTime, set.obstacleTries, set.obstaclesSearchedAgain,

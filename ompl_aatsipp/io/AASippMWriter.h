@@ -24,6 +24,32 @@ namespace ompl_aatsipp::io
     void writeAASippM(const AASippMFiles &files, const Scenario &scenario);
 
     /**
+     * @brief The all-in-one writeAASippM() for many scenarios that share one grid and one list of
+     * obstacles, such as the tasks of an instance set: the <dynamicobstacles> element is
+     * rendered once, and each scenario's file is byte for byte what writeAASippM() writes for it
+     * with those obstacles.
+     */
+    class SharedObstaclesXml
+    {
+    public:
+        /** Renders the obstacles in the grid's cells (AA-SIPP-m's coordinates depend on its height and cell size). */
+        SharedObstaclesXml(const Grid &grid, const std::vector<DynamicObstacle> &obstacles);
+        /**
+         * The document of `scenario` with the shared obstacles; std::invalid_argument when the
+         * scenario has obstacles of its own (they would be dropped) or a grid of another height
+         * or cell size (the obstacles would be misplaced).
+         */
+        std::string toXml(const Scenario &scenario) const;
+        /** Writes toXml() to a file; FormatError when it cannot be written. */
+        void write(const std::string &path, const Scenario &scenario) const;
+
+    private:
+        int height_;
+        double cellSize_;
+        std::string rendered_;  // the <dynamicobstacles> element, with the line break and indentation before it
+    };
+
+    /**
      * @brief Writes AA-SIPP-m's log format: a <summary> and, per agent, a <path> whose <section>s
      * are the plan's consecutive waypoint pairs. An empty plan is written as pathfound="false";
      * metadata (empty, or one per agent) supplies each path's runtime. Headings are the plans'

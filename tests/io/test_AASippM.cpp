@@ -1,4 +1,7 @@
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -446,6 +449,80 @@ TEST(AASippMWriterTest, AllInOneAndSplitFilesReadBackAsTheScenario)
             expectSameTrajectory(back.obstacles[i].waypoints, s.obstacles[i].waypoints, 1e-9);
         }
     }
+}
+
+TEST(AASippMWriterTest, SharedObstaclesGiveTheFileOfEachScenario)
+{
+    // The example's obstacles, one resting at a single waypoint and one without any, or none
+    // at all; scenarios that differ in all but the grid's height and cell size: each text is
+    // writeAASippM's file, byte for byte.
+    const AASippMInstance source = readAASippM(dataPath("aa-sipp-m/all_in_one_example_log.xml"));
+    Scenario full = scenarioForAgent(source, 2, true);
+    full.obstacles.push_back(DynamicObstacle{"parked", 0.3, {TimedPose{0.0, 2.5, 3.5, 0.25}}});
+    full.obstacles.push_back(DynamicObstacle{"", 0.5, {}});
+    ASSERT_GT(full.obstacles.size(), 3u);
+    TempDir dir;
+    const auto fileText = [](const std::string &path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    for (const std::vector<DynamicObstacle> &obstacles : {full.obstacles, std::vector<DynamicObstacle>{}})
+    {
+        const SharedObstaclesXml shared(full.grid, obstacles);
+        for (const bool other : {false, true})
+        {
+            Scenario s = full;
+            if (other)
+            {
+                s.name = "another task";
+                s.grid = Grid(full.grid.width() + 3, full.grid.height(), full.grid.cellSize());
+                s.robot.start = {1, 1};
+                s.robot.goalHeading.reset();
+                s.settings.inflate = 0.2;
+                s.settings.anyAngle = false;
+            }
+            s.obstacles = obstacles;
+            writeAASippM(dir.path("expected.xml"), s);
+            s.obstacles.clear();
+            EXPECT_EQ(shared.toXml(s), fileText(dir.path("expected.xml")))
+                << (other ? "other scenario" : "example scenario") << ", " << obstacles.size() << " obstacles";
+            shared.write(dir.path("shared.xml"), s);
+            EXPECT_EQ(fileText(dir.path("shared.xml")), fileText(dir.path("expected.xml")));
+        }
+    }
+}
+
+TEST(AASippMWriterTest, SharedObstaclesRefuseAScenarioWithItsOwnOrAnotherGrid)
+{
+    const AASippMInstance source = readAASippM(dataPath("aa-sipp-m/all_in_one_example_log.xml"));
+    Scenario s = scenarioForAgent(source, 2, true);
+    s.name = "task 7";
+    const SharedObstaclesXml shared(s.grid, s.obstacles);
+    const auto refused = [&](const Scenario &scenario) {
+        try
+        {
+            shared.toXml(scenario);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(refused(s), "SharedObstaclesXml::toXml: scenario \"task 7\" has " + std::to_string(s.obstacles.size()) +
+                              " obstacles of its own; it is written with the shared ones only");
+    s.obstacles.clear();
+    Scenario taller = s;
+    taller.grid = Grid(s.grid.width(), s.grid.height() + 1, s.grid.cellSize());
+    EXPECT_EQ(refused(taller), "SharedObstaclesXml::toXml: scenario \"task 7\" has a grid " + std::to_string(s.grid.height() + 1) +
+                                   " cells high with cells of 1 m; the shared obstacles were written for " +
+                                   std::to_string(s.grid.height()) + " cells of 1 m");
+    Scenario finer = s;
+    finer.grid = Grid(s.grid.width(), s.grid.height(), 0.5);
+    EXPECT_EQ(refused(finer), "SharedObstaclesXml::toXml: scenario \"task 7\" has a grid " + std::to_string(s.grid.height()) +
+                                  " cells high with cells of 0.5 m; the shared obstacles were written for " +
+                                  std::to_string(s.grid.height()) + " cells of 1 m");
+    EXPECT_EQ(refused(s), "accepted");
 }
 
 TEST(AASippMWriterTest, LogOfPlansReadsBackAsTheSamePaths)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <tinyxml2.h>
 
@@ -45,12 +46,17 @@ namespace ompl_aatsipp::io
             return *root;
         }
 
-        void save(const XMLDocument &doc, const std::string &path)
+        std::string print(const XMLDocument &doc)
         {
             tinyxml2::XMLPrinter printer;
             doc.Print(&printer);
-            detail::writeFile(path, printer.CStr());
+            return printer.CStr();
         }
+
+        void save(const XMLDocument &doc, const std::string &path) { detail::writeFile(path, print(doc)); }
+
+        /** Where the root element's closing tag begins, with the line break before it. */
+        std::size_t rootEnd(const std::string &text) { return text.rfind("\n</root>"); }
 
         void appendMap(XMLDocument &doc, XMLElement &root, const Grid &grid)
         {
@@ -130,17 +136,26 @@ namespace ompl_aatsipp::io
             }
         }
 
-        void appendObstacles(XMLDocument &doc, XMLElement &root, const Scenario &s)
+        void appendObstacles(XMLDocument &doc, XMLElement &root, const Grid &grid, const std::vector<DynamicObstacle> &obstacles)
         {
             XMLElement &list = child(doc, root, "dynamicobstacles");
-            for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+            for (std::size_t i = 0; i < obstacles.size(); ++i)
             {
-                const DynamicObstacle &o = s.obstacles[i];
+                const DynamicObstacle &o = obstacles[i];
                 XMLElement &e = child(doc, list, "obstacle");
                 e.SetAttribute("id", o.id.empty() ? std::to_string(i).c_str() : o.id.c_str());
-                set(e, "size", o.radius / s.grid.cellSize());
-                appendSections(doc, e, o.waypoints, s.grid);
+                set(e, "size", o.radius / grid.cellSize());
+                appendSections(doc, e, o.waypoints, grid);
             }
+        }
+
+        /** The all-in-one document's elements before <dynamicobstacles>, which comes last. */
+        void appendAllButObstacles(XMLDocument &doc, XMLElement &root, const Scenario &s)
+        {
+            appendAgents(doc, root, s);
+            appendMap(doc, root, s.grid);
+            appendAlgorithm(doc, root, s);
+            appendOptions(doc, root);
         }
 
         void requireFile(const std::string &path, const char *what)
@@ -154,13 +169,42 @@ namespace ompl_aatsipp::io
     {
         XMLDocument doc;
         XMLElement &root = newRoot(doc);
-        appendAgents(doc, root, scenario);
-        appendMap(doc, root, scenario.grid);
-        appendAlgorithm(doc, root, scenario);
-        appendOptions(doc, root);
-        appendObstacles(doc, root, scenario);
+        appendAllButObstacles(doc, root, scenario);
+        appendObstacles(doc, root, scenario.grid, scenario.obstacles);
         save(doc, allInOnePath);
     }
+
+    SharedObstaclesXml::SharedObstaclesXml(const Grid &grid, const std::vector<DynamicObstacle> &obstacles)
+      : height_(grid.height()), cellSize_(grid.cellSize())
+    {
+        // A document of the element alone prints it as the full one does: the last child of
+        // <root>, at the same depth.
+        XMLDocument doc;
+        appendObstacles(doc, newRoot(doc), grid, obstacles);
+        const std::string text = print(doc);
+        const std::size_t open = text.find("<root>") + std::string("<root>").size();
+        rendered_ = text.substr(open, rootEnd(text) - open);
+    }
+
+    std::string SharedObstaclesXml::toXml(const Scenario &scenario) const
+    {
+        if (!scenario.obstacles.empty())
+            throw std::invalid_argument("SharedObstaclesXml::toXml: scenario \"" + scenario.name + "\" has " +
+                                        std::to_string(scenario.obstacles.size()) +
+                                        " obstacles of its own; it is written with the shared ones only");
+        if (scenario.grid.height() != height_ || scenario.grid.cellSize() != cellSize_)
+            throw std::invalid_argument("SharedObstaclesXml::toXml: scenario \"" + scenario.name + "\" has a grid " +
+                                        std::to_string(scenario.grid.height()) + " cells high with cells of " +
+                                        detail::formatNumber(scenario.grid.cellSize()) + " m; the shared obstacles were written for " +
+                                        std::to_string(height_) + " cells of " + detail::formatNumber(cellSize_) + " m");
+        XMLDocument doc;
+        appendAllButObstacles(doc, newRoot(doc), scenario);
+        std::string text = print(doc);
+        text.insert(rootEnd(text), rendered_);
+        return text;
+    }
+
+    void SharedObstaclesXml::write(const std::string &path, const Scenario &scenario) const { detail::writeFile(path, toXml(scenario)); }
 
     void writeAASippM(const AASippMFiles &files, const Scenario &scenario)
     {
@@ -179,7 +223,7 @@ namespace ompl_aatsipp::io
                 appendOptions(d, r);
             });
         if (!files.obstacles.empty())
-            writeOne(files.obstacles, [&](XMLDocument &d, XMLElement &r) { appendObstacles(d, r, scenario); });
+            writeOne(files.obstacles, [&](XMLDocument &d, XMLElement &r) { appendObstacles(d, r, scenario.grid, scenario.obstacles); });
     }
 
     void writeAASippMLog(const std::string &path, const Grid &grid, const std::vector<AASippMAgent> &agents,
