@@ -23,6 +23,9 @@ namespace ompl_aatsipp
         PlannerSettings obstacleSettings;
         double timeLimit = 60.0;  ///< s, for planning the obstacles
         double arrivalTolerance = 0.05;  ///< s, PrioritizedOptions::arrivalTolerance for the obstacles
+        /// PrioritizedOptions::order for the obstacles, within each batch drawn (Random: shuffled
+        /// with `seed`); the obstacles depend on it. As drawn by default, the paper's set-up
+        PrioritizedOptions::Order obstacleOrder = PrioritizedOptions::Order::AsGiven;
         /// PrioritizedOptions::concurrentRobots for the obstacles: robots searched at once, each on
         /// a thread (the obstacles depend on it, not on the machine)
         unsigned int concurrentRobots = 1;
@@ -50,8 +53,9 @@ namespace ompl_aatsipp
     /**
      * @brief The paper's experiment set-up on a grid: `numObstacles` obstacles from random
      * distinct free start and goal cells, planned one by one with AAt-SIPP (prioritized, each
-     * avoiding the ones before; an obstacle that cannot be planned is replaced by a new random
-     * one), and `numTasks` robot tasks with random free start and goal cells that are neither an
+     * avoiding the ones before, in the order `obstacleOrder` gives each batch; an obstacle that
+     * cannot be planned is replaced by a new random one, planned in the next batch), and
+     * `numTasks` robot tasks with random free start and goal cells that are neither an
      * obstacle's start nor its goal. Deterministic for a seed. Throws ScenarioError when the grid
      * has too few free cells.
      */

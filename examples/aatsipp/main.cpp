@@ -438,6 +438,7 @@ int main(int argc, char **argv)
     CLI::App *genCmd = app.add_subcommand("generate", "the paper's experiment set-up: obstacles planned by prioritized AAt-SIPP, random tasks");
     std::string genMap, genDir;
     InstanceSetOptions gen;
+    std::string genOrder = "fifo";
     bool genXml = false;
     genCmd->add_option("--map", genMap, "grid: AA-SIPP-m map .xml or MovingAI .map")->required();
     genCmd->add_option("--seed", gen.seed, "random seed")->capture_default_str();
@@ -453,6 +454,12 @@ int main(int argc, char **argv)
                        "obstacle r is searched among those of ranks up to r - this, its plan kept if the ones between avoid it "
                        "(0: --concurrent-robots; the obstacles depend on this number, not on the threads or the machine)")
         ->capture_default_str();
+    const std::vector<std::string> prioritizations = {"fifo", "shortest_first", "longest_first", "random"};
+    genCmd->add_option("--order", genOrder,
+                       "order the obstacles are planned in, AA-SIPP-m's <prioritization> (random: shuffled with --seed); "
+                       "the obstacles depend on it")
+        ->capture_default_str()
+        ->check(CLI::IsMember(prioritizations));
     genCmd->add_option("--time-limit", gen.timeLimit, "s, wall time for planning the obstacles")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
@@ -468,7 +475,7 @@ int main(int argc, char **argv)
     prioCmd->add_option("--config", in.split.config, "AA-SIPP-m config file (split instance)");
     prioCmd->add_option("--obstacles", in.split.obstacles, "AA-SIPP-m dynamic obstacles file (split instance)");
     prioCmd->add_option("--order", prio.order, "priority order; default: the instance's <prioritization>")
-        ->check(CLI::IsMember({"fifo", "shortest_first", "longest_first", "random"}));
+        ->check(CLI::IsMember(prioritizations));
     prioCmd->add_option("--rescheduling", prio.rescheduling,
                         "after a failure: no, rules (the failed agent first), random (a new random order); default: the instance's")
         ->check(CLI::IsMember({"no", "rules", "random"}));
@@ -543,6 +550,7 @@ int main(int argc, char **argv)
         {
             const std::string ext = std::filesystem::path(genMap).extension().string();
             const Grid grid = ext == ".map" ? io::readMovingAiMap(genMap) : io::readAASippMMap(genMap);
+            gen.obstacleOrder = io::prioritizationOrder(genOrder);
             render::ProgressBar bar(gen.numObstacles, "obstacles planned");
             gen.progress = [&bar](std::size_t done, std::size_t) { bar.set(done); };
             const InstanceSet set = generateInstances(grid, gen);

@@ -1,6 +1,7 @@
 #ifndef OMPL_AATSIPP_IO_AASIPPM_PRIORITIZED_H
 #define OMPL_AATSIPP_IO_AASIPPM_PRIORITIZED_H
 
+#include <string>
 #include <vector>
 
 #include "ompl_aatsipp/PrioritizedPlanner.h"
@@ -32,6 +33,12 @@ namespace ompl_aatsipp::io
      * other than 0, which has no counterpart here. The rest keep PrioritizedOptions' defaults.
      */
     PrioritizedOptions prioritizedOptions(const AASippMInstance &instance);
+
+    /**
+     * @brief The order a <prioritization> name stands for: fifo, shortest_first, longest_first or
+     * random. Refused with std::invalid_argument naming the value and the choices.
+     */
+    PrioritizedOptions::Order prioritizationOrder(const std::string &name);
 }
 
 #endif

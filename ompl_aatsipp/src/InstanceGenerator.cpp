@@ -53,6 +53,8 @@ namespace ompl_aatsipp
         PrioritizedOptions po;
         po.settings = options.obstacleSettings;
         po.reorderOnFailure = false;
+        po.order = options.obstacleOrder;
+        po.seed = options.seed;
         po.timeLimit = options.timeLimit;
         po.arrivalTolerance = options.arrivalTolerance;
         po.concurrentRobots = options.concurrentRobots;

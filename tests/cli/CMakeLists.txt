@@ -33,4 +33,15 @@ if(TARGET aatsipp)
     COMMAND aatsipp prioritized ${PROJECT_SOURCE_DIR}/tests/bad_inputs/aasippm/agent_too_big.xml)
   set_tests_properties(cli_prioritized_names_an_agent_that_does_not_fit PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "aatsipp: error: [^\n]*agent_too_big.xml: agent 0: robot of radius 0.8 m does not fit at robot.start \\(col 0, row 3\\)")
+  # The paper's set-up with the obstacles planned in another of AA-SIPP-m's orders; an order
+  # it does not know is refused by name.
+  add_test(NAME cli_generate_plans_the_obstacles_in_the_order_asked
+    COMMAND aatsipp generate --map ${OMPL_AATSIPP_DATA_DIR}/warehouse-70x46.xml --obstacles 16 --tasks 2
+      --order shortest_first --output ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  set_tests_properties(cli_generate_plans_the_obstacles_in_the_order_asked PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "16 obstacles planned in [0-9.]+ s \\(1 prioritized calls, 0 searched again\\), 2 tasks written to")
+  add_test(NAME cli_generate_refuses_an_unknown_order
+    COMMAND aatsipp generate --map ${OMPL_AATSIPP_DATA_DIR}/warehouse-70x46.xml --order lifo --output ${CMAKE_CURRENT_BINARY_DIR}/refused)
+  set_tests_properties(cli_generate_refuses_an_unknown_order PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "--order: lifo not in {fifo,shortest_first,longest_first,random}")
 endif()

@@ -67,6 +67,26 @@ TEST(AASippMPrioritized, AlgorithmTagsBecomeTheOptions)
     EXPECT_EQ(prioritizedOptions(inst).startSafeInterval, 0.0);
 }
 
+TEST(AASippMPrioritized, PrioritizationNamesGiveTheirOrderAndOthersAreRefused)
+{
+    EXPECT_EQ(prioritizationOrder("fifo"), PrioritizedOptions::Order::AsGiven);
+    EXPECT_EQ(prioritizationOrder("shortest_first"), PrioritizedOptions::Order::ShortestFirst);
+    EXPECT_EQ(prioritizationOrder("longest_first"), PrioritizedOptions::Order::LongestFirst);
+    EXPECT_EQ(prioritizationOrder("random"), PrioritizedOptions::Order::Random);
+    for (const std::string bad : {"", "FIFO", "shortest"})
+    {
+        try
+        {
+            prioritizationOrder(bad);
+            ADD_FAILURE() << "'" << bad << "' was accepted";
+        }
+        catch (const std::invalid_argument &e)
+        {
+            EXPECT_EQ(std::string(e.what()), "prioritization '" + bad + "' is not one of fifo, shortest_first, longest_first, random");
+        }
+    }
+}
+
 TEST(AASippMPrioritized, TagsWithoutACounterpartAreRefusedByName)
 {
     const AASippMInstance ok = readAASippM(dataPath("aa-sipp-m/all_in_one_example.xml"));

@@ -13,3 +13,4 @@ add_aatsipp_test(test_termination SOURCES test_Termination.cpp LIBS ompl_aatsipp
 add_aatsipp_test(test_determinism SOURCES test_Determinism.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_search_shortcuts SOURCES test_SearchShortcuts.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_flat_key_map SOURCES test_FlatKeyMap.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+add_aatsipp_test(test_instance_generator SOURCES test_InstanceGenerator.cpp LIBS ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io)

@@ -12,6 +12,35 @@
 
 namespace ompl_aatsipp::io
 {
+    namespace
+    {
+        using Order = PrioritizedOptions::Order;
+        const std::vector<std::pair<const char *, Order>> kOrders = {
+            {"fifo", Order::AsGiven}, {"shortest_first", Order::ShortestFirst}, {"longest_first", Order::LongestFirst}, {"random", Order::Random}};
+
+        /** The meaning of a name among the choices; none when it is not one of them. `names` gets the list. */
+        template <typename T>
+        std::optional<T> chosen(const std::string &value, const std::vector<std::pair<const char *, T>> &choices, std::string &names)
+        {
+            names.clear();
+            for (const auto &[name, meaning] : choices)
+            {
+                if (value == name)
+                    return meaning;
+                names += (names.empty() ? "" : ", ") + std::string(name);
+            }
+            return std::nullopt;
+        }
+    }
+
+    PrioritizedOptions::Order prioritizationOrder(const std::string &name)
+    {
+        std::string names;
+        if (const std::optional<Order> o = chosen(name, kOrders, names))
+            return *o;
+        throw std::invalid_argument("prioritization '" + name + "' is not one of " + names);
+    }
+
     std::vector<RobotTask> robotTasks(const AASippMInstance &instance)
     {
         std::vector<RobotTask> tasks;
@@ -30,25 +59,18 @@ namespace ompl_aatsipp::io
         // The value's entry among a tag's choices, or a refusal that lists them.
         const auto choose = [&](const std::string &tag, const std::string &value, const auto &choices) {
             std::string names;
-            for (const auto &[name, meaning] : choices)
-            {
-                if (value == name)
-                    return meaning;
-                names += (names.empty() ? "" : ", ") + std::string(name);
-            }
-            refuse(tag, value, "is not one of " + names);
-            return choices.front().second;  // not reached: refuse throws
+            const auto meaning = chosen(value, choices, names);
+            if (!meaning)
+                refuse(tag, value, "is not one of " + names);
+            return *meaning;
         };
-        using Order = PrioritizedOptions::Order;
         using Reorder = std::optional<PrioritizedOptions::Reorder>;  // none: no new order after a failure
-        const std::vector<std::pair<const char *, Order>> orders = {
-            {"fifo", Order::AsGiven}, {"shortest_first", Order::ShortestFirst}, {"longest_first", Order::LongestFirst}, {"random", Order::Random}};
         const std::vector<std::pair<const char *, Reorder>> reschedulings = {
             {"no", std::nullopt}, {"rules", PrioritizedOptions::Reorder::FailedFirst}, {"random", PrioritizedOptions::Reorder::Shuffle}};
 
         PrioritizedOptions o;
         o.settings = instance.settings;
-        o.order = choose("prioritization", s.prioritization, orders);
+        o.order = choose("prioritization", s.prioritization, kOrders);
         const Reorder reorder = choose("rescheduling", s.rescheduling, reschedulings);
         o.reorderOnFailure = reorder.has_value();
         o.reorder = reorder.value_or(PrioritizedOptions::Reorder::FailedFirst);
