@@ -18,7 +18,7 @@ namespace ompl_aatsipp::io
         const std::vector<std::pair<const char *, Order>> kOrders = {
             {"fifo", Order::AsGiven}, {"shortest_first", Order::ShortestFirst}, {"longest_first", Order::LongestFirst}, {"random", Order::Random}};
 
-        /** The meaning of a name among the choices; none when it is not one of them. `names` gets the list. */
+        /** The meaning of a name among the choices; none when it is not one of them, and then `names` lists them all. */
         template <typename T>
         std::optional<T> chosen(const std::string &value, const std::vector<std::pair<const char *, T>> &choices, std::string &names)
         {
