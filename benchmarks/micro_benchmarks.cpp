@@ -1,7 +1,8 @@
 // ompl_aatsipp_micro_benchmarks: Google Benchmark timings of the pieces of a query on the paper's
 // warehouse set-up (seed 1, 128 obstacles, 100 tasks): safe intervals of a cell and of an edge,
 // the search's earliest-departure question about a move, one whole OMPL solve, obstacle
-// generation, and one execution of a ~100 s plan by the tracker.
+// generation (128 obstacles, and the 512 of the scaling target), and one execution of a ~100 s
+// plan by the tracker.
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -224,6 +225,37 @@ namespace
         ->Args({2, 0})
         ->Args({2, 5})
         ->Iterations(3)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+
+    // The scaling target: 512 obstacles planned on the warehouse map, and the 100 tasks. The
+    // arguments: the order of planning (0 as drawn, the paper's set-up; 1 shortest first, AA-SIPP(m)'s
+    // shortest_first), robots searched at once on threads, robots ahead (0: as many as the threads).
+    // Counters: prioritized calls (robots that cannot be planned are drawn again) and robots
+    // searched again. Wall time, one iteration each: a few seconds apiece.
+    void BM_GenerateInstances512(benchmark::State &state)
+    {
+        const Grid grid = io::readAASippMMap(bench::defaultMapPath());
+        InstanceSetOptions options;
+        options.seed = kSeed;
+        options.numObstacles = 512;
+        options.numTasks = kTasks;
+        options.obstacleOrder = state.range(0) == 0 ? PrioritizedOptions::Order::AsGiven : PrioritizedOptions::Order::ShortestFirst;
+        options.concurrentRobots = static_cast<unsigned int>(state.range(1));
+        options.robotsAhead = static_cast<unsigned int>(state.range(2));
+        InstanceSet set;
+        for (auto _ : state)
+            set = generateInstances(grid, options);
+        state.counters["calls"] = static_cast<double>(set.obstacleTries);
+        state.counters["searched_again"] = static_cast<double>(set.obstaclesSearchedAgain);
+    }
+    BENCHMARK(BM_GenerateInstances512)
+        ->ArgNames({"shortest_first", "threads", "ahead"})
+        ->Args({0, 1, 0})
+        ->Args({0, 2, 5})
+        ->Args({1, 1, 0})
+        ->Args({1, 2, 5})
+        ->Iterations(1)
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
 
