@@ -208,17 +208,26 @@ namespace
     // PrioritizedOptions::concurrentRobots, robots searched at once on threads, and robotsAhead,
     // 0 for as many as the threads), then 100 tasks. Wall time, since the searches run on other
     // threads too.
-    void BM_GenerateInstances128(benchmark::State &state)
+    InstanceSet timeGeneration(benchmark::State &state, std::size_t obstacles, PrioritizedOptions::Order order,
+                               std::int64_t threads, std::int64_t ahead)
     {
         const Grid grid = io::readAASippMMap(bench::defaultMapPath());
         InstanceSetOptions options;
         options.seed = kSeed;
-        options.numObstacles = kObstacles;
+        options.numObstacles = obstacles;
         options.numTasks = kTasks;
-        options.concurrentRobots = static_cast<unsigned int>(state.range(0));
-        options.robotsAhead = static_cast<unsigned int>(state.range(1));
+        options.obstacleOrder = order;
+        options.concurrentRobots = static_cast<unsigned int>(threads);
+        options.robotsAhead = static_cast<unsigned int>(ahead);
+        InstanceSet set;
         for (auto _ : state)
-            benchmark::DoNotOptimize(generateInstances(grid, options));
+            benchmark::DoNotOptimize(set = generateInstances(grid, options));
+        return set;
+    }
+
+    void BM_GenerateInstances128(benchmark::State &state)
+    {
+        timeGeneration(state, kObstacles, PrioritizedOptions::Order::AsGiven, state.range(0), state.range(1));
     }
     BENCHMARK(BM_GenerateInstances128)
         ->Args({1, 0})
@@ -235,17 +244,9 @@ namespace
     // searched again. Wall time, one iteration each: a few seconds apiece.
     void BM_GenerateInstances512(benchmark::State &state)
     {
-        const Grid grid = io::readAASippMMap(bench::defaultMapPath());
-        InstanceSetOptions options;
-        options.seed = kSeed;
-        options.numObstacles = 512;
-        options.numTasks = kTasks;
-        options.obstacleOrder = state.range(0) == 0 ? PrioritizedOptions::Order::AsGiven : PrioritizedOptions::Order::ShortestFirst;
-        options.concurrentRobots = static_cast<unsigned int>(state.range(1));
-        options.robotsAhead = static_cast<unsigned int>(state.range(2));
-        InstanceSet set;
-        for (auto _ : state)
-            set = generateInstances(grid, options);
+        const InstanceSet set =
+            timeGeneration(state, 512, state.range(0) == 0 ? PrioritizedOptions::Order::AsGiven : PrioritizedOptions::Order::ShortestFirst,
+                           state.range(1), state.range(2));
         state.counters["calls"] = static_cast<double>(set.obstacleTries);
         state.counters["searched_again"] = static_cast<double>(set.obstaclesSearchedAgain);
     }

@@ -454,7 +454,7 @@ int main(int argc, char **argv)
                        "obstacle r is searched among those of ranks up to r - this, its plan kept if the ones between avoid it "
                        "(0: --concurrent-robots; the obstacles depend on this number, not on the threads or the machine)")
         ->capture_default_str();
-    const std::vector<std::string> prioritizations = {"fifo", "shortest_first", "longest_first", "random"};
+    const std::vector<std::string> prioritizations = io::prioritizationNames();
     genCmd->add_option("--order", genOrder,
                        "order the obstacles are planned in, AA-SIPP-m's <prioritization> (random: shuffled with --seed); "
                        "the obstacles depend on it")

@@ -39,6 +39,9 @@ namespace ompl_aatsipp::io
      * random. Refused with std::invalid_argument naming the value and the choices.
      */
     PrioritizedOptions::Order prioritizationOrder(const std::string &name);
+
+    /** @brief The <prioritization> names prioritizationOrder() knows, in the order it lists them. */
+    std::vector<std::string> prioritizationNames();
 }
 
 #endif

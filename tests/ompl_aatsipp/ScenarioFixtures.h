@@ -32,6 +32,17 @@ namespace ompl_aatsipp::test
         return s;
     }
 
+    /** The same waypoints: time, position and heading of each equal. */
+    inline bool sameWaypoints(const std::vector<TimedPose> &a, const std::vector<TimedPose> &b)
+    {
+        if (a.size() != b.size())
+            return false;
+        for (std::size_t w = 0; w < a.size(); ++w)
+            if (a[w].t != b[w].t || a[w].x != b[w].x || a[w].y != b[w].y || a[w].yaw != b[w].yaw)
+                return false;
+        return true;
+    }
+
     inline DynamicObstacle obstacle(std::string id, double radius, std::vector<TimedPose> waypoints)
     {
         DynamicObstacle o;

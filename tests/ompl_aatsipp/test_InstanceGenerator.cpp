@@ -7,8 +7,10 @@
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/PrioritizedPlanner.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ScenarioFixtures.h"
 
 using namespace ompl_aatsipp;
+using ompl_aatsipp::test::sameWaypoints;
 
 namespace
 {
@@ -22,16 +24,6 @@ namespace
         o.numTasks = 4;
         o.obstacleOrder = order;
         return o;
-    }
-
-    bool sameWaypoints(const std::vector<TimedPose> &a, const std::vector<TimedPose> &b)
-    {
-        if (a.size() != b.size())
-            return false;
-        for (std::size_t w = 0; w < a.size(); ++w)
-            if (a[w].t != b[w].t || a[w].x != b[w].x || a[w].y != b[w].y || a[w].yaw != b[w].yaw)
-                return false;
-        return true;
     }
 
     bool sameObstacles(const InstanceSet &a, const InstanceSet &b)

@@ -12,6 +12,7 @@
 #include "ompl_aatsipp/PrioritizedPlanner.h"
 #include "ompl_aatsipp/SafeIntervals.h"
 #include "ompl_aatsipp/detail/SippSearch.h"
+#include "ScenarioFixtures.h"
 
 using namespace ompl_aatsipp;
 
@@ -103,16 +104,7 @@ namespace
         return fresh.run({spec.start, 0.0, spec.startHeading, spec.goal, spec.goalHeading}, {});
     }
 
-    bool samePlan(const Plan &a, const Plan &b)
-    {
-        if (a.waypoints.size() != b.waypoints.size())
-            return false;
-        for (std::size_t w = 0; w < a.waypoints.size(); ++w)
-            if (a.waypoints[w].t != b.waypoints[w].t || a.waypoints[w].x != b.waypoints[w].x ||
-                a.waypoints[w].y != b.waypoints[w].y || a.waypoints[w].yaw != b.waypoints[w].yaw)
-                return false;
-        return true;
-    }
+    bool samePlan(const Plan &a, const Plan &b) { return test::sameWaypoints(a.waypoints, b.waypoints); }
 }
 
 TEST(PrioritizedPlanner, FleetIsPairwiseCollisionFree)

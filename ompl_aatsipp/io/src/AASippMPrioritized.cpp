@@ -41,6 +41,14 @@ namespace ompl_aatsipp::io
         throw std::invalid_argument("prioritization '" + name + "' is not one of " + names);
     }
 
+    std::vector<std::string> prioritizationNames()
+    {
+        std::vector<std::string> names;
+        for (const auto &entry : kOrders)
+            names.emplace_back(entry.first);
+        return names;
+    }
+
     std::vector<RobotTask> robotTasks(const AASippMInstance &instance)
     {
         std::vector<RobotTask> tasks;
