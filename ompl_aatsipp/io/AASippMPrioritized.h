@@ -42,6 +42,9 @@ namespace ompl_aatsipp::io
 
     /** @brief The <prioritization> names prioritizationOrder() knows, in the order it lists them. */
     std::vector<std::string> prioritizationNames();
+
+    /** @brief The <rescheduling> names prioritizedOptions() knows: no, rules, random. */
+    std::vector<std::string> reschedulingNames();
 }
 
 #endif

@@ -2,11 +2,14 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "TempDir.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/AASippMPrioritized.h"
 #include "ompl_aatsipp/io/AASippMWriter.h"
 
 using namespace ompl_aatsipp;
@@ -695,6 +698,36 @@ TEST(AASippMErrorTest, BadAlgorithmValues)
               s.files.config + ":3: <inflatecollisionintervals> = '-1' is negative");
     s.files.config = s.dir.write("config.xml", "<root>\n<options/>\n</root>\n");
     EXPECT_EQ(formatErrorOf([&] { readAASippM(s.files); }), s.files.config + ":1: <root> has no <algorithm> element");
+}
+
+TEST(AASippMErrorTest, EveryOrderAndReschedulingThePlannerKnowsIsReadAndNoOther)
+{
+    // The reader checks <prioritization> and <rescheduling> against the names the prioritized
+    // options map (one list), so whatever a file may say, prioritizedOptions() can plan.
+    SmallInstance s;
+    s.files.task = s.dir.write("task.xml", task(R"(<agent start.x="0" start.y="0" goal.x="3" goal.y="2"/>)"));
+    const auto config = [&](const std::string &body) {
+        return s.dir.write("config.xml", "<root>\n<algorithm>\n" + body + "\n</algorithm>\n</root>\n");
+    };
+    ASSERT_EQ(prioritizationNames().size(), 4u);
+    for (const std::string &name : prioritizationNames())
+    {
+        s.files.config = config("<prioritization>" + name + "</prioritization>");
+        const AASippMInstance inst = readAASippM(s.files);
+        EXPECT_EQ(inst.searchOptions.prioritization, name);
+        EXPECT_EQ(prioritizedOptions(inst).order, prioritizationOrder(name)) << name;
+    }
+    ASSERT_EQ(reschedulingNames(), (std::vector<std::string>{"no", "rules", "random"}));
+    for (const std::string &name : reschedulingNames())
+    {
+        s.files.config = config("<rescheduling>" + name + "</rescheduling>");
+        const AASippMInstance inst = readAASippM(s.files);
+        EXPECT_EQ(inst.searchOptions.rescheduling, name);
+        EXPECT_EQ(prioritizedOptions(inst).reorderOnFailure, name != "no") << name;
+    }
+    s.files.config = config("<rescheduling>always</rescheduling>");
+    EXPECT_EQ(formatErrorOf([&] { readAASippM(s.files); }),
+              s.files.config + ":3: <rescheduling> = 'always' is not one of no, rules, random");
 }
 
 TEST(AASippMErrorTest, BadGrids)

@@ -17,6 +17,18 @@ namespace ompl_aatsipp::io
         using Order = PrioritizedOptions::Order;
         const std::vector<std::pair<const char *, Order>> kOrders = {
             {"fifo", Order::AsGiven}, {"shortest_first", Order::ShortestFirst}, {"longest_first", Order::LongestFirst}, {"random", Order::Random}};
+        using Reorder = std::optional<PrioritizedOptions::Reorder>;  // none: no new order after a failure
+        const std::vector<std::pair<const char *, Reorder>> kReschedulings = {
+            {"no", std::nullopt}, {"rules", PrioritizedOptions::Reorder::FailedFirst}, {"random", PrioritizedOptions::Reorder::Shuffle}};
+
+        template <typename T>
+        std::vector<std::string> namesOf(const std::vector<std::pair<const char *, T>> &choices)
+        {
+            std::vector<std::string> names;
+            for (const auto &entry : choices)
+                names.emplace_back(entry.first);
+            return names;
+        }
 
         /** The meaning of a name among the choices; none when it is not one of them, and then `names` lists them all. */
         template <typename T>
@@ -41,13 +53,9 @@ namespace ompl_aatsipp::io
         throw std::invalid_argument("prioritization '" + name + "' is not one of " + names);
     }
 
-    std::vector<std::string> prioritizationNames()
-    {
-        std::vector<std::string> names;
-        for (const auto &entry : kOrders)
-            names.emplace_back(entry.first);
-        return names;
-    }
+    std::vector<std::string> prioritizationNames() { return namesOf(kOrders); }
+
+    std::vector<std::string> reschedulingNames() { return namesOf(kReschedulings); }
 
     std::vector<RobotTask> robotTasks(const AASippMInstance &instance)
     {
@@ -72,14 +80,11 @@ namespace ompl_aatsipp::io
                 refuse(tag, value, "is not one of " + names);
             return *meaning;
         };
-        using Reorder = std::optional<PrioritizedOptions::Reorder>;  // none: no new order after a failure
-        const std::vector<std::pair<const char *, Reorder>> reschedulings = {
-            {"no", std::nullopt}, {"rules", PrioritizedOptions::Reorder::FailedFirst}, {"random", PrioritizedOptions::Reorder::Shuffle}};
 
         PrioritizedOptions o;
         o.settings = instance.settings;
         o.order = choose("prioritization", s.prioritization, kOrders);
-        const Reorder reorder = choose("rescheduling", s.rescheduling, reschedulings);
+        const Reorder reorder = choose("rescheduling", s.rescheduling, kReschedulings);
         o.reorderOnFailure = reorder.has_value();
         o.reorder = reorder.value_or(PrioritizedOptions::Reorder::FailedFirst);
         if (!(s.startSafeInterval >= 0.0) || !std::isfinite(s.startSafeInterval))

@@ -1,9 +1,11 @@
 #include <algorithm>
-#include <string_view>
+#include <string>
+#include <vector>
 
 #include "AASippMParts.h"
 #include "Text.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/AASippMPrioritized.h"
 #include "ompl_aatsipp/io/FormatError.h"
 
 namespace ompl_aatsipp::io
@@ -71,14 +73,14 @@ namespace ompl_aatsipp::io
             return result;
         }
 
-        std::string oneOf(const detail::XmlDocument &doc, const XMLElement &e, std::initializer_list<std::string_view> allowed)
+        std::string oneOf(const detail::XmlDocument &doc, const XMLElement &e, const std::vector<std::string> &allowed)
         {
             const std::string v = doc.text(e);
             if (std::find(allowed.begin(), allowed.end(), v) != allowed.end())
                 return v;
             std::string list;
-            for (std::string_view s : allowed)
-                list += (list.empty() ? "" : ", ") + std::string(s);
+            for (const std::string &s : allowed)
+                list += (list.empty() ? "" : ", ") + s;
             doc.fail(e, "<" + std::string(e.Name()) + "> = '" + v + "' is not one of " + list);
         }
 
@@ -114,9 +116,9 @@ namespace ompl_aatsipp::io
             if (const XMLElement *e = doc.find(algorithm, "inflatecollisionintervals"))
                 settings.inflate = nonNegative(doc, *e) * cellSize;
             if (const XMLElement *e = doc.find(algorithm, "rescheduling"))
-                options.rescheduling = oneOf(doc, *e, {"no", "rules", "random"});
+                options.rescheduling = oneOf(doc, *e, reschedulingNames());
             if (const XMLElement *e = doc.find(algorithm, "prioritization"))
-                options.prioritization = oneOf(doc, *e, {"fifo", "shortest_first", "longest_first", "random"});
+                options.prioritization = oneOf(doc, *e, prioritizationNames());
             if (const XMLElement *e = doc.find(algorithm, "startsafeinterval"))
                 options.startSafeInterval = nonNegative(doc, *e);
             if (const XMLElement *e = doc.find(algorithm, "timelimit"))
