@@ -260,7 +260,8 @@ namespace
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
 
-    // The AAt-SIPP plan of the task whose arrival time is closest to 100 s.
+    // The AAt-SIPP plan of the task whose arrival time is closest to 100 s, held at its goal
+    // (a wait, as a plan ends) until t = 100 s when it arrives earlier: a plan of at least 100 s.
     const std::pair<std::shared_ptr<const Scenario>, Plan> &plan100s()
     {
         static const std::pair<std::shared_ptr<const Scenario>, Plan> best = [] {
@@ -276,6 +277,12 @@ namespace
                 const Plan p = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
                 if (b.second.waypoints.empty() || std::abs(p.cost() - 100.0) < std::abs(b.second.cost() - 100.0))
                     b = {t.scenario, p};
+            }
+            if (!b.second.waypoints.empty() && b.second.cost() < 100.0)
+            {
+                TimedPose held = b.second.waypoints.back();
+                held.t = 100.0;
+                b.second.waypoints.push_back(held);
             }
             return b;
         }();
