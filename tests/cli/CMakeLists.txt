@@ -44,4 +44,16 @@ if(TARGET aatsipp)
     COMMAND aatsipp generate --map ${OMPL_AATSIPP_DATA_DIR}/warehouse-70x46.xml --order lifo --output ${CMAKE_CURRENT_BINARY_DIR}/refused)
   set_tests_properties(cli_generate_refuses_an_unknown_order PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "--order: lifo not in {fifo,shortest_first,longest_first,random}")
+  # The README's runs of the bundled scenario: the paper's pairing as published grazes the
+  # obstacles; planned with the controller's timing and followed with feed-forward, it keeps
+  # clear of them and within the limits.
+  add_test(NAME cli_run_demo_as_published_reports_its_contacts
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --output ${CMAKE_CURRENT_BINARY_DIR}/demo)
+  set_tests_properties(cli_run_demo_as_published_reports_its_contacts PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "collisions: +[1-9][0-9]* \\(min dynamic clearance -0\\.0[0-9]+ m.*success: +no")
+  add_test(NAME cli_run_demo_tracking_aware_is_collision_free
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --tracking-aware --feed-forward
+      --output ${CMAKE_CURRENT_BINARY_DIR}/demo_tracking_aware)
+  set_tests_properties(cli_run_demo_tracking_aware_is_collision_free PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "limits: +reference \\|v\\| 1\\.000, \\|a\\| 5\\.000; executed \\|v\\| 1\\.000, \\|a\\| 5\\.000 \\(limits 1, 5\\)\ncollisions: +0 .*success: +yes \\(collision-free\\)")
 endif()
