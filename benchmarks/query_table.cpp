@@ -449,23 +449,34 @@ int main(int argc, char **argv)
 
         if (environments.size() == 2)
         {
+            // A query's ratio is the product of how many more states the dynamic search expands
+            // (the problem's doing as much as the planner's) and what each expansion costs.
             std::printf("\n| configuration | ratio of median CPU times (dynamic / static) | per-query ratio median | per-query ratio p90 | "
-                        "per-query ratio max | dynamic cost / static cost (median) |\n|---|---|---|---|---|---|\n");
+                        "per-query ratio max | dynamic cost / static cost (median) | expansions ratio median | "
+                        "time per expansion ratio median |\n|---|---|---|---|---|---|---|---|\n");
             for (std::size_t i = 0; i + 1 < runs.size(); i += 2)
             {
                 const Run &dyn = runs[i], &stat = runs[i + 1];
-                std::vector<double> dynMs, statMs, ratio, costRatio;
+                std::vector<double> dynMs, statMs, ratio, costRatio, expansionRatio, perExpansionRatio;
                 for (std::size_t q = 0; q < dyn.queries.size(); ++q)
                 {
-                    dynMs.push_back(dyn.queries[q].seconds);
-                    statMs.push_back(stat.queries[q].seconds);
-                    ratio.push_back(dyn.queries[q].seconds / stat.queries[q].seconds);
-                    if (dyn.queries[q].solved && stat.queries[q].solved)
-                        costRatio.push_back(dyn.queries[q].cost / stat.queries[q].cost);
+                    const QueryResult &d = dyn.queries[q], &s = stat.queries[q];
+                    dynMs.push_back(d.seconds);
+                    statMs.push_back(s.seconds);
+                    ratio.push_back(d.seconds / s.seconds);
+                    if (d.solved && s.solved)
+                        costRatio.push_back(d.cost / s.cost);
+                    if (d.expansions > 0 && s.expansions > 0)
+                    {
+                        const double e = static_cast<double>(d.expansions) / static_cast<double>(s.expansions);
+                        expansionRatio.push_back(e);
+                        perExpansionRatio.push_back(d.seconds / s.seconds / e);
+                    }
                 }
-                std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.4f |\n", dyn.cfg.name.c_str(),
+                std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.4f | %.2f | %.2f |\n", dyn.cfg.name.c_str(),
                             bench::quantile(dynMs, 0.5) / bench::quantile(statMs, 0.5), bench::quantile(ratio, 0.5),
-                            bench::quantile(ratio, 0.9), bench::quantile(ratio, 1.0), bench::quantile(costRatio, 0.5));
+                            bench::quantile(ratio, 0.9), bench::quantile(ratio, 1.0), bench::quantile(costRatio, 0.5),
+                            bench::quantile(expansionRatio, 0.5), bench::quantile(perExpansionRatio, 0.5));
             }
         }
 
