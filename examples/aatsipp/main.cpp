@@ -478,7 +478,7 @@ int main(int argc, char **argv)
         ->check(CLI::IsMember(prioritizations));
     prioCmd->add_option("--rescheduling", prio.rescheduling,
                         "after a failure: no, rules (the failed agent first), random (a new random order); default: the instance's")
-        ->check(CLI::IsMember({"no", "rules", "random"}));
+        ->check(CLI::IsMember(io::reschedulingNames()));
     prioCmd->add_option("--seed", prio.seed, "seed of the random orders")->capture_default_str();
     prioCmd->add_option("--max-tries", prio.maxTries, "orders tried at most")->capture_default_str()->check(CLI::PositiveNumber);
     prioCmd->add_option("--time-limit", prio.timeLimit, "s for the whole query, negative for none; default: the instance's <timelimit>");
