@@ -14,6 +14,7 @@
 #include <fstream>
 #include <memory>
 #include <new>
+#include <numeric>
 #include <string>
 #include <utility>
 #include <vector>
@@ -240,11 +241,6 @@ namespace
 
 namespace
 {
-    /**
-     * One SpaceInformation (the first task's map and obstacles) and one planner answer every task in
-     * turn, as an application with fixed obstacles would: setup() once, then per task clear(), a new
-     * problem definition and solve(). Each query's CPU time is its solve(); the first also includes setup().
-     */
     /** Same map and same obstacles (the robots may differ): one SpaceInformation serves both. */
     bool sameWorld(const Scenario &a, const Scenario &b)
     {
@@ -267,7 +263,15 @@ namespace
         return true;
     }
 
-    void onePlannerTable(const std::vector<Scenario> &scenarios, const std::vector<std::string> &configs, const Options &opt)
+    /**
+     * One SpaceInformation (the first task's map and obstacles, or the map alone for the static
+     * environment) and one planner answer every task in turn, as an application with fixed
+     * obstacles would: setup() once, then per task clear(), a new problem definition and solve().
+     * Each query's CPU time is its solve(); the first also includes setup(). With both
+     * environments, the ratios of the two planners' times follow.
+     */
+    void onePlannerTable(const std::vector<Scenario> &scenarios, const std::vector<std::string> &configs,
+                         const std::vector<std::string> &environments, const Options &opt)
     {
         for (std::size_t task = 1; task < scenarios.size(); ++task)
             if (!sameWorld(scenarios.front(), scenarios[task]))
@@ -275,46 +279,92 @@ namespace
                 std::printf("\nOne planner for all tasks: not run, task %zu has another map or other obstacles than task 0\n", task);
                 return;
             }
-        std::printf("\nOne planner per configuration for all %zu tasks (same SpaceInformation, clear() between queries; "
-                    "CPU time of each solve(), the first query also with setup()):\n\n",
-                    scenarios.size());
-        std::printf("| configuration | solved | verified | CPU median ms | CPU p90 ms | CPU max ms | first query ms | expansions median |\n");
-        std::printf("|---|---|---|---|---|---|---|---|\n");
-        auto shared = std::make_shared<const Scenario>(scenarios.front());
-        const ob::SpaceInformationPtr si = createSpaceInformation(shared);
-        for (const std::string &name : configs)
+        std::printf("\nOne planner per configuration and environment for all %zu tasks (same SpaceInformation, clear() between "
+                    "queries; CPU time of each solve(), the first query also with setup(); each task's median over %u pass(es) of "
+                    "all tasks, each pass with a fresh planner):\n\n",
+                    scenarios.size(), std::max(1u, opt.repeat));
+        std::printf("| configuration | environment | solved | verified | CPU median ms | CPU p90 ms | CPU max ms | first query ms | "
+                    "expansions median |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|\n");
+        struct Times
         {
-            const bench::SippConfig cfg = configFor(name, opt);
-            auto planner = bench::makePlanner(si, cfg);
-            std::vector<double> ms, expansions;
-            double first = 0.0;
-            std::size_t solved = 0, verified = 0;
-            for (std::size_t task = 0; task < scenarios.size(); ++task)
+            std::string config, environment;
+            std::vector<double> ms;
+        };
+        std::vector<Times> all;
+        for (const std::string &name : configs)
+            for (const std::string &env : environments)
             {
-                const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si, scenarios[task].robot);
-                planner->clear();
-                planner->setProblemDefinition(pdef);
-                const double c0 = threadCpuSeconds();
-                if (task == 0)
-                    planner->setup();
-                const ob::PlannerStatus status = solveQuery(*planner, opt);
-                const double seconds = threadCpuSeconds() - c0;
-                if (task == 0)
-                    first = seconds;
-                ms.push_back(seconds * 1e3);
-                expansions.push_back(static_cast<double>(planner->getExpansions()));
-                if (status == ob::PlannerStatus::EXACT_SOLUTION)
+                Scenario world = scenarios.front();
+                if (env == "static")
+                    world.obstacles.clear();
+                auto shared = std::make_shared<const Scenario>(std::move(world));
+                const bench::SippConfig cfg = configFor(name, opt);
+                // Each repetition is a pass over all tasks with a fresh SpaceInformation and
+                // planner (a query asked twice of one planner would find its own caches); every
+                // task keeps the median of its passes' times.
+                std::vector<std::vector<double>> passes(scenarios.size());
+                std::vector<double> expansions;
+                std::vector<double> firsts;
+                std::size_t solved = 0, verified = 0;
+                for (unsigned int rep = 0; rep < std::max(1u, opt.repeat); ++rep)
                 {
-                    ++solved;
-                    const Plan plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
-                    verified += bench::verifyAsPromised(scenarios[task], plan, cfg.inflate, cfg.planForTurns,
-                                                        planner->getWaivedObstacles())
-                                    .valid;
+                    const ob::SpaceInformationPtr si = createSpaceInformation(shared);
+                    auto planner = bench::makePlanner(si, cfg);
+                    for (std::size_t task = 0; task < scenarios.size(); ++task)
+                    {
+                        Scenario query = scenarios[task];
+                        if (env == "static")
+                            query.obstacles.clear();
+                        const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si, query.robot);
+                        planner->clear();
+                        planner->setProblemDefinition(pdef);
+                        const double c0 = threadCpuSeconds();
+                        if (task == 0)
+                            planner->setup();
+                        const ob::PlannerStatus status = solveQuery(*planner, opt);
+                        const double seconds = threadCpuSeconds() - c0;
+                        if (task == 0)
+                            firsts.push_back(seconds * 1e3);
+                        passes[task].push_back(seconds * 1e3);
+                        if (rep > 0)
+                            continue;  // the plans and counts of a pass are those of every pass
+                        expansions.push_back(static_cast<double>(planner->getExpansions()));
+                        if (status == ob::PlannerStatus::EXACT_SOLUTION)
+                        {
+                            ++solved;
+                            const Plan plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
+                            verified += bench::verifyAsPromised(query, plan, cfg.inflate, cfg.planForTurns,
+                                                                planner->getWaivedObstacles())
+                                            .valid;
+                        }
+                    }
                 }
+                std::vector<double> ms;
+                for (const std::vector<double> &t : passes)
+                    ms.push_back(bench::quantile(t, 0.5));
+                const double first = bench::quantile(firsts, 0.5) / 1e3;
+                std::printf("| %s | %s | %zu/%zu | %zu | %.3f | %.3f | %.3f | %.3f | %.0f |\n", cfg.name.c_str(), env.c_str(),
+                            solved, scenarios.size(), verified, bench::quantile(ms, 0.5), bench::quantile(ms, 0.9),
+                            bench::quantile(ms, 1.0), first * 1e3, bench::quantile(expansions, 0.5));
+                all.push_back({cfg.name, env, std::move(ms)});
             }
-            std::printf("| %s | %zu/%zu | %zu | %.3f | %.3f | %.3f | %.3f | %.0f |\n", cfg.name.c_str(), solved, scenarios.size(),
-                        verified, bench::quantile(ms, 0.5), bench::quantile(ms, 0.9), bench::quantile(ms, 1.0), first * 1e3,
-                        bench::quantile(expansions, 0.5));
+        if (environments.size() != 2)
+            return;
+        // Both environments served by one planner each: what is left of the ratio when every
+        // cache lives as long as the obstacles do.
+        std::printf("\n| configuration | one planner: ratio of median CPU times (dynamic / static) | per-query ratio median | "
+                    "per-query ratio p90 | CPU of all queries ms, dynamic / static |\n|---|---|---|---|---|\n");
+        for (std::size_t i = 0; i + 1 < all.size(); i += 2)
+        {
+            const Times &dyn = all[i], &stat = all[i + 1];
+            std::vector<double> ratio;
+            for (std::size_t q = 0; q < dyn.ms.size(); ++q)
+                ratio.push_back(dyn.ms[q] / stat.ms[q]);
+            const auto sum = [](const std::vector<double> &v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+            std::printf("| %s | %.2f | %.2f | %.2f | %.1f / %.1f |\n", dyn.config.c_str(),
+                        bench::quantile(dyn.ms, 0.5) / bench::quantile(stat.ms, 0.5), bench::quantile(ratio, 0.5),
+                        bench::quantile(ratio, 0.9), sum(dyn.ms), sum(stat.ms));
         }
     }
 }
@@ -340,7 +390,7 @@ int main(int argc, char **argv)
         ->check(CLI::ExistingDirectory);
     app.add_flag("--one-planner", opt.onePlanner,
                  "also run every configuration as one planner on one SpaceInformation serving all tasks in turn "
-                 "(clear() between queries): its safe-interval table and cached move windows carry over");
+                 "(clear() between queries), in each environment asked for: its safe-interval table, cached move windows and line-of-sight answers carry over");
     app.add_flag("--ompl-solve", opt.omplSolve,
                  "solve through ompl::base::Planner::solve(double), as calls through an ob::PlannerPtr or SimpleSetup do "
                  "(for limits of 1 s or more OMPL evaluates the limit on a thread of its own), instead of AATSIPP::solve(double)");
@@ -481,7 +531,7 @@ int main(int argc, char **argv)
         }
 
         if (opt.onePlanner)
-            onePlannerTable(scenarios, opt.configs, opt);
+            onePlannerTable(scenarios, opt.configs, environments, opt);
 
         if (!opt.csv.empty())
         {

@@ -14,3 +14,12 @@ if(OMPL_AATSIPP_BUILD_BENCHMARKS)
       --work-dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_pipeline)
   set_tests_properties(benchmark_statistics_pipeline PROPERTIES TIMEOUT 120 LABELS benchmarks)
 endif()
+
+# The per-query table on 3 tasks among 16 obstacles, with the one-planner mode: its tables, plans
+# verified, and the one-planner sums (no timing is checked: the targets are read from full runs).
+if(OMPL_AATSIPP_BUILD_BENCHMARKS)
+  add_test(NAME query_table_tables
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_query_table.py
+      --query-table $<TARGET_FILE:ompl_aatsipp_query_table>)
+  set_tests_properties(query_table_tables PROPERTIES TIMEOUT 120 LABELS benchmarks)
+endif()
