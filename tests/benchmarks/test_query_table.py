@@ -51,12 +51,11 @@ def main():
         sys.exit(f"query table failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
     all_tables = tables(run.stdout)
 
-    per_query, one_planner = by_header(all_tables, "configuration", "environment")[0], None
-    for t in by_header(all_tables, "configuration", "environment"):
-        if "first query ms" in t[0]:
-            one_planner = t
-    if one_planner is None:
-        sys.exit("no one-planner table")
+    with_environment = by_header(all_tables, "configuration", "environment")
+    per_query = next((t for t in with_environment if "wall median ms" in t[0]), None)
+    one_planner = next((t for t in with_environment if "first query ms" in t[0]), None)
+    if per_query is None or one_planner is None:
+        sys.exit("no per-query table or no one-planner table")
     check_solved_verified(per_query, "per-query table")
     check_solved_verified(one_planner, "one-planner table")
     for t, what in ((per_query, "per-query table"), (one_planner, "one-planner table")):
