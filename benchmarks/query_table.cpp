@@ -241,6 +241,29 @@ namespace
 
 namespace
 {
+    /** The task as the environment poses it: "static" drops the dynamic obstacles (same map and query). */
+    Scenario inEnvironment(const Scenario &task, const std::string &environment)
+    {
+        Scenario s = task;
+        if (environment == "static")
+            s.obstacles.clear();
+        return s;
+    }
+
+    /** The dynamic / static comparison of one configuration's times, task by task. */
+    struct Ratios
+    {
+        double ofMedians;
+        std::vector<double> perQuery;
+    };
+    Ratios ratiosOf(const std::vector<double> &dynamic, const std::vector<double> &stat)
+    {
+        Ratios r{bench::quantile(dynamic, 0.5) / bench::quantile(stat, 0.5), {}};
+        for (std::size_t q = 0; q < dynamic.size(); ++q)
+            r.perQuery.push_back(dynamic[q] / stat[q]);
+        return r;
+    }
+
     /** Same map and same obstacles (the robots may differ): one SpaceInformation serves both. */
     bool sameWorld(const Scenario &a, const Scenario &b)
     {
@@ -295,10 +318,10 @@ namespace
         for (const std::string &name : configs)
             for (const std::string &env : environments)
             {
-                Scenario world = scenarios.front();
-                if (env == "static")
-                    world.obstacles.clear();
-                auto shared = std::make_shared<const Scenario>(std::move(world));
+                std::vector<Scenario> queries;
+                for (const Scenario &task : scenarios)
+                    queries.push_back(inEnvironment(task, env));
+                const auto shared = std::make_shared<const Scenario>(queries.front());
                 const bench::SippConfig cfg = configFor(name, opt);
                 // Each repetition is a pass over all tasks with a fresh SpaceInformation and
                 // planner (a query asked twice of one planner would find its own caches); every
@@ -313,9 +336,7 @@ namespace
                     auto planner = bench::makePlanner(si, cfg);
                     for (std::size_t task = 0; task < scenarios.size(); ++task)
                     {
-                        Scenario query = scenarios[task];
-                        if (env == "static")
-                            query.obstacles.clear();
+                        const Scenario &query = queries[task];
                         const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si, query.robot);
                         planner->clear();
                         planner->setProblemDefinition(pdef);
@@ -358,13 +379,10 @@ namespace
         for (std::size_t i = 0; i + 1 < all.size(); i += 2)
         {
             const Times &dyn = all[i], &stat = all[i + 1];
-            std::vector<double> ratio;
-            for (std::size_t q = 0; q < dyn.ms.size(); ++q)
-                ratio.push_back(dyn.ms[q] / stat.ms[q]);
+            const Ratios r = ratiosOf(dyn.ms, stat.ms);
             const auto sum = [](const std::vector<double> &v) { return std::accumulate(v.begin(), v.end(), 0.0); };
-            std::printf("| %s | %.2f | %.2f | %.2f | %.1f / %.1f |\n", dyn.config.c_str(),
-                        bench::quantile(dyn.ms, 0.5) / bench::quantile(stat.ms, 0.5), bench::quantile(ratio, 0.5),
-                        bench::quantile(ratio, 0.9), sum(dyn.ms), sum(stat.ms));
+            std::printf("| %s | %.2f | %.2f | %.2f | %.1f / %.1f |\n", dyn.config.c_str(), r.ofMedians,
+                        bench::quantile(r.perQuery, 0.5), bench::quantile(r.perQuery, 0.9), sum(dyn.ms), sum(stat.ms));
         }
     }
 }
@@ -439,10 +457,7 @@ int main(int argc, char **argv)
         for (std::size_t task = 0; task < scenarios.size(); ++task)
             for (const std::string &env : environments)
             {
-                Scenario s = scenarios[task];
-                if (env == "static")
-                    s.obstacles.clear();
-                auto scenario = std::make_shared<const Scenario>(std::move(s));
+                auto scenario = std::make_shared<const Scenario>(inEnvironment(scenarios[task], env));
                 const auto t0 = std::chrono::steady_clock::now();
                 const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
                 if (env == "dynamic")
@@ -507,13 +522,12 @@ int main(int argc, char **argv)
             for (std::size_t i = 0; i + 1 < runs.size(); i += 2)
             {
                 const Run &dyn = runs[i], &stat = runs[i + 1];
-                std::vector<double> dynMs, statMs, ratio, costRatio, expansionRatio, perExpansionRatio;
+                std::vector<double> dynMs, statMs, costRatio, expansionRatio, perExpansionRatio;
                 for (std::size_t q = 0; q < dyn.queries.size(); ++q)
                 {
                     const QueryResult &d = dyn.queries[q], &s = stat.queries[q];
                     dynMs.push_back(d.seconds);
                     statMs.push_back(s.seconds);
-                    ratio.push_back(d.seconds / s.seconds);
                     if (d.solved && s.solved)
                         costRatio.push_back(d.cost / s.cost);
                     if (d.expansions > 0 && s.expansions > 0)
@@ -523,9 +537,10 @@ int main(int argc, char **argv)
                         perExpansionRatio.push_back(d.seconds / s.seconds / e);
                     }
                 }
-                std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.4f | %.2f | %.2f |\n", dyn.cfg.name.c_str(),
-                            bench::quantile(dynMs, 0.5) / bench::quantile(statMs, 0.5), bench::quantile(ratio, 0.5),
-                            bench::quantile(ratio, 0.9), bench::quantile(ratio, 1.0), bench::quantile(costRatio, 0.5),
+                const Ratios r = ratiosOf(dynMs, statMs);
+                std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.4f | %.2f | %.2f |\n", dyn.cfg.name.c_str(), r.ofMedians,
+                            bench::quantile(r.perQuery, 0.5), bench::quantile(r.perQuery, 0.9), bench::quantile(r.perQuery, 1.0),
+                            bench::quantile(costRatio, 0.5),
                             bench::quantile(expansionRatio, 0.5), bench::quantile(perExpansionRatio, 0.5));
             }
         }
