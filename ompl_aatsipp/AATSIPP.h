@@ -53,9 +53,8 @@ namespace ompl_aatsipp
          * @brief solve() within `solveTime` seconds, the search reading the clock itself (every 32
          * expansions). ompl::base::Planner::solve(double), which calls through an
          * ompl::base::PlannerPtr or SimpleSetup reach, starts a thread for limits of 1 s or more
-         * that evaluates the limit every millisecond and is joined at the end: on the warehouse
-         * tasks that adds about 0.4 ms of wall time to a 1 ms query (docs/benchmarks.md, change
-         * 22). Same answers, same limit.
+         * that evaluates the limit every millisecond and is joined at the end, so a short query
+         * also waits for the thread's creation and its next wake-up. Same answers, same limit.
          */
         ompl::base::PlannerStatus solve(double solveTime);
         void clear() override;
