@@ -1,6 +1,6 @@
 // ompl_aatsipp_benchmark: OMPL Benchmark runs of AAt-SIPP, AA-SIPP, SIPP and stock OMPL planners
 // on the paper's warehouse instances, one Benchmark (one .log) per task. Read the logs with
-// ompl_benchmark_statistics and Planner Arena (docs/benchmarks.md).
+// ompl_benchmark_statistics and Planner Arena (docs/ompl-benchmark.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
