@@ -42,6 +42,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(control)
 add_subdirectory(ompl_aatsipp)
+add_subdirectory(online)
 add_subdirectory(plugin)
 if(OMPL_AATSIPP_BUILD_EXAMPLES)
   add_subdirectory(examples)

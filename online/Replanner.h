@@ -1,0 +1,71 @@
+#ifndef OMPL_AATSIPP_ONLINE_REPLANNER_H
+#define OMPL_AATSIPP_ONLINE_REPLANNER_H
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "online/Prediction.h"
+#include "ompl_aatsipp/PlanVerifier.h"
+#include "ompl_aatsipp/Scenario.h"
+
+namespace ompl_aatsipp::online
+{
+    /** @brief How the robot plans: AAt-SIPP, tracking-aware. */
+    struct ReplannerOptions
+    {
+        double acceleration = 5.0;  ///< m/s^2, the controller's a_max: every action timed as it is commanded; > 0
+        double trackingMargin = 0.001;  ///< m, the closed loop's error bound (+ rounding), kept beyond the prediction's margin; >= 0
+        double timeLimit = 1.0;     ///< s of wall time per planner call; > 0
+    };
+
+    /** @brief One planner call's answer. */
+    struct PlanAttempt
+    {
+        std::optional<Plan> plan;       ///< from the start pose at the start time to the goal
+        double latency = 0.0;           ///< s of wall time: environment and search
+        double verifyTime = 0.0;        ///< s of wall time in verifyPlan
+        bool verified = false;
+        std::string verification;       ///< first violation or why it could not be checked
+        double inflate = 0.0;           ///< m the plan keeps from the predicted obstacles
+        std::vector<std::size_t> waived;  ///< obstacles the planner could not keep the inflation from (see AATSIPP)
+        std::string status;             ///< the planner's status
+    };
+
+    /**
+     * @brief Plans for the robot against a Prediction with AATSIPP through the OMPL API, from a pose
+     * at rest at a cell centre at any time, and verifies every plan against that prediction.
+     *
+     * The planner sees the predicted trajectories as the scenario's obstacles and keeps the
+     * prediction's largest margin plus the tracking margin from them (its inflation). The plan is
+     * verified with verifyPlan() in the frame of its start (time shifted by the start time, the
+     * predicted obstacles starting where they are predicted then); obstacles the prediction puts
+     * on top of each other at that time (the true ones may collide among themselves) are checked
+     * in separate groups, since a scenario's obstacles must start apart.
+     */
+    class Replanner
+    {
+    public:
+        /** @brief `known`: the grid, the robot and its goal; its obstacles are not used. */
+        Replanner(std::shared_ptr<const Scenario> known, const ReplannerOptions &options);
+
+        const ReplannerOptions &options() const { return options_; }
+        /** @brief A plan from (start, heading) at rest at time t0 to the goal, against `prediction`. */
+        PlanAttempt plan(const Prediction &prediction, Cell start, double heading, double t0) const;
+
+    private:
+        std::shared_ptr<const Scenario> known_;
+        ReplannerOptions options_;
+    };
+
+    /**
+     * @brief The prediction from time t0 on, as a scenario whose t = 0 is t0, for verifyPlan():
+     * obstacles `which` of the prediction, each starting at its predicted position at t0.
+     */
+    Scenario predictionFrom(const Scenario &known, const Prediction &prediction, const std::vector<std::size_t> &which, double t0);
+    /** @brief The plan with every time shifted by -t0. */
+    Plan shiftPlan(const Plan &plan, double t0);
+}
+
+#endif

@@ -1,0 +1,450 @@
+#include "online/OnlineExecutor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "control/CollisionCheck.h"
+#include "control/SegmentReference.h"
+#include "control/Tracker.h"
+#include "control/TrackingErrorBound.h"
+#include "ompl_aatsipp/ControlAdapter.h"
+#include "ompl_aatsipp/MotionTiming.h"
+
+namespace ompl_aatsipp::online
+{
+    namespace
+    {
+        constexpr double kTimeSlack = 1e-9;  // s
+        constexpr double kRestSpeed = 0.05;  // m/s: slower counts as at rest when a collision is classified
+
+        bool samePlace(const TimedPose &a, const TimedPose &b)
+        {
+            return std::hypot(a.x - b.x, a.y - b.y) < 1e-9;
+        }
+
+        /** The robot's planned centre along the active plan at time t (the controller's reference from planned poses). */
+        class PlannedMotion
+        {
+        public:
+            PlannedMotion(const std::vector<TimedPose> &plan, const control::TrackerParams &params) : plan_(plan), params_(params) {}
+
+            Point2 at(double t)
+            {
+                if (t <= plan_.front().t)
+                    return {plan_.front().x, plan_.front().y};
+                if (t >= plan_.back().t)
+                    return {plan_.back().x, plan_.back().y};
+                while (j_ + 1 < plan_.size() && plan_[j_ + 1].t < t)
+                    ++j_;
+                const TimedPose &a = plan_[j_], &b = plan_[j_ + 1];
+                if (samePlace(a, b) || !(b.t > a.t))
+                    return {b.x, b.y};
+                if (ref_ != j_ || !reference_)
+                {
+                    reference_.emplace(a.t, b.t, Eigen::Vector3d(a.x, a.y, 0.0), Eigen::Vector3d(b.x, b.y, 0.0), params_);
+                    ref_ = j_;
+                }
+                const control::MotionState s = reference_->evaluate(t);
+                return {s.position.x(), s.position.y()};
+            }
+
+        private:
+            const std::vector<TimedPose> &plan_;
+            control::TrackerParams params_;
+            std::size_t j_ = 0, ref_ = 0;
+            std::optional<control::SegmentReference> reference_;
+        };
+
+        struct Conflict
+        {
+            double time;
+            std::size_t obstacle;
+        };
+
+        /**
+         * The first time in [now, until] at which the plan's clearance to a predicted obstacle (less
+         * radii and tracking margin) falls below the prediction's margin at that lookahead; obstacles
+         * the plan was allowed to pass within its inflation (waived) are held to contact only.
+         */
+        std::optional<Conflict> firstConflict(const std::vector<TimedPose> &plan, double now, double until, const Prediction &p,
+                                              const std::vector<std::size_t> &waived, double robotRadius, double trackingMargin,
+                                              const control::TrackerParams &params, double step)
+        {
+            PlannedMotion motion(plan, params);
+            const std::size_t n = p.obstacles().size();
+            std::vector<char> isWaived(n, 0);
+            for (std::size_t w : waived)
+                if (w < n)
+                    isWaived[w] = 1;
+            const std::size_t steps = static_cast<std::size_t>(std::ceil((until - now) / step - 1e-9));
+            for (std::size_t k = 0; k <= steps; ++k)
+            {
+                const double t = std::min(until, now + step * static_cast<double>(k));
+                const Point2 r = motion.at(t);
+                const double margin = p.margin(t - now);
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    const Point2 o = p.position(i, t);
+                    const double clearance = std::hypot(r.x - o.x, r.y - o.y) - robotRadius - p.obstacles()[i].radius - trackingMargin;
+                    if (clearance < (isWaived[i] ? 0.0 : margin) - 1e-9)
+                        return Conflict{t, i};
+                }
+            }
+            return std::nullopt;
+        }
+
+        /**
+         * The first cell centre strictly inside the translation a -> b (on its line) at which the
+         * robot can still come to rest at time t: the rest-to-rest move a -> c has not begun its
+         * deceleration by t, so until then it commands what a -> b does. None for a wait, a turn,
+         * a move timed otherwise or a line through no cell centre.
+         */
+        std::optional<TimedPose> brakingStop(const TimedPose &a, const TimedPose &b, double t, const Grid &grid,
+                                             const MotionTiming &timing)
+        {
+            const double L = std::hypot(b.x - a.x, b.y - a.y);
+            if (L < 1e-9 || std::abs(b.t - a.t - timing.moveDuration(L)) > 1e-6)
+                return std::nullopt;
+            const Cell ca = grid.cellAt({a.x, a.y}), cb = grid.cellAt({b.x, b.y});
+            const int g = std::gcd(std::abs(cb.col - ca.col), std::abs(cb.row - ca.row));
+            for (int k = 1; k < g; ++k)
+            {
+                const double f = static_cast<double>(k) / g;
+                const double l = f * L;
+                const MotionTiming::Phases ph = timing.phases(l);
+                const double end = a.t + timing.moveDuration(l);
+                if (l * timing.acceleration < timing.moveSpeed * timing.moveSpeed)
+                    continue;  // a shorter move would not reach the cruise speed: another reference
+                if (end - ph.rampTime >= t - kTimeSlack)
+                    return TimedPose{end, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw};
+            }
+            return std::nullopt;
+        }
+
+        void mergeLimits(control::LimitUsage &total, const control::LimitUsage &l, std::size_t segmentOffset)
+        {
+            if (l.referenceMaxSpeed > total.referenceMaxSpeed)
+            {
+                total.referenceMaxSpeed = l.referenceMaxSpeed;
+                total.referenceMaxSpeedSegment = l.referenceMaxSpeedSegment + segmentOffset;
+            }
+            if (l.referenceMaxAcceleration > total.referenceMaxAcceleration)
+            {
+                total.referenceMaxAcceleration = l.referenceMaxAcceleration;
+                total.referenceMaxAccelerationSegment = l.referenceMaxAccelerationSegment + segmentOffset;
+            }
+            if (l.executedMaxSpeed > total.executedMaxSpeed)
+            {
+                total.executedMaxSpeed = l.executedMaxSpeed;
+                total.executedMaxSpeedTime = l.executedMaxSpeedTime;
+            }
+            if (l.executedMaxAcceleration > total.executedMaxAcceleration)
+            {
+                total.executedMaxAcceleration = l.executedMaxAcceleration;
+                total.executedMaxAccelerationTime = l.executedMaxAccelerationTime;
+            }
+            total.infeasibleSegments += l.infeasibleSegments;
+            total.referenceWithinLimits = total.referenceWithinLimits && l.referenceWithinLimits;
+            total.executedWithinLimits = total.executedWithinLimits && l.executedWithinLimits;
+        }
+
+        void summarizeDeviations(control::ExecutionReport &r)
+        {
+            double s1 = 0.0, s2 = 0.0;
+            r.maxDeviation1 = r.maxDeviation2 = r.maxYawDeviation1 = r.maxYawDeviation2 = 0.0;
+            for (const control::TrajectorySample &s : r.samples)
+            {
+                const double d1 = (s.executed.position.head<2>() - s.planned.head<2>()).norm();
+                const double d2 = (s.executed.position.head<2>() - s.reference.position.head<2>()).norm();
+                s1 += d1 * d1;
+                s2 += d2 * d2;
+                if (d1 > r.maxDeviation1)
+                {
+                    r.maxDeviation1 = d1;
+                    r.maxDeviation1Time = s.t;
+                }
+                if (d2 > r.maxDeviation2)
+                {
+                    r.maxDeviation2 = d2;
+                    r.maxDeviation2Time = s.t;
+                }
+                r.maxYawDeviation1 = std::max(r.maxYawDeviation1, std::abs(s.executed.position.z() - s.planned.z()));
+                r.maxYawDeviation2 = std::max(r.maxYawDeviation2, std::abs(s.executed.position.z() - s.reference.position.z()));
+            }
+            const double n = static_cast<double>(std::max<std::size_t>(r.samples.size(), 1));
+            r.rmse1 = std::sqrt(s1 / n);
+            r.rmse2 = std::sqrt(s2 / n);
+        }
+    }
+
+    void OnlineOptions::validate() const
+    {
+        tracker.validate();
+        integrator.validate();
+        auto require = [](bool ok, const std::string &field, const std::string &what, double v) {
+            if (!ok)
+                throw std::invalid_argument("OnlineOptions." + field + " must be " + what + ", got " + std::to_string(v));
+        };
+        require(planningTimeLimit > 0.0 && std::isfinite(planningTimeLimit), "planningTimeLimit", "finite and > 0 s",
+                planningTimeLimit);
+        require(std::isfinite(trackingMargin), "trackingMargin", "finite (< 0: the closed loop's bound)", trackingMargin);
+        require(monitorStep > 0.0 && std::isfinite(monitorStep), "monitorStep", "finite and > 0 s", monitorStep);
+        require(maxDuration > 0.0 && std::isfinite(maxDuration), "maxDuration", "finite and > 0 s", maxDuration);
+    }
+
+    OnlineExecutor::OnlineExecutor(std::shared_ptr<const Scenario> known, const OnlineOptions &options)
+      : known_(std::move(known)), options_(options)
+    {
+        if (!known_)
+            throw std::invalid_argument("OnlineExecutor: the scenario is null");
+        options_.validate();
+        trackingMargin_ = options_.trackingMargin >= 0.0 ? options_.trackingMargin
+                                                          : control::worstCaseTrackingErrorBound(options_.tracker) + 1e-3;
+    }
+
+    OnlineResult OnlineExecutor::run(World &world, Sensor &sensor, Predictor &predictor) const
+    {
+        const Scenario &known = *known_;
+        const Grid &grid = known.grid;
+        ReplannerOptions ro;
+        ro.acceleration = options_.tracker.aMax;
+        ro.trackingMargin = trackingMargin_;
+        ro.timeLimit = options_.planningTimeLimit;
+        const Replanner replanner(known_, ro);
+        const control::Tracker tracker(options_.tracker, options_.integrator);
+        const double period = sensor.period();
+        const double robotRadius = known.robot.radius;
+
+        OnlineResult result;
+        std::size_t tick = 0;
+        Prediction prediction;
+        // Reads the sensor up to time t; returns the prediction of the last reading.
+        auto readUntil = [&](double t) -> bool {
+            bool any = false;
+            while (sensor.tickTime(tick) <= t + kTimeSlack)
+            {
+                const double ts = sensor.tickTime(tick++);
+                predictor.update(sensor.observe(ts));
+                prediction = predictor.predict(ts);
+                any = true;
+            }
+            return any;
+        };
+
+        std::vector<TimedPose> active;  // the plan from the current action's start on
+        std::vector<std::size_t> waived;
+        bool needPlan = false;
+        std::optional<double> lastStart;  // start time of the last replan
+        const MotionTiming timing{known.robot.moveSpeed, known.robot.rotationSpeed, options_.tracker.aMax};
+        auto callPlanner = [&](ReplanReason reason, double seen, double conflictTime, Cell cell, double yaw,
+                               double t0) -> std::optional<Plan> {
+            const PlanAttempt a = replanner.plan(prediction, cell, yaw, t0);
+            ReplanRecord rec;
+            rec.time = seen;
+            rec.startTime = t0;
+            rec.reason = reason;
+            rec.conflictTime = conflictTime;
+            rec.latency = a.latency;
+            rec.verifyTime = a.verifyTime;
+            rec.solved = a.plan.has_value();
+            rec.verified = a.verified;
+            rec.verification = a.plan ? a.verification : a.status;
+            rec.arrival = a.plan ? a.plan->cost() : 0.0;
+            rec.margin = a.inflate;
+            result.plans.push_back(rec);
+            if (a.plan)
+                waived = a.waived;
+            return a.plan;
+        };
+
+        readUntil(0.0);
+        {
+            const std::optional<Plan> first = callPlanner(ReplanReason::Initial, 0.0, 0.0, known.robot.start, known.robot.startHeading, 0.0);
+            if (first)
+                active = first->waypoints;
+            else
+            {
+                const Point2 s = known.startPoint();
+                active = {{0.0, s.x, s.y, known.robot.startHeading}};
+                needPlan = true;
+            }
+        }
+        result.executed.waypoints.push_back(active.front());
+        const Point2 goal = known.goalPoint();
+        control::ExecutionReport &report = result.execution;
+        report.limits.vMax = options_.tracker.vMax;
+        report.limits.aMax = options_.tracker.aMax;
+        std::size_t actionIndex = 0;
+
+        while (world.time() < options_.maxDuration - kTimeSlack)
+        {
+            if (active.size() < 2)
+            {
+                const TimedPose here = active.front();
+                const Cell cell = grid.cellAt({here.x, here.y});
+                if (!needPlan && cell == known.robot.goal)
+                {
+                    result.arrived = true;
+                    break;
+                }
+                // No plan: try again from the cell, else wait a sensor period there.
+                readUntil(here.t);
+                const std::optional<Plan> p = callPlanner(ReplanReason::Retry, here.t, 0.0, cell, here.yaw, here.t);
+                if (p && p->waypoints.size() >= 1)
+                {
+                    active = p->waypoints;
+                    needPlan = false;
+                    if (active.size() < 2)
+                        continue;
+                }
+                else
+                {
+                    TimedPose wait = here;
+                    wait.t = here.t + period;
+                    active = {here, wait};
+                }
+            }
+            const TimedPose a = active[0];
+            TimedPose b = active[1];
+            if (!(b.t > a.t + kTimeSlack))
+            {
+                active.erase(active.begin());
+                continue;
+            }
+            const bool waiting = samePlace(a, b) && std::abs(std::remainder(a.yaw - b.yaw, 6.283185307179586)) < 1e-9;
+
+            // Readings during the action: check the plan against each new prediction.
+            bool cut = false;
+            while (!cut && sensor.tickTime(tick) <= b.t + kTimeSlack)
+            {
+                const double ts = sensor.tickTime(tick);
+                readUntil(ts);
+                const double until = std::max(ts + prediction.horizon(), b.t);
+                const std::optional<Conflict> c = firstConflict(active, ts, until, prediction, waived, robotRadius,
+                                                                trackingMargin_, options_.tracker, options_.monitorStep);
+                if (!c)
+                    continue;
+                ++result.rechecks;
+                if (waiting && c->time <= b.t + kTimeSlack)
+                {
+                    // At rest at a cell: replan from here, now.
+                    const Cell cell = grid.cellAt({a.x, a.y});
+                    const std::optional<Plan> p = callPlanner(ReplanReason::WaitUnsafe, ts, c->time, cell, a.yaw, ts);
+                    b.t = ts;
+                    cut = true;
+                    if (p)
+                    {
+                        active = {a};
+                        active.insert(active.end(), p->waypoints.begin(), p->waypoints.end());
+                        active[1].t = ts;
+                    }
+                    else
+                    {
+                        active = {a, b};
+                        needPlan = true;
+                    }
+                }
+                else
+                {
+                    // A translation can stop at a cell centre on its line that it has not begun to
+                    // brake for: the shorter rest-to-rest move follows the same reference until then.
+                    const std::optional<TimedPose> stop = brakingStop(a, b, ts, grid, timing);
+                    const bool inAction = c->time <= b.t + kTimeSlack;
+                    const TimedPose end = stop ? *stop : b;
+                    if (!stop && inAction && lastStart && std::abs(*lastStart - b.t) < kTimeSlack)
+                        continue;  // already replanned from this action's end, which cannot be changed
+                    const ReplanReason why = stop ? ReplanReason::BrakingStop
+                                                  : inAction ? ReplanReason::ActionUnsafe : ReplanReason::ConflictAhead;
+                    const std::optional<Plan> p = callPlanner(why, ts, c->time, grid.cellAt({end.x, end.y}), end.yaw, end.t);
+                    lastStart = end.t;
+                    active.resize(1);
+                    active.push_back(end);
+                    if (p)
+                        active.insert(active.end(), p->waypoints.begin() + 1, p->waypoints.end());
+                    else
+                        needPlan = true;
+                    b = end;
+                }
+            }
+
+            // The tracker carries the action out from the robot's true state.
+            control::PlannedPath action = {{a.t, a.x, a.y, a.yaw}, {b.t, b.x, b.y, b.yaw}};
+            control::ExecutionReport piece = tracker.execute(action, world.robotState());
+            for (control::TrajectorySample &s : piece.samples)
+                s.segment = actionIndex;
+            for (control::SegmentSummary &s : piece.segments)
+            {
+                s.index = actionIndex;
+                report.segments.push_back(s);
+            }
+            mergeLimits(report.limits, piece.limits, report.segments.size() - piece.segments.size());
+            world.advanceRobot(piece.samples);
+            result.executed.waypoints.push_back(b);
+            ++actionIndex;
+            active.erase(active.begin());
+            active.front() = b;
+            if (active.size() < 2 && !needPlan && std::hypot(b.x - goal.x, b.y - goal.y) < 1e-6)
+            {
+                result.arrived = true;
+                break;
+            }
+        }
+        result.arrival = world.time();
+
+        report.samples = world.robotMotion();
+        summarizeDeviations(report);
+        const ScenarioWorkspace truth(world.truth(), robotRadius);
+        report.collision = control::checkCollisions(report.samples, truth);
+        report.success = report.collision->collisionFree();
+        result.success = result.arrived && report.success;
+
+        std::vector<double> latencies;
+        for (std::size_t k = 1; k < result.plans.size(); ++k)
+            latencies.push_back(result.plans[k].latency);
+        result.latency = latencyStats(latencies);
+
+        for (const control::CollisionRecord &c : report.collision->collisions)
+        {
+            if (c.kind != control::CollisionKind::Dynamic)
+                continue;
+            Failure f;
+            f.obstacleId = c.obstacleId;
+            f.time = c.startTime;
+            f.depth = c.depth;
+            f.kind = FailureKind::Moving;
+            // The robot's speed when the contact began, and since when it had been at rest.
+            std::size_t k = 0;
+            while (k + 1 < report.samples.size() && report.samples[k + 1].t <= c.startTime)
+                ++k;
+            const auto speed = [&](std::size_t j) { return report.samples[j].executed.velocity.head<2>().norm(); };
+            if (!report.samples.empty() && speed(k) < kRestSpeed)
+            {
+                f.kind = FailureKind::AtRest;
+                std::size_t r = k;
+                while (r > 0 && speed(r - 1) < kRestSpeed)
+                    --r;
+                if (options_.classifyFailures)
+                {
+                    const control::TrajectorySample &s = report.samples[r];
+                    const Cell cell = grid.cellAt({s.executed.position.x(), s.executed.position.y()});
+                    const Point2 centre = grid.center(cell);
+                    // A planner that knows the true motion, from where the robot came to rest.
+                    const Prediction oracle(s.t, world.truth()->obstacles, {}, 0.0, 0.0, 1.0);
+                    ReplannerOptions oo = ro;
+                    const Replanner truthPlanner(known_, oo);
+                    const bool atCentre = std::hypot(centre.x - s.executed.position.x(), centre.y - s.executed.position.y()) < 0.05;
+                    const PlanAttempt escape = atCentre ? truthPlanner.plan(oracle, cell, s.executed.position.z(), s.t) : PlanAttempt{};
+                    if (atCentre && !escape.plan)
+                        f.kind = FailureKind::Unavoidable;
+                }
+            }
+            result.failures.push_back(f);
+        }
+        return result;
+    }
+}

@@ -1,0 +1,179 @@
+#include "online/Replanner.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/TimeAugmentedStateSpace.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_aatsipp::online
+{
+    namespace
+    {
+        double seconds(std::chrono::steady_clock::time_point since)
+        {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+        }
+    }
+
+    Scenario predictionFrom(const Scenario &known, const Prediction &prediction, const std::vector<std::size_t> &which, double t0)
+    {
+        Scenario s;
+        s.name = known.name;
+        s.grid = known.grid;
+        s.robot = known.robot;
+        s.settings = known.settings;
+        for (std::size_t i : which)
+        {
+            const DynamicObstacle &o = prediction.obstacles().at(i);
+            DynamicObstacle shifted;
+            shifted.id = o.id;
+            shifted.radius = o.radius;
+            const TimedPose first = o.at(t0);
+            shifted.waypoints.push_back({0.0, first.x, first.y, first.yaw});
+            for (const TimedPose &w : o.waypoints)
+                if (w.t > t0)
+                    shifted.waypoints.push_back({w.t - t0, w.x, w.y, w.yaw});
+            s.obstacles.push_back(std::move(shifted));
+        }
+        return s;
+    }
+
+    Plan shiftPlan(const Plan &plan, double t0)
+    {
+        Plan out = plan;
+        for (TimedPose &w : out.waypoints)
+            w.t -= t0;
+        return out;
+    }
+
+    Replanner::Replanner(std::shared_ptr<const Scenario> known, const ReplannerOptions &options)
+      : known_(std::move(known)), options_(options)
+    {
+        if (!known_)
+            throw std::invalid_argument("Replanner: the scenario is null");
+        if (!(options.acceleration > 0.0 && std::isfinite(options.acceleration)))
+            throw std::invalid_argument("ReplannerOptions.acceleration must be finite and > 0 m/s^2, got " +
+                                        std::to_string(options.acceleration));
+        if (!(options.trackingMargin >= 0.0 && std::isfinite(options.trackingMargin)))
+            throw std::invalid_argument("ReplannerOptions.trackingMargin must be finite and >= 0 m, got " +
+                                        std::to_string(options.trackingMargin));
+        if (!(options.timeLimit > 0.0 && std::isfinite(options.timeLimit)))
+            throw std::invalid_argument("ReplannerOptions.timeLimit must be finite and > 0 s, got " + std::to_string(options.timeLimit));
+    }
+
+    PlanAttempt Replanner::plan(const Prediction &prediction, Cell start, double heading, double t0) const
+    {
+        PlanAttempt out;
+        out.inflate = options_.trackingMargin + prediction.maxMargin();
+        const auto begin = std::chrono::steady_clock::now();
+
+        auto scenario = std::make_shared<Scenario>();
+        scenario->name = known_->name;
+        scenario->grid = known_->grid;
+        scenario->robot = known_->robot;
+        scenario->robot.start = start;
+        scenario->robot.startHeading = heading;
+        scenario->settings = known_->settings;
+        scenario->obstacles = prediction.obstacles();
+        ob::SpaceInformationPtr si;
+        try
+        {
+            si = createSpaceInformation(scenario);
+        }
+        catch (const std::exception &e)
+        {
+            out.status = std::string("invalid prediction: ") + e.what();
+            out.latency = seconds(begin);
+            return out;
+        }
+        auto pdef = createProblemDefinition(si);
+        pdef->clearStartStates();
+        ob::ScopedState<> st(si);
+        const Point2 p = scenario->grid.center(start);
+        st->as<TimeAugmentedStateSpace::StateType>()->set(p.x, p.y, heading, t0);
+        pdef->addStartState(st);
+        AATSIPP planner(si);
+        planner.applySettings(scenario->settings);
+        planner.setAcceleration(options_.acceleration);
+        planner.setInflate(out.inflate);
+        planner.setProblemDefinition(pdef);
+        planner.setup();
+        const ob::PlannerStatus status = planner.solve(options_.timeLimit);
+        out.status = status.asString();
+        out.latency = seconds(begin);
+        if (status != ob::PlannerStatus::EXACT_SOLUTION)
+            return out;
+        out.plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
+        out.waived = planner.getWaivedObstacles();
+
+        // Verified in the frame of its start, obstacles in groups that start apart.
+        const auto vbegin = std::chrono::steady_clock::now();
+        const std::size_t n = prediction.obstacles().size();
+        std::vector<std::vector<std::size_t>> groups;
+        std::vector<Point2> at(n);
+        for (std::size_t i = 0; i < n; ++i)
+            at[i] = prediction.position(i, t0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double ri = prediction.obstacles()[i].radius;
+            bool placed = false;
+            for (std::vector<std::size_t> &g : groups)
+            {
+                bool apart = true;
+                for (std::size_t j : g)
+                    if (std::hypot(at[i].x - at[j].x, at[i].y - at[j].y) < ri + prediction.obstacles()[j].radius - 1e-9)
+                    {
+                        apart = false;
+                        break;
+                    }
+                if (apart)
+                {
+                    g.push_back(i);
+                    placed = true;
+                    break;
+                }
+            }
+            if (!placed)
+                groups.push_back({i});
+        }
+        if (groups.empty())
+            groups.emplace_back();
+        VerifierOptions vo;
+        vo.acceleration = options_.acceleration;
+        vo.instantaneousTurns = !scenario->settings.planForTurns;
+        // Waived obstacles are held to contact only; the rest to the plan's inflation.
+        vo.inflate = out.waived.empty() ? out.inflate : 0.0;
+        const Plan shifted = shiftPlan(*out.plan, t0);
+        out.verified = true;
+        try
+        {
+            for (const std::vector<std::size_t> &g : groups)
+            {
+                Scenario s = predictionFrom(*scenario, prediction, g, t0);
+                const VerificationReport v = verifyPlan(s, shifted, vo);
+                if (!v.valid)
+                {
+                    out.verified = false;
+                    out.verification = v.violations.empty() ? "invalid" : v.violations.front();
+                    break;
+                }
+            }
+        }
+        catch (const std::exception &e)
+        {
+            out.verified = false;
+            out.verification = std::string("not checked: ") + e.what();
+        }
+        out.verifyTime = seconds(vbegin);
+        return out;
+    }
+}

@@ -1,0 +1,107 @@
+#include "online/World.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "control/Tracker.h"
+#include "Random.h"
+
+namespace ompl_aatsipp::online
+{
+    World::World(std::shared_ptr<const Scenario> known, const WorldOptions &options) : options_(options)
+    {
+        if (!known)
+            throw std::invalid_argument("World: the scenario is null");
+        if (!(options.obstacleSampleStep > 0.0 && std::isfinite(options.obstacleSampleStep)))
+            throw std::invalid_argument("WorldOptions.obstacleSampleStep must be finite and > 0, got " +
+                                        std::to_string(options.obstacleSampleStep));
+        const Disturbance &d = options.disturbance;
+        if (!(d.value >= 0.0 && std::isfinite(d.value)) || (d.kind == DisturbanceKind::Speed && d.value >= 1.0))
+            throw std::invalid_argument("WorldOptions.disturbance " + d.str() + ": value out of range");
+
+        detail::Random rng(detail::deriveSeed(options.seed, 1));
+        auto truth = std::make_shared<Scenario>(*known);
+        delays_.assign(truth->obstacles.size(), 0.0);
+        factors_.assign(truth->obstacles.size(), 1.0);
+        control::TrackerParams tp = options.obstacleTracker;
+        tp.feedForward = false;
+        control::IntegratorParams ip;
+        ip.sampleStep = options.obstacleSampleStep;
+        const control::Tracker obstacleTracker(tp, ip);
+        for (std::size_t i = 0; i < truth->obstacles.size(); ++i)
+        {
+            DynamicObstacle &o = truth->obstacles[i];
+            switch (d.kind)
+            {
+                case DisturbanceKind::None:
+                case DisturbanceKind::Noise:
+                    break;
+                case DisturbanceKind::Delay:
+                {
+                    delays_[i] = rng.uniform(0.0, d.value);
+                    if (delays_[i] > 0.0 && !o.waypoints.empty())
+                    {
+                        for (TimedPose &w : o.waypoints)
+                            w.t += delays_[i];
+                        TimedPose first = o.waypoints.front();
+                        first.t = 0.0;
+                        o.waypoints.insert(o.waypoints.begin(), first);
+                    }
+                    break;
+                }
+                case DisturbanceKind::Speed:
+                    factors_[i] = rng.uniform(1.0 - d.value, 1.0 + d.value);
+                    for (TimedPose &w : o.waypoints)
+                        w.t /= factors_[i];
+                    break;
+                case DisturbanceKind::Executed:
+                {
+                    if (o.waypoints.size() < 2)
+                        break;
+                    control::PlannedPath path;
+                    for (const TimedPose &w : o.waypoints)
+                        path.push_back({w.t, w.x, w.y, w.yaw});
+                    const control::ExecutionReport r = obstacleTracker.execute(path);
+                    o.waypoints.clear();
+                    for (const control::TrajectorySample &s : r.samples)
+                        o.waypoints.push_back({s.t, s.executed.position.x(), s.executed.position.y(), s.executed.position.z()});
+                    break;
+                }
+            }
+        }
+        const Point2 start = truth->startPoint();
+        robotStart_ = start;
+        if (d.kind == DisturbanceKind::Noise)
+        {
+            double dx = 0.0, dy = 0.0;
+            rng.inDisk(d.value, dx, dy);
+            robotStart_ = {start.x + dx, start.y + dy};
+        }
+        robotState_.position = {robotStart_.x, robotStart_.y, truth->robot.startHeading};
+        truth_ = std::move(truth);
+    }
+
+    Point2 World::obstaclePosition(std::size_t i, double t) const
+    {
+        const TimedPose p = truth_->obstacles.at(i).at(t);
+        return {p.x, p.y};
+    }
+
+    void World::advanceRobot(const std::vector<control::TrajectorySample> &motion)
+    {
+        if (motion.empty())
+            return;
+        if (std::abs(motion.front().t - time_) > 1e-9)
+            throw std::invalid_argument("World::advanceRobot: motion starts at t = " + std::to_string(motion.front().t) +
+                                        " s, the world is at t = " + std::to_string(time_) + " s");
+        for (std::size_t k = 1; k < motion.size(); ++k)
+            if (!(motion[k].t > motion[k - 1].t))
+                throw std::invalid_argument("World::advanceRobot: sample " + std::to_string(k) + " does not advance in time");
+        if (!motion_.empty())
+            motion_.pop_back();  // the boundary sample belongs to the segment that starts there
+        motion_.insert(motion_.end(), motion.begin(), motion.end());
+        robotState_ = motion.back().executed;
+        time_ = motion.back().t;
+    }
+}

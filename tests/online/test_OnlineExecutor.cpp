@@ -1,0 +1,171 @@
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "OnlineFixtures.h"
+#include "control/Tracker.h"
+#include "online/OnlineExecutor.h"
+#include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/ControlAdapter.h"
+#include "ompl_aatsipp/ScenarioSetup.h"
+
+using namespace ompl_aatsipp;
+using namespace ompl_aatsipp::online;
+
+namespace
+{
+    struct LoopRun
+    {
+        std::unique_ptr<World> world;
+        OnlineResult result;
+    };
+
+    OnlineOptions loopOptions(double aMax = 5.0)
+    {
+        OnlineOptions o;
+        o.tracker.aMax = aMax;
+        o.tracker.feedForward = true;
+        o.maxDuration = 60.0;
+        return o;
+    }
+
+    LoopRun runLoop(const std::shared_ptr<const Scenario> &known, const std::string &disturbance, std::uint64_t seed,
+                const PredictorOptions &po = PredictorOptions{}, const OnlineOptions &oo = loopOptions())
+    {
+        LoopRun r;
+        WorldOptions wo;
+        wo.disturbance = parseDisturbance(disturbance);
+        wo.seed = seed;
+        wo.obstacleTracker = oo.tracker;
+        r.world = std::make_unique<World>(known, wo);
+        SensorOptions so;
+        so.seed = seed;
+        so.noise = wo.disturbance.kind == DisturbanceKind::Noise ? wo.disturbance.value : 0.0;
+        Sensor sensor(*r.world, so);
+        Predictor predictor(known->obstacles, po);
+        r.result = OnlineExecutor(known, oo).run(*r.world, sensor, predictor);
+        return r;
+    }
+
+    /** The open-loop tracking-aware plan: acceleration = a_max, inflate = the bound (0 with feed-forward) + 1 mm. */
+    Plan nominalPlan(const std::shared_ptr<const Scenario> &s, double aMax)
+    {
+        auto si = createSpaceInformation(s);
+        auto pdef = createProblemDefinition(si);
+        AATSIPP planner(si);
+        planner.applySettings(s->settings);
+        planner.setAcceleration(aMax);
+        planner.setInflate(1e-3);
+        planner.setProblemDefinition(pdef);
+        planner.setup();
+        EXPECT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        return toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+    }
+
+    class OnlineExecutorTest : public ::testing::Test
+    {
+    protected:
+        void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+        std::shared_ptr<const Scenario> room = std::make_shared<const Scenario>(test::crossingRoom());
+    };
+}
+
+TEST_F(OnlineExecutorTest, WithoutDisturbanceItReproducesTheNominalTrackingAwareExecution)
+{
+    const Plan nominal = nominalPlan(room, 5.0);
+    control::TrackerParams tp = loopOptions().tracker;
+    const control::ExecutionReport open = control::Tracker(tp).execute(toPlannedPath(nominal), nullptr);
+
+    const LoopRun r = runLoop(room, "none", 1, PredictorOptions::exact());
+    ASSERT_TRUE(r.result.arrived);
+    EXPECT_TRUE(r.result.success);
+    EXPECT_EQ(r.result.replans(), 0u);
+    ASSERT_EQ(r.result.executed.waypoints.size(), nominal.waypoints.size());
+    for (std::size_t k = 0; k < nominal.waypoints.size(); ++k)
+    {
+        EXPECT_NEAR(r.result.executed.waypoints[k].t, nominal.waypoints[k].t, 1e-9);
+        EXPECT_NEAR(r.result.executed.waypoints[k].x, nominal.waypoints[k].x, 1e-9);
+        EXPECT_NEAR(r.result.executed.waypoints[k].y, nominal.waypoints[k].y, 1e-9);
+    }
+    const auto &a = r.result.execution.samples, &b = open.samples;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k)
+    {
+        EXPECT_NEAR(a[k].t, b[k].t, 1e-12);
+        EXPECT_NEAR((a[k].executed.position - b[k].executed.position).norm(), 0.0, 1e-9) << "sample " << k;
+    }
+    EXPECT_NEAR(r.result.arrival, nominal.cost(), 1e-9);
+    // The default belief, with its margin, also arrives collision-free without replanning.
+    const LoopRun d = runLoop(room, "none", 1);
+    EXPECT_TRUE(d.result.success);
+    EXPECT_EQ(d.result.replans(), 0u);
+}
+
+TEST_F(OnlineExecutorTest, ADelayThatMakesTheNominalPlanCollideIsReplannedAround)
+{
+    const Plan nominal = nominalPlan(room, 5.0);
+    // The first seed whose delay puts the crossing obstacle into the nominal plan's way.
+    std::uint64_t seed = 0;
+    for (std::uint64_t s = 1; s <= 40 && seed == 0; ++s)
+    {
+        WorldOptions wo;
+        wo.disturbance = parseDisturbance("delay:3");
+        wo.seed = s;
+        const World w(room, wo);
+        const ScenarioWorkspace truth(w.truth());
+        control::TrackerParams tp = loopOptions().tracker;
+        if (!control::Tracker(tp).execute(toPlannedPath(nominal), &truth).success)
+            seed = s;
+    }
+    ASSERT_NE(seed, 0u) << "no delay of the first 40 seeds makes the nominal plan collide";
+
+    const LoopRun r = runLoop(room, "delay:3", seed);
+    ASSERT_TRUE(r.result.arrived);
+    EXPECT_TRUE(r.result.success) << r.result.execution.collision->collisions.size() << " collisions";
+    EXPECT_GE(r.result.replans(), 1u);
+    EXPECT_TRUE(r.result.allVerified());
+    for (const ReplanRecord &p : r.result.plans)
+    {
+        EXPECT_TRUE(p.solved);
+        EXPECT_TRUE(p.verified) << p.verification;
+    }
+    EXPECT_TRUE(r.result.execution.limits.referenceWithinLimits);
+    EXPECT_TRUE(r.result.execution.limits.executedWithinLimits);
+    EXPECT_LE(r.result.execution.limits.executedMaxSpeed, 1.0 + 1e-6);
+    EXPECT_LE(r.result.execution.limits.executedMaxAcceleration, 5.0 + 1e-6);
+    EXPECT_GT(r.result.arrival, nominal.cost());  // it had to wait for the late obstacle
+    EXPECT_GT(r.result.latency.max, 0.0);
+    EXPECT_LE(r.result.latency.p50, r.result.latency.p99);
+    EXPECT_LE(r.result.latency.p99, r.result.latency.max);
+}
+
+TEST_F(OnlineExecutorTest, EveryDisturbanceStaysWithinTheLimits)
+{
+    for (const char *d : {"executed", "delay:1", "speed:0.2", "noise:0.05"})
+    {
+        const LoopRun r = runLoop(room, d, 3);
+        EXPECT_TRUE(r.result.arrived) << d;
+        EXPECT_TRUE(r.result.success) << d;
+        EXPECT_TRUE(r.result.allVerified()) << d;
+        EXPECT_TRUE(r.result.execution.limits.referenceWithinLimits) << d;
+        EXPECT_TRUE(r.result.execution.limits.executedWithinLimits) << d;
+    }
+}
+
+TEST_F(OnlineExecutorTest, ASeedReproducesTheRunExactly)
+{
+    const LoopRun a = runLoop(room, "noise:0.05", 21), b = runLoop(room, "noise:0.05", 21), c = runLoop(room, "noise:0.05", 22);
+    ASSERT_EQ(a.result.execution.samples.size(), b.result.execution.samples.size());
+    for (std::size_t k = 0; k < a.result.execution.samples.size(); ++k)
+        ASSERT_EQ(a.result.execution.samples[k].executed.position, b.result.execution.samples[k].executed.position);
+    ASSERT_EQ(a.result.plans.size(), b.result.plans.size());
+    for (std::size_t k = 0; k < a.result.plans.size(); ++k)
+    {
+        EXPECT_EQ(a.result.plans[k].startTime, b.result.plans[k].startTime);
+        EXPECT_EQ(a.result.plans[k].arrival, b.result.plans[k].arrival);
+    }
+    EXPECT_NE(a.result.execution.samples.front().executed.position, c.result.execution.samples.front().executed.position);
+}
