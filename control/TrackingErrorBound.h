@@ -19,6 +19,24 @@ namespace ompl_aatsipp::control
 
     /** @brief The bound's maximum over every cruise time (every translation length) at v = params.vMax. */
     double worstCaseTrackingErrorBound(const TrackerParams &params);
+
+    /** @brief What the planner needs to make its plan the closed loop's own reference. */
+    struct TrackingAwarePlanning
+    {
+        double acceleration = 0.0;  ///< m/s^2, the planner's acceleration-aware timing: the controller's a_max
+        double inflate = 0.0;       ///< m, clearance from dynamic obstacles: the closed loop's error bound plus a margin
+    };
+
+    /// m, added to the error bound for the integrator's step and rounding.
+    inline constexpr double kTrackingAwareMargin = 1e-3;
+
+    /**
+     * @brief Tracking-aware planning for a controller: acceleration = params.aMax, so that every
+     * action is timed as the controller commands it, and inflate = worstCaseTrackingErrorBound()
+     * + kTrackingAwareMargin, so that the executed robot stays within the planned clearance (the
+     * bound is 0 with feed-forward, leaving the margin alone). Validates params.
+     */
+    TrackingAwarePlanning trackingAwarePlanning(const TrackerParams &params);
 }
 
 #endif

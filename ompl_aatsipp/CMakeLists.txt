@@ -13,6 +13,7 @@ add_library(ompl_aatsipp
   src/SippSearch.cpp
   src/GoalDistance.cpp
   src/AATSIPP.cpp
+  src/PlanScenario.cpp
   src/PrioritizedPlanner.cpp
   src/InstanceGenerator.cpp
   src/ControlAdapter.cpp

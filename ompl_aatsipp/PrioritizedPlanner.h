@@ -80,6 +80,10 @@ namespace ompl_aatsipp
         bool timedOut = false;
         double runtime = 0.0;            ///< s
         bool allSolved() const { return solved == plans.size(); }
+        /** @brief Sum of the arrival times of the robots with a plan, s (0 with none). */
+        double sumOfCosts() const;
+        /** @brief Latest arrival time of the robots with a plan, s (0 with none). */
+        double makespan() const;
     };
 
     /**

@@ -119,6 +119,18 @@ namespace ompl_aatsipp
         double inflate = 0.0;      ///< m, extra clearance required from dynamic obstacles
     };
 
+    /** @brief Settings that replace a scenario's (or an instance's) own for one query; an empty field keeps theirs. */
+    struct PlannerSettingsOverrides
+    {
+        std::optional<bool> anyAngle;
+        std::optional<bool> planForTurns;
+        std::optional<int> connectedness;
+        std::optional<double> inflate;  ///< m
+
+        /** @brief `base` with every given field replaced. */
+        PlannerSettings over(PlannerSettings base) const;
+    };
+
     /** @brief Everything a query needs: grid, robot, dynamic obstacles and suggested planner settings. */
     struct Scenario
     {
@@ -146,6 +158,15 @@ namespace ompl_aatsipp
         std::vector<TimedPose> waypoints;
         /** @brief Arrival time at the goal (time of the last waypoint). */
         double cost() const { return waypoints.empty() ? 0.0 : waypoints.back().t; }
+        /** @brief Pose at time t, linear between waypoints and clamped to the first and last (as DynamicObstacle::at). */
+        TimedPose at(double t) const;
+        /**
+         * @brief The section [waypoints[k - 1], waypoints[k]] that holds time t, as its end index k:
+         * the first k >= 1 with t <= waypoints[k].t, so a time two sections share belongs to the
+         * earlier one. 0 at or before the first waypoint's time (and with fewer than two
+         * waypoints), waypoints.size() after the last one's.
+         */
+        std::size_t sectionAt(double t) const;
     };
 
     /** @brief Heading difference in [0, pi]. */

@@ -13,20 +13,18 @@
 #include <random>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
 #include "control/Tracker.h"
 #include "control/TrackingErrorBound.h"
-#include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/ControlAdapter.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
+#include "ompl_aatsipp/PlanScenario.h"
 #include "ompl_aatsipp/PlanVerifier.h"
-#include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/render/ProgressBar.h"
 
 namespace ctl = ompl_aatsipp::control;
 using namespace ompl_aatsipp;
@@ -65,29 +63,6 @@ namespace
         std::vector<Collision> collisions;
     };
 
-    // Position on a piecewise-linear plan at time t, and whether the plan is at rest there.
-    TimedPose planAt(const Plan &p, double t, bool *atRest = nullptr, double *heading = nullptr)
-    {
-        const auto &w = p.waypoints;
-        if (t <= w.front().t || w.size() == 1)
-            return w.front();
-        for (std::size_t k = 1; k < w.size(); ++k)
-            if (t <= w[k].t)
-            {
-                const double dt = w[k].t - w[k - 1].t;
-                const double u = dt > 0 ? (t - w[k - 1].t) / dt : 1.0;
-                const bool moving = w[k].x != w[k - 1].x || w[k].y != w[k - 1].y;
-                if (atRest)
-                    *atRest = !moving;
-                if (heading)
-                    *heading = std::atan2(w[k].y - w[k - 1].y, w[k].x - w[k - 1].x);
-                return {t, w[k - 1].x + u * (w[k].x - w[k - 1].x), w[k - 1].y + u * (w[k].y - w[k - 1].y), w[k].yaw};
-            }
-        if (atRest)
-            *atRest = true;
-        return w.back();
-    }
-
     // Why a collision happened, from what the plan and the execution did at that moment.
     std::string classify(const Collision &c)
     {
@@ -103,24 +78,20 @@ namespace
     PlanResult planTask(const std::shared_ptr<const Scenario> &scenario, unsigned connectedness, double inflate,
                         double acceleration, double timeLimit)
     {
-        auto si = createSpaceInformation(scenario);
-        auto pdef = createProblemDefinition(si);
-        AATSIPP planner(si);
-        planner.setConnectedness(connectedness);
-        planner.setInflate(inflate);
-        planner.setAcceleration(acceleration);
-        planner.setProblemDefinition(pdef);
-        const auto b = std::chrono::steady_clock::now();
+        PlanRequest request;
+        request.settings.connectedness = static_cast<int>(connectedness);
+        request.settings.inflate = inflate;
+        request.acceleration = acceleration;
+        request.timeLimit = timeLimit;
+        const PlanOutcome o = planScenario(scenario, request);
         PlanResult pr;
-        pr.solved = planner.solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
-        pr.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - b).count();
+        pr.solved = o.plan.has_value();
+        pr.planningTime = o.setupSeconds + o.solveSeconds;
         if (pr.solved)
         {
-            pr.plan = toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+            pr.plan = *o.plan;
             // Physical validity (no contact), with the plan's own timing law.
-            VerifierOptions vo;
-            vo.acceleration = acceleration;
-            pr.verified = verifyPlan(*scenario, pr.plan, vo).valid;
+            pr.verified = verifyPlan(*scenario, pr.plan, verifierOptionsFor(o)).valid;
         }
         return pr;
     }
@@ -169,8 +140,13 @@ namespace
             k.obstacle = c.obstacleId;
             k.time = c.deepestTime;
             k.depth = c.depth;
-            double heading = 0.0;
-            const TimedPose planned = planAt(pr.plan, c.deepestTime, &k.plannedAtRest, &heading);
+            // The plan's section at that time: at rest (a wait or a turn) or moving along a heading.
+            const std::vector<TimedPose> &w = pr.plan.waypoints;
+            const std::size_t section = pr.plan.sectionAt(c.deepestTime);
+            const bool inside = section > 0 && section < w.size();
+            k.plannedAtRest = !inside || (w[section].x == w[section - 1].x && w[section].y == w[section - 1].y);
+            const double heading = inside ? std::atan2(w[section].y - w[section - 1].y, w[section].x - w[section - 1].x) : 0.0;
+            const TimedPose planned = pr.plan.at(c.deepestTime);
             const auto &o = (truth ? truth : scenario)->obstacles[c.obstacleIndex];
             const TimedPose op = o.at(c.deepestTime);
             k.plannedClearance = std::hypot(planned.x - op.x, planned.y - op.y) - scenario->robot.radius - o.radius;
@@ -189,46 +165,29 @@ namespace
         return e;
     }
 
-    class Progress
-    {
-    public:
-        Progress(std::size_t total, bool enabled) : total_(total), enabled_(enabled && isatty(2)), begin_(Clock::now()) {}
-        void tick()
-        {
-            const std::size_t done = ++done_;
-            if (!enabled_)
-                return;
-            std::lock_guard<std::mutex> lock(m_);
-            const double elapsed = std::chrono::duration<double>(Clock::now() - begin_).count();
-            const double eta = done ? elapsed * (total_ - done) / done : 0.0;
-            const int width = 30, filled = static_cast<int>(width * done / total_);
-            std::fprintf(stderr, "\r[%s%s] %zu/%zu  %.0fs elapsed, ETA %.0fs ", std::string(filled, '#').c_str(),
-                         std::string(width - filled, '.').c_str(), done, total_, elapsed, eta);
-            if (done == total_)
-                std::fprintf(stderr, "\n");
-        }
-
-    private:
-        using Clock = std::chrono::steady_clock;
-        std::size_t total_;
-        bool enabled_;
-        Clock::time_point begin_;
-        std::atomic<std::size_t> done_{0};
-        std::mutex m_;
-    };
-
+    // f(0) .. f(n - 1) on `threads` threads; `bar` (when given) advances once per call done.
     template <typename F>
-    void parallelFor(std::size_t n, unsigned threads, F &&f)
+    void parallelFor(std::size_t n, unsigned threads, F &&f, render::ProgressBar *bar = nullptr)
     {
         std::atomic<std::size_t> next{0};
+        std::mutex barMutex;
         std::vector<std::thread> pool;
         for (unsigned k = 0; k < std::max(1u, threads); ++k)
             pool.emplace_back([&] {
                 for (std::size_t i; (i = next++) < n;)
+                {
                     f(i);
+                    if (bar)
+                    {
+                        std::lock_guard<std::mutex> lock(barMutex);
+                        bar->tick();
+                    }
+                }
             });
         for (auto &t : pool)
             t.join();
+        if (bar)
+            bar->finish();
     }
 
     double mean(const std::vector<double> &v)
@@ -280,7 +239,8 @@ int main(int argc, char **argv)
     const std::size_t T = scenarios.size(), I = inflates.size(), A = aMaxes.size();
     std::vector<PlanResult> plans(I * T);
     std::vector<Execution> runs(I * T * A);
-    Progress bar(I * T, progress);
+    const auto barMode = progress ? render::ProgressBar::Mode::Auto : render::ProgressBar::Mode::Never;
+    render::ProgressBar bar(I * T, "plans", barMode);
     parallelFor(I * T, threads, [&](std::size_t job) {
         const std::size_t d = job / T, i = job % T;
         plans[job] = planTask(scenarios[i], connectedness, inflates[d], 0.0, timeLimit);
@@ -290,8 +250,7 @@ int main(int argc, char **argv)
             tp.aMax = aMaxes[a];
             runs[job * A + a] = execute(scenarios[i], plans[job], tp);
         }
-        bar.tick();
-    });
+    }, &bar);
 
     // Tracking-aware pairing: the planner times every action as the controller will command it
     // (acceleration = a_max), and keeps the closed loop's own error bound as inflation.
@@ -299,7 +258,7 @@ int main(int argc, char **argv)
     {
         std::string name;
         bool feedForward;
-        double inflate;  // m; < 0: the closed loop's error bound + 1 mm
+        double inflate;  // m; < 0: the closed loop's error bound + 1 mm (ctl::trackingAwarePlanning)
     };
     const std::vector<Aware> aware = {{"aware, paper's law, inflate = bound", false, -1.0},
                                       {"aware, feed-forward, inflate = bound (1 mm)", true, -1.0},
@@ -307,26 +266,27 @@ int main(int argc, char **argv)
     const std::size_t W = aware.size();
     std::vector<PlanResult> awarePlans(W * A * T);
     std::vector<Execution> awareRuns(W * A * T);
-    std::vector<double> bounds(W * A);
+    std::vector<ctl::TrackingAwarePlanning> awareSettings(W * A);
     for (std::size_t w = 0; w < W; ++w)
         for (std::size_t a = 0; a < A; ++a)
         {
             ctl::TrackerParams tp = tracker;
             tp.aMax = aMaxes[a];
             tp.feedForward = aware[w].feedForward;
-            // + 1 mm for integration and rounding
-            bounds[w * A + a] = aware[w].inflate >= 0.0 ? aware[w].inflate : ctl::worstCaseTrackingErrorBound(tp) + 1e-3;
+            awareSettings[w * A + a] = ctl::trackingAwarePlanning(tp);
+            if (aware[w].inflate >= 0.0)
+                awareSettings[w * A + a].inflate = aware[w].inflate;
         }
-    Progress bar2(W * A * T, progress);
+    render::ProgressBar bar2(W * A * T, "tracking-aware plans", barMode);
     parallelFor(W * A * T, threads, [&](std::size_t job) {
         const std::size_t w = job / (A * T), a = job / T % A, i = job % T;
         ctl::TrackerParams tp = tracker;
         tp.aMax = aMaxes[a];
         tp.feedForward = aware[w].feedForward;
-        awarePlans[job] = planTask(scenarios[i], connectedness, bounds[w * A + a], aMaxes[a], timeLimit);
+        const ctl::TrackingAwarePlanning &settings = awareSettings[w * A + a];
+        awarePlans[job] = planTask(scenarios[i], connectedness, settings.inflate, settings.acceleration, timeLimit);
         awareRuns[job] = execute(scenarios[i], awarePlans[job], tp);
-        bar2.tick();
-    });
+    }, &bar2);
     // Robustness: obstacles executed by the controller (paper's law, same a_max) so they deviate
     // from the trajectories the robot planned against; noise on the robot's initial position.
     struct Condition
@@ -369,7 +329,7 @@ int main(int argc, char **argv)
     const std::size_t P = pairings.size();
     std::vector<std::size_t> robustOk(P * C * A, 0), robustN(P * C * A, 0), robustEarly(P * C * A, 0);
     std::mutex robustMutex;
-    Progress bar3(P * C * A * T, progress);
+    render::ProgressBar bar3(P * C * A * T, "robustness runs", barMode);
     parallelFor(P * C * A * T, threads, [&](std::size_t job) {
         const std::size_t pairing = job / (C * A * T), c = job / (A * T) % C, a = job / T % A, i = job % T;
         const PlanResult *pr = nullptr;
@@ -401,8 +361,7 @@ int main(int argc, char **argv)
                 early = early || k.time < 1.0;
             robustEarly[(pairing * C + c) * A + a] += early;
         }
-        bar3.tick();
-    });
+    }, &bar3);
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -557,7 +516,7 @@ int main(int argc, char **argv)
                     theirs.push_back(plans[best * T + i].plan.cost());
                 }
             }
-            out << "| " << aware[w].name << " | " << aMaxes[a] << " | " << bounds[w * A + a] << " | " << n << " / " << T << " | "
+            out << "| " << aware[w].name << " | " << aMaxes[a] << " | " << awareSettings[w * A + a].inflate << " | " << n << " / " << T << " | "
                 << 100.0 * ok / std::max<std::size_t>(n, 1) << " % | " << 100.0 * okStatic / std::max<std::size_t>(n, 1) << " % | "
                 << mean(ours) << " s | " << mean(theirs) << " s | " << maxDev << " | " << refOk << "/" << n << " | " << exeOk << "/"
                 << n << " |\n";

@@ -54,4 +54,12 @@ namespace ompl_aatsipp::control
             worst = std::max(worst, trackingErrorBound(params, tr, 3.0 * k / 200.0));
         return worst;
     }
+
+    TrackingAwarePlanning trackingAwarePlanning(const TrackerParams &params)
+    {
+        TrackingAwarePlanning out;
+        out.inflate = worstCaseTrackingErrorBound(params) + kTrackingAwareMargin;
+        out.acceleration = params.aMax;
+        return out;
+    }
 }

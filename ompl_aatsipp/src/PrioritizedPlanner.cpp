@@ -31,6 +31,24 @@ namespace ompl_aatsipp
         return o;
     }
 
+    double PrioritizedResult::sumOfCosts() const
+    {
+        double sum = 0.0;
+        for (const std::optional<Plan> &p : plans)
+            if (p)
+                sum += p->cost();
+        return sum;
+    }
+
+    double PrioritizedResult::makespan() const
+    {
+        double latest = 0.0;
+        for (const std::optional<Plan> &p : plans)
+            if (p)
+                latest = std::max(latest, p->cost());
+        return latest;
+    }
+
     namespace
     {
         using Clock = std::chrono::steady_clock;

@@ -28,6 +28,28 @@ namespace ompl_aatsipp
         constexpr double kShortest = 1e-6; // s, the shortest move or half turn
         constexpr double kPi = 3.14159265358979323846;
 
+        // Linear between waypoints, clamped to the first and the last; yaw along the shorter turn.
+        TimedPose interpolate(const std::vector<TimedPose> &waypoints, double t)
+        {
+            if (waypoints.empty())
+                return {t, 0.0, 0.0, 0.0};
+            if (t <= waypoints.front().t)
+                return {t, waypoints.front().x, waypoints.front().y, waypoints.front().yaw};
+            if (t >= waypoints.back().t)
+                return {t, waypoints.back().x, waypoints.back().y, waypoints.back().yaw};
+            // Binary search for the section containing t.
+            std::size_t lo = 0, hi = waypoints.size() - 1;
+            while (hi - lo > 1)
+            {
+                const std::size_t mid = (lo + hi) / 2;
+                (waypoints[mid].t <= t ? lo : hi) = mid;
+            }
+            const TimedPose &a = waypoints[lo], &b = waypoints[hi];
+            const double dt = b.t - a.t;
+            const double u = dt > 0.0 ? (t - a.t) / dt : 1.0;
+            return {t, a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.yaw + u * wrapAngle(b.yaw - a.yaw)};
+        }
+
         void requirePositive(double v, const std::string &field)
         {
             if (!std::isfinite(v) || v <= 0.0)
@@ -117,25 +139,30 @@ namespace ompl_aatsipp
         return std::nullopt;
     }
 
-    TimedPose DynamicObstacle::at(double t) const
+    TimedPose DynamicObstacle::at(double t) const { return interpolate(waypoints, t); }
+
+    TimedPose Plan::at(double t) const { return interpolate(waypoints, t); }
+
+    std::size_t Plan::sectionAt(double t) const
     {
-        if (waypoints.empty())
-            return {t, 0.0, 0.0, 0.0};
-        if (t <= waypoints.front().t)
-            return {t, waypoints.front().x, waypoints.front().y, waypoints.front().yaw};
-        if (t >= waypoints.back().t)
-            return {t, waypoints.back().x, waypoints.back().y, waypoints.back().yaw};
-        // Binary search for the section containing t.
-        std::size_t lo = 0, hi = waypoints.size() - 1;
-        while (hi - lo > 1)
-        {
-            const std::size_t mid = (lo + hi) / 2;
-            (waypoints[mid].t <= t ? lo : hi) = mid;
-        }
-        const TimedPose &a = waypoints[lo], &b = waypoints[hi];
-        const double dt = b.t - a.t;
-        const double u = dt > 0.0 ? (t - a.t) / dt : 1.0;
-        return {t, a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.yaw + u * wrapAngle(b.yaw - a.yaw)};
+        if (waypoints.size() < 2 || t <= waypoints.front().t)
+            return 0;
+        const auto end = std::lower_bound(waypoints.begin() + 1, waypoints.end(), t,
+                                          [](const TimedPose &w, double time) { return w.t < time; });
+        return static_cast<std::size_t>(end - waypoints.begin());
+    }
+
+    PlannerSettings PlannerSettingsOverrides::over(PlannerSettings base) const
+    {
+        if (anyAngle)
+            base.anyAngle = *anyAngle;
+        if (planForTurns)
+            base.planForTurns = *planForTurns;
+        if (connectedness)
+            base.connectedness = *connectedness;
+        if (inflate)
+            base.inflate = *inflate;
+        return base;
     }
 
     void Scenario::validate() const

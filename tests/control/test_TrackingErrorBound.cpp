@@ -51,3 +51,19 @@ TEST(TrackingErrorBound, FeedForwardRemovesTheErrorAndBadParametersAreRefused)
     p.lambda1 = 1.0;
     EXPECT_THROW(worstCaseTrackingErrorBound(p), std::invalid_argument);
 }
+
+TEST(TrackingErrorBound, TrackingAwarePlanningTimesByAMaxAndKeepsTheBoundAsClearance)
+{
+    TrackerParams p;
+    p.aMax = 8.0;
+    const TrackingAwarePlanning paperLaw = trackingAwarePlanning(p);
+    EXPECT_EQ(paperLaw.acceleration, 8.0);
+    EXPECT_DOUBLE_EQ(paperLaw.inflate, worstCaseTrackingErrorBound(p) + kTrackingAwareMargin);
+    EXPECT_GT(paperLaw.inflate, 0.05);  // the paper's law lags by centimetres
+    p.feedForward = true;
+    const TrackingAwarePlanning feedForward = trackingAwarePlanning(p);
+    EXPECT_EQ(feedForward.acceleration, 8.0);
+    EXPECT_EQ(feedForward.inflate, kTrackingAwareMargin);
+    p.aMax = -1.0;
+    EXPECT_THROW(trackingAwarePlanning(p), std::invalid_argument);
+}

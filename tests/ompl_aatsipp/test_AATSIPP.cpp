@@ -12,6 +12,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/PlanScenario.h"
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
@@ -381,4 +382,37 @@ TEST(AATSIPP, OnePlannerServesManyTasksAsFreshPlannersDo)
         ++compared;
     }
     EXPECT_GT(compared, 25);
+}
+
+TEST(PlanScenario, LayersTheRequestOverTheScenarioSettings)
+{
+    Scenario s = open(20, 20, {0, 0}, {13, 7});
+    s.settings.connectedness = 3;
+    s.settings.planForTurns = false;
+    const auto scenario = std::make_shared<const Scenario>(s);
+    const PlanOutcome asFiled = planScenario(scenario);
+    ASSERT_TRUE(asFiled.plan);
+    EXPECT_EQ(asFiled.status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(asFiled.settings.connectedness, 3);
+    EXPECT_FALSE(asFiled.settings.planForTurns);
+    EXPECT_NEAR(asFiled.plan->cost(), std::hypot(13.0, 7.0), 1e-9);  // AA-SIPP: turns take no time
+    EXPECT_TRUE(verifierOptionsFor(asFiled).instantaneousTurns);
+    EXPECT_TRUE(verifyPlan(s, *asFiled.plan, verifierOptionsFor(asFiled)).valid);
+
+    PlanRequest request;
+    request.settings.anyAngle = false;
+    request.acceleration = 2.0;
+    const PlanOutcome sipp = planScenario(scenario, request);
+    ASSERT_TRUE(sipp.plan);
+    EXPECT_FALSE(sipp.settings.anyAngle);
+    EXPECT_EQ(sipp.settings.connectedness, 3);  // the scenario's, where the request is silent
+    EXPECT_EQ(sipp.acceleration, 2.0);
+    EXPECT_GT(sipp.plan->cost(), 6.0 + 7.0 * std::sqrt(2.0));  // ramps at 2 m/s^2 take longer than uniform motion
+    EXPECT_EQ(verifierOptionsFor(sipp).acceleration, 2.0);
+    EXPECT_TRUE(verifyPlan(s, *sipp.plan, verifierOptionsFor(sipp)).valid);
+
+    request.settings.connectedness = 7;
+    EXPECT_THROW(planScenario(scenario, request), ompl::Exception);
+    s.robot.goal = {30, 30};
+    EXPECT_THROW(planScenario(std::make_shared<const Scenario>(s)), ScenarioError);
 }

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -116,6 +118,18 @@ TEST(PrioritizedPlanner, FleetIsPairwiseCollisionFree)
     const PrioritizedResult r = planPrioritized(g, {}, tasks, opt);
     ASSERT_TRUE(r.allSolved()) << r.solved << " of " << tasks.size();
     expectEachPlanValidAmongTheOthers(g, tasks, r, "");
+    double sum = 0.0, latest = 0.0;
+    for (const std::optional<Plan> &p : r.plans)
+    {
+        sum += p->cost();
+        latest = std::max(latest, p->cost());
+    }
+    EXPECT_DOUBLE_EQ(r.sumOfCosts(), sum);
+    EXPECT_DOUBLE_EQ(r.makespan(), latest);
+    PrioritizedResult partial = r;  // robots without a plan count for neither
+    partial.plans.front().reset();
+    EXPECT_DOUBLE_EQ(partial.sumOfCosts(), sum - r.plans.front()->cost());
+    EXPECT_EQ(PrioritizedResult{}.makespan(), 0.0);
 }
 
 TEST(PrioritizedPlanner, MixedFleetsAndStartReservationsStayCollisionFree)

@@ -201,3 +201,45 @@ TEST(ScenarioSetup, ProblemForAnotherTaskOnTheSameSpaceInformation)
     other.start = {9, 9};
     expectThrowWith<ompl::Exception>([&] { createProblemDefinition(si, other); }, {"start cell", "outside the grid"});
 }
+
+TEST(ScenarioSetup, PlanPoseAndSectionFollowTheWaypoints)
+{
+    Plan p;
+    p.waypoints = {{0.0, 0.5, 0.5, 0.0}, {2.0, 2.5, 0.5, 0.0}, {3.0, 2.5, 0.5, kPi / 2}, {4.0, 2.5, 1.5, kPi / 2}};
+    const TimedPose mid = p.at(1.5);
+    EXPECT_DOUBLE_EQ(mid.x, 2.0);
+    EXPECT_DOUBLE_EQ(mid.y, 0.5);
+    EXPECT_DOUBLE_EQ(p.at(-1.0).x, 0.5);  // clamped to the first and the last waypoint
+    EXPECT_DOUBLE_EQ(p.at(9.0).y, 1.5);
+    DynamicObstacle o;  // the obstacle's interpolation is the plan's
+    o.waypoints = p.waypoints;
+    for (double t : {0.3, 2.0, 2.7, 3.5})
+    {
+        EXPECT_DOUBLE_EQ(p.at(t).x, o.at(t).x) << t;
+        EXPECT_DOUBLE_EQ(p.at(t).y, o.at(t).y) << t;
+    }
+    EXPECT_EQ(p.sectionAt(0.0), 0u);
+    EXPECT_EQ(p.sectionAt(1.0), 1u);
+    EXPECT_EQ(p.sectionAt(2.0), 1u);  // a shared time belongs to the earlier section
+    EXPECT_EQ(p.sectionAt(2.5), 2u);
+    EXPECT_EQ(p.sectionAt(4.0), 3u);
+    EXPECT_EQ(p.sectionAt(4.5), 4u);
+    EXPECT_EQ(Plan{}.sectionAt(1.0), 0u);
+}
+
+TEST(ScenarioSetup, OverridesReplaceOnlyTheSettingsGiven)
+{
+    PlannerSettings base;
+    base.anyAngle = false;
+    base.connectedness = 4;
+    base.inflate = 0.3;
+    PlannerSettingsOverrides o;
+    EXPECT_EQ(o.over(base).connectedness, 4);
+    o.connectedness = 3;
+    o.planForTurns = false;
+    const PlannerSettings s = o.over(base);
+    EXPECT_FALSE(s.anyAngle);
+    EXPECT_FALSE(s.planForTurns);
+    EXPECT_EQ(s.connectedness, 3);
+    EXPECT_EQ(s.inflate, 0.3);
+}

@@ -1,0 +1,44 @@
+// aatsipp plan: one query planned, verified and written as a plan file.
+#include <memory>
+#include <string>
+
+#include "Commands.h"
+#include "Options.h"
+#include "Steps.h"
+
+using namespace ompl_aatsipp;
+
+namespace aatsipp_cli
+{
+    namespace
+    {
+        struct PlanCommand
+        {
+            InputOptions input;
+            PlanningOptions planning;
+            std::string output;
+
+            int run() const
+            {
+                auto scenario = std::make_shared<const Scenario>(loadInput(input));
+                const PlanOutcome o = planStep(scenario, planning.request());
+                if (!o.plan)
+                    return 1;
+                verifyStep(*scenario, *o.plan, verifierOptionsFor(o));
+                if (!output.empty())
+                    writePlan(output, o);
+                return 0;
+            }
+        };
+    }
+
+    Command addPlanCommand(CLI::App &app)
+    {
+        auto c = std::make_shared<PlanCommand>();
+        CLI::App *cmd = app.add_subcommand("plan", "plan one query and write the plan as JSON");
+        addInput(cmd, c->input);
+        addPlanning(cmd, c->planning);
+        cmd->add_option("-o,--output", c->output, "plan file to write (.json)");
+        return {cmd, [c] { return c->run(); }};
+    }
+}
