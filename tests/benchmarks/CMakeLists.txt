@@ -23,3 +23,17 @@ if(OMPL_AATSIPP_BUILD_BENCHMARKS)
       --query-table $<TARGET_FILE:ompl_aatsipp_query_table>)
   set_tests_properties(query_table_tables PROPERTIES TIMEOUT 120 LABELS benchmarks)
 endif()
+
+# The side-by-side benchmark against AA-SIPP-m (benchmarks/peer/compare_aasippm.py) on 3 tasks of
+# each family among 6 obstacles: with the peer's executable in OMPL_AATSIPP_PEER_AASIPPM
+# (scripts/ci-peer.sh builds it) every table row is recomputed from the CSV; without it, the skip
+# path and the refusals. No timing is checked.
+if(OMPL_AATSIPP_BUILD_BENCHMARKS AND OMPL_AATSIPP_BUILD_EXAMPLES)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME peer_comparison
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_peer_comparison.py
+      --harness ${PROJECT_SOURCE_DIR}/benchmarks/peer/compare_aasippm.py
+      --aatsipp $<TARGET_FILE:aatsipp>
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/peer_comparison)
+  set_tests_properties(peer_comparison PROPERTIES TIMEOUT 900 LABELS benchmarks)
+endif()
