@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12), builds in Release, then runs the demo or the test suite.
-#   scripts/setup.sh demo   plan and execute on the bundled warehouse scenario
+#   scripts/setup.sh demo   plan and execute on the bundled warehouse scenario, the default pairing beside the paper's
 #   scripts/setup.sh test   run the whole test suite with ctest in parallel
 #   scripts/setup.sh build  only install and build
 set -euo pipefail
@@ -30,7 +30,7 @@ cmake --build "$build" -j "$jobs"
 case "$mode" in
   build) ;;
   demo)
-    "$build/examples/aatsipp" run "$root/data/warehouse-demo.json" --output "$build/demo" ;;
+    "$build/examples/aatsipp" run "$root/data/warehouse-demo.json" --compare --output "$build/demo" ;;
   test)
     ctest --test-dir "$build" --output-on-failure -j "$jobs" ;;
   *) echo "usage: $0 [demo|test|build]" >&2; exit 2 ;;

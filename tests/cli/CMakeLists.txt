@@ -44,16 +44,28 @@ if(TARGET aatsipp)
     COMMAND aatsipp generate --map ${OMPL_AATSIPP_DATA_DIR}/warehouse-70x46.xml --order lifo --output ${CMAKE_CURRENT_BINARY_DIR}/refused)
   set_tests_properties(cli_generate_refuses_an_unknown_order PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "--order: lifo not in {fifo,shortest_first,longest_first,random}")
-  # The README's runs of the bundled scenario: the paper's pairing as published grazes the
-  # obstacles; planned with the controller's timing and followed with feed-forward, it keeps
-  # clear of them and within the limits.
+  # The README's demo on the bundled scenario. The paper's pairing as published grazes the
+  # obstacles; the default pairing (planned with the controller's timing, followed with
+  # feed-forward) keeps clear of them and within the limits; --compare prints both side by side.
   add_test(NAME cli_run_demo_as_published_reports_its_contacts
-    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --output ${CMAKE_CURRENT_BINARY_DIR}/demo)
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --paper --output ${CMAKE_CURRENT_BINARY_DIR}/demo)
   set_tests_properties(cli_run_demo_as_published_reports_its_contacts PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "collisions: +[1-9][0-9]* \\(min dynamic clearance -0\\.0[0-9]+ m.*success: +no")
   add_test(NAME cli_run_demo_tracking_aware_is_collision_free
-    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --tracking-aware --feed-forward
-      --output ${CMAKE_CURRENT_BINARY_DIR}/demo_tracking_aware)
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --output ${CMAKE_CURRENT_BINARY_DIR}/demo_tracking_aware)
   set_tests_properties(cli_run_demo_tracking_aware_is_collision_free PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "limits: +reference \\|v\\| 1\\.000, \\|a\\| 5\\.000; executed \\|v\\| 1\\.000, \\|a\\| 5\\.000 \\(limits 1, 5\\)\ncollisions: +0 .*success: +yes \\(collision-free\\)")
+  # The flags that selected the default pairing before it was the default still select it.
+  add_test(NAME cli_run_demo_old_tracking_aware_flags_run_the_default
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --tracking-aware --feed-forward)
+  set_tests_properties(cli_run_demo_old_tracking_aware_flags_run_the_default PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "inflate=0\\.001 acceleration=5\n.*feed_forward=1.*collisions: +0 .*success: +yes \\(collision-free\\)")
+  add_test(NAME cli_run_demo_compares_both_pairings
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --compare --output ${CMAKE_CURRENT_BINARY_DIR}/demo_compare)
+  set_tests_properties(cli_run_demo_compares_both_pairings PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "wrote [^\n]*demo_compare/paper/execution.json\n\npairing +arrival +collisions +deepest +reference \\|v\\|, \\|a\\| +executed \\|v\\|, \\|a\\| +within 1 m/s, 5 m/s\\^2\ntracking-aware +[0-9.]+ s +0 +0\\.0000 m +1\\.000, 5\\.000 +1\\.000, 5\\.000 +yes\npaper +[0-9.]+ s +[1-9][0-9]* +0\\.0[0-9]+ m +[0-9.]+, [0-9.]+ +[0-9.]+, [0-9.]+ +no\n")
+  add_test(NAME cli_run_paper_refuses_the_default_pairings_flags
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --paper --tracking-aware)
+  set_tests_properties(cli_run_paper_refuses_the_default_pairings_flags PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: --paper runs the paper's pairing [^\n]*; --tracking-aware belongs to the default pairing")
 endif()
