@@ -30,6 +30,7 @@ namespace ompl_aatsipp::online
         double startTime = 0.0;  ///< s, when the new plan starts (the robot at rest at a cell centre)
         ReplanReason reason = ReplanReason::Initial;
         double conflictTime = 0.0;   ///< s, when the old plan's predicted clearance fell below the margin (0 for Initial, Retry)
+        std::string conflictObstacle;  ///< id of the predicted obstacle it fell below the margin for (empty for Initial, Retry)
         double latency = 0.0;        ///< s of wall time: the planner's environment brought up to date and the search
         double verifyTime = 0.0;     ///< s of wall time verifying the plan against the prediction
         bool solved = false;

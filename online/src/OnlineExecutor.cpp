@@ -90,8 +90,8 @@ namespace ompl_aatsipp::online
                 for (std::size_t i = 0; i < n; ++i)
                 {
                     const Point2 o = p.position(i, t);
-                    const double clearance = std::hypot(r.x - o.x, r.y - o.y) - robotRadius - p.obstacles()[i].radius - trackingMargin;
-                    if (clearance < (isWaived[i] ? 0.0 : margin) - 1e-9)
+                    const double contact = std::hypot(r.x - o.x, r.y - o.y) - robotRadius - p.obstacles()[i].radius;
+                    if (isWaived[i] ? contact < -1e-9 : contact - trackingMargin < margin - 1e-9)
                         return Conflict{t, i};
                 }
             }
@@ -241,6 +241,7 @@ namespace ompl_aatsipp::online
         bool needPlan = false;
         std::optional<double> lastStart;  // start time of the last replan
         const MotionTiming timing{known.robot.moveSpeed, known.robot.rotationSpeed, options_.tracker.aMax};
+        std::string conflictObstacle;
         auto callPlanner = [&](ReplanReason reason, double seen, double conflictTime, Cell cell, double yaw,
                                double t0) -> std::optional<Plan> {
             const PlanAttempt a = replanner.plan(prediction, cell, yaw, t0);
@@ -249,6 +250,8 @@ namespace ompl_aatsipp::online
             rec.startTime = t0;
             rec.reason = reason;
             rec.conflictTime = conflictTime;
+            if (reason != ReplanReason::Initial && reason != ReplanReason::Retry)
+                rec.conflictObstacle = conflictObstacle;
             rec.latency = a.latency;
             rec.verifyTime = a.verifyTime;
             rec.solved = a.plan.has_value();
@@ -330,6 +333,7 @@ namespace ompl_aatsipp::online
                 if (!c)
                     continue;
                 ++result.rechecks;
+                conflictObstacle = known.obstacles[c->obstacle].id;
                 if (waiting && c->time <= b.t + kTimeSlack)
                 {
                     // At rest at a cell: replan from here, now.

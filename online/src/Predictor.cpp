@@ -131,7 +131,8 @@ namespace ompl_aatsipp::online
         Track &track = tracks_[o.obstacle];
         const double tol = options_.positionTolerance;
         const double end = known.endTime();
-        const double centre = b.held ? b.progress : b.progress + b.rate * (o.t - b.time);
+        // Beyond its end the schedule rests there for ever.
+        const double centre = std::min(end, b.held ? b.progress : b.progress + b.rate * (o.t - b.time));
         const double lo = std::clamp(centre - options_.searchWindow, 0.0, end);
         const double hi = std::clamp(centre + options_.searchWindow, 0.0, end);
 

@@ -37,6 +37,7 @@ namespace ompl_aatsipp::online
                              {"start_time", p.startTime},
                              {"reason", reasonName(p.reason)},
                              {"conflict_time", p.conflictTime},
+                             {"conflict_obstacle", p.conflictObstacle},
                              {"latency_ms", 1e3 * p.latency},
                              {"verify_ms", 1e3 * p.verifyTime},
                              {"solved", p.solved},

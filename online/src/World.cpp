@@ -9,6 +9,14 @@
 
 namespace ompl_aatsipp::online
 {
+    namespace
+    {
+        // s an executed obstacle's controller keeps holding its last waypoint: the paper's law
+        // lags its reference, and settles onto the goal (poles -4, -5: to ~1e-5 m) instead of
+        // parking where the schedule's last time found it.
+        constexpr double kSettleTime = 3.0;
+    }
+
     World::World(std::shared_ptr<const Scenario> known, const WorldOptions &options) : options_(options)
     {
         if (!known)
@@ -28,6 +36,7 @@ namespace ompl_aatsipp::online
         tp.feedForward = false;
         control::IntegratorParams ip;
         ip.sampleStep = options.obstacleSampleStep;
+        ip.settleTime = kSettleTime;
         const control::Tracker obstacleTracker(tp, ip);
         for (std::size_t i = 0; i < truth->obstacles.size(); ++i)
         {
