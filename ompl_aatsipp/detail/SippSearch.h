@@ -35,6 +35,11 @@ namespace ompl_aatsipp::detail
         // search can still prove possible: it ends once a plan arrives no later than the lowest
         // queue key plus this (an additive bound on the plan's excess over the optimum); 0 = exact.
         double arrivalTolerance = 0.05;
+        // The same bound as a fraction of the duration from the start to the least queue key;
+        // the larger of the two applies (both 0 = exact). A bound that grows with the plan
+        // lets a long query in dense traffic stop at the first plan close to the optimum
+        // instead of proving every state that ties with it.
+        double relativeArrivalTolerance = 0.0;
 
         MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
         bool operator==(const SearchOptions &o) const
@@ -42,7 +47,8 @@ namespace ompl_aatsipp::detail
             return anyAngle == o.anyAngle && planForTurns == o.planForTurns && connectedness == o.connectedness &&
                    moveSpeed == o.moveSpeed && rotationSpeed == o.rotationSpeed && radius == o.radius &&
                    acceleration == o.acceleration && gridHeuristic == o.gridHeuristic &&
-                   greedyTieExpansions == o.greedyTieExpansions && arrivalTolerance == o.arrivalTolerance;
+                   greedyTieExpansions == o.greedyTieExpansions && arrivalTolerance == o.arrivalTolerance &&
+                   relativeArrivalTolerance == o.relativeArrivalTolerance;
         }
     };
 

@@ -242,7 +242,9 @@ namespace ompl_aatsipp::detail
             open_.pop_back();
             // Every plan not found yet arrives no earlier than the least key, top.f: a plan
             // already found within the tolerance of it is returned now.
-            if (incumbent_ >= 0 && nodes_[incumbent_].cost <= top.f + options_.arrivalTolerance + kTimeEps)
+            const double tolerance =
+                std::max(options_.arrivalTolerance, options_.relativeArrivalTolerance * (top.f - q.startTime));
+            if (incumbent_ >= 0 && nodes_[incumbent_].cost <= top.f + tolerance + kTimeEps)
                 top.id = incumbent_;
             if (top.id < 0)
             {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "XmlDocument.h"
+#include "ompl_aatsipp/io/AASippM.h"
 #include "ompl_aatsipp/Scenario.h"
 
 // The pieces of the AA-SIPP-m reader that several elements share.
@@ -27,6 +28,9 @@ namespace ompl_aatsipp::io::detail
      */
     std::vector<TimedPose> readSections(const XmlDocument &doc, const tinyxml2::XMLElement &parent, const Grid &grid,
                                         const std::string &owner);
+
+    /** An all-in-one AA-SIPP-m file already parsed as doc (named by path's stem). */
+    AASippMInstance readAASippM(const XmlDocument &doc, const std::string &path);
 }
 
 #endif

@@ -231,6 +231,11 @@ namespace ompl_aatsipp::io
     AASippMInstance readAASippM(const std::string &allInOnePath)
     {
         const detail::XmlDocument doc(allInOnePath);
+        return detail::readAASippM(doc, allInOnePath);
+    }
+
+    AASippMInstance detail::readAASippM(const detail::XmlDocument &doc, const std::string &allInOnePath)
+    {
         AASippMInstance inst;
         inst.name = detail::stemOf(allInOnePath);
         inst.grid = detail::readGrid(doc, requireIn(doc, "map"));

@@ -1,5 +1,6 @@
 #include "ompl_aatsipp/io/LoadScenario.h"
 
+#include "AASippMParts.h"
 #include "Text.h"
 #include "XmlDocument.h"
 #include "ompl_aatsipp/io/AASippM.h"
@@ -12,15 +13,13 @@ namespace ompl_aatsipp::io
     {
         AASippMInstance readAnyAASippM(const std::string &path)
         {
-            bool allInOne = false;
-            {
-                const detail::XmlDocument doc(path);
-                allInOne = doc.root().FirstChildElement("map") != nullptr;
-                if (!allInOne && doc.root().FirstChildElement("log") == nullptr)
-                    doc.fail(doc.root(), "<root> has neither <map> (an all-in-one AA-SIPP-m file) nor <log> "
-                                         "(a log naming its task and map files)");
-            }
-            return allInOne ? readAASippM(path) : readAASippM(filesNamedByLog(path));
+            const detail::XmlDocument doc(path);
+            if (doc.root().FirstChildElement("map") != nullptr)
+                return detail::readAASippM(doc, path);
+            if (doc.root().FirstChildElement("log") == nullptr)
+                doc.fail(doc.root(), "<root> has neither <map> (an all-in-one AA-SIPP-m file) nor <log> "
+                                     "(a log naming its task and map files)");
+            return readAASippM(filesNamedByLog(path));
         }
 
         Scenario read(const std::string &path, const LoadOptions &options)

@@ -121,11 +121,12 @@ namespace ompl_aatsipp::io::detail
 
     Attributes::Found Attributes::lookup(const char *name) const
     {
+        static const std::string defaultsContext = "<defaultparameters>";
         if (const char *v = element_.Attribute(name))
-            return {v, &element_, context_};
+            return {v, &element_, &context_};
         if (defaults_ != nullptr)
             if (const char *v = defaults_->Attribute(name))
-                return {v, defaults_, "<defaultparameters>"};
+                return {v, defaults_, &defaultsContext};
         return {};
     }
 
@@ -142,7 +143,7 @@ namespace ompl_aatsipp::io::detail
     void Attributes::failValue(const char *name, const std::string &problem) const
     {
         const Found f = require(name);
-        doc_.fail(*f.owner, f.context + ": attribute " + quoted(name) + " = " + quoted(f.value) + " " + problem);
+        doc_.fail(*f.owner, *f.context + ": attribute " + quoted(name) + " = " + quoted(f.value) + " " + problem);
     }
 
     std::optional<std::string> Attributes::optionalText(const char *name) const

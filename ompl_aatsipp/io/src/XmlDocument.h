@@ -69,7 +69,7 @@ namespace ompl_aatsipp::io::detail
         {
             const char *value = nullptr;
             const tinyxml2::XMLElement *owner = nullptr;
-            std::string context;
+            const std::string *context = nullptr;  // names the owner in messages
         };
         Found lookup(const char *name) const;
         Found require(const char *name) const;
