@@ -9,6 +9,10 @@ add_library(ompl_aatsipp
   src/TimeAugmentedMotionValidator.cpp
   src/ScenarioSetup.cpp
   src/PlanVerifier.cpp
+  src/CollisionRoots.cpp
+  src/ObstacleIndex.cpp
+  src/MoveCache.cpp
+  src/CoveredCells.cpp
   src/SafeIntervals.cpp
   src/SippSearch.cpp
   src/GoalDistance.cpp

@@ -1,4 +1,6 @@
 add_aatsipp_test(test_safe_intervals SOURCES test_SafeIntervals.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+# Tests the library's private pieces (ObstacleIndex) directly.
+target_include_directories(test_safe_intervals PRIVATE ${PROJECT_SOURCE_DIR}/ompl_aatsipp/src)
 add_aatsipp_test(test_sipp_search SOURCES test_SippSearch.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_aatsipp SOURCES test_AATSIPP.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_agreement SOURCES test_Agreement.cpp LIBS ompl_aatsipp::ompl_aatsipp)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <random>
 
+#include "ObstacleIndex.h"  // private to the library: ompl_aatsipp/src is on this test's include path
 #include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/SafeIntervals.h"
 
@@ -158,12 +159,12 @@ TEST(SafeIntervals, EdgeUnsafeDeparturesAgreeWithSampling)
             s.obstacles.push_back(mover(std::to_string(i), rad(rng), wps));
         }
         const double speed = 0.5 + unit(rng) * 1.5, radius = rad(rng), inflate = unit(rng) < 0.5 ? 0.0 : 0.1;
-        SafeIntervalTable table(s, radius, speed, inflate);
+        const detail::ObstacleIndex index(s, radius, MotionTiming{speed, 1.0, 0.0}, inflate);
         for (int e = 0; e < 10; ++e)
         {
             const Point2 a{std::floor(pos(rng)) + 0.5, std::floor(pos(rng)) + 0.5};
             const Point2 b{std::floor(pos(rng)) + 0.5, std::floor(pos(rng)) + 0.5};
-            const auto unsafe = table.unsafeDepartures(a, b);
+            const auto unsafe = index.unsafeDepartures(a, b);
             for (int k = 0; k < 60; ++k)
             {
                 const double tau = unit(rng) * 22.0;
@@ -228,8 +229,8 @@ TEST(SafeIntervals, UnsafeDepartureEndingAtAWindowVertex)
     Scenario s = emptyScenario(4, 8);
     const double T = std::sqrt(37.0);  // from (0.5, 6.5) to (1.5, 0.5) at 1 m/s
     s.obstacles.push_back(mover("0", 0.5, {{0.0, 0.5, 6.5, 0.0}, {T, 1.5, 0.5, 0.0}, {T + 5.0, 3.5, 0.5, 0.0}}));
-    SafeIntervalTable table(s, 0.5, 1.0, 0.0);
-    const auto unsafe = table.unsafeDepartures({0.5, 0.5}, {0.5, 1.5});
+    const detail::ObstacleIndex index(s, 0.5, MotionTiming{1.0, 1.0, 0.0}, 0.0);
+    const auto unsafe = index.unsafeDepartures({0.5, 0.5}, {0.5, 1.5});
     ASSERT_FALSE(unsafe.empty());
     EXPECT_NEAR(unsafe.back().end, T, 1e-6);
     EXPECT_TRUE(inside(unsafe, T - 0.3));
@@ -252,7 +253,7 @@ TEST(SafeIntervals, TrapezoidalEdgesAreConservativeAndTight)
                                         {{0.0, pos(rng), pos(rng), 0.0}, {4.0 + 4 * unit(rng), pos(rng), pos(rng), 0.0},
                                          {12.0, pos(rng), pos(rng), 0.0}}));
         const MotionTiming timing{1.0, M_PI, unit(rng) < 0.5 ? 5.0 : 15.0};
-        SafeIntervalTable table(s, 0.5, timing, 0.0);
+        const detail::ObstacleIndex index(s, 0.5, timing, 0.0);
         for (int e = 0; e < 8; ++e)
         {
             const Point2 a{std::floor(pos(rng)) + 0.5, std::floor(pos(rng)) + 0.5};
@@ -261,7 +262,7 @@ TEST(SafeIntervals, TrapezoidalEdgesAreConservativeAndTight)
             if (L == 0.0)
                 continue;
             const double D = timing.moveDuration(L), ramp = timing.phases(L).rampDistance;
-            const auto unsafe = table.unsafeDepartures(a, b);
+            const auto unsafe = index.unsafeDepartures(a, b);
             for (int k = 0; k < 40; ++k)
             {
                 const double tau = unit(rng) * 16.0;
