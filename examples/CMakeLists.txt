@@ -3,8 +3,9 @@ find_package(CLI11 REQUIRED)
 # The command-line tool: one file per subcommand, the options they share, and the steps they chain.
 add_executable(aatsipp aatsipp/main.cpp aatsipp/Options.cpp aatsipp/Steps.cpp
   aatsipp/plan.cpp aatsipp/verify.cpp aatsipp/execute.cpp aatsipp/run.cpp aatsipp/render.cpp aatsipp/generate.cpp
-  aatsipp/prioritized.cpp)
-target_link_libraries(aatsipp PRIVATE ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io ompl_aatsipp::control ompl_aatsipp::render CLI11::CLI11)
+  aatsipp/prioritized.cpp aatsipp/RunOnline.cpp)
+target_link_libraries(aatsipp PRIVATE ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io ompl_aatsipp::control ompl_aatsipp::render
+  ompl_aatsipp::online CLI11::CLI11)
 install(TARGETS aatsipp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 foreach(example 01_plan 02_plan_with_turns 03_track)

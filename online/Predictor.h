@@ -61,6 +61,12 @@ namespace ompl_aatsipp::online
         double estimatedRate(std::size_t i) const { return beliefs_.at(i).rate; }
         /** @brief Readings that corrected the belief, over all obstacles. */
         std::size_t corrections() const { return corrections_; }
+        /**
+         * @brief Obstacles whose prediction the last update() changed: corrected by a reading, or
+         * held (their predicted wait ends holdTime after each reading). The others' predictions are
+         * the same functions of time as before.
+         */
+        const std::vector<std::size_t> &changed() const { return changed_; }
         /** @brief The belief at time `now`, as trajectories and a margin. */
         Prediction predict(double now) const;
 
@@ -77,6 +83,7 @@ namespace ompl_aatsipp::online
         std::vector<ObstacleBelief> beliefs_;
         std::vector<Track> tracks_;
         std::size_t corrections_ = 0;
+        std::vector<std::size_t> changed_;
     };
 }
 

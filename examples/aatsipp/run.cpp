@@ -17,6 +17,7 @@
 
 #include "Commands.h"
 #include "Options.h"
+#include "RunOnline.h"
 #include "Steps.h"
 #include "control/TrackingErrorBound.h"
 
@@ -59,6 +60,7 @@ namespace aatsipp_cli
             bool trackingAware = false;
             bool paper = false;
             bool compare = false;
+            OnlineRunOptions online;
 
             void check() const
             {
@@ -106,9 +108,12 @@ namespace aatsipp_cli
             int run() const
             {
                 check();
+                online.check(*cmd);
                 auto scenario = std::make_shared<const Scenario>(loadInput(input));
                 std::printf("scenario:    %s, %dx%d grid, %zu dynamic obstacles\n", scenario->name.c_str(), scenario->grid.width(),
                             scenario->grid.height(), scenario->obstacles.size());
+                if (online.online)
+                    return runOnline(scenario, online, planning, tracking, output);
                 if (!compare)
                     return runPairing(scenario, paper ? Pairing::Paper : Pairing::TrackingAware, output).arrival ? 0 : 1;
 
@@ -177,6 +182,7 @@ namespace aatsipp_cli
                       "the paper's pairing: instantaneous timing and the paper's control law (default: tracking-aware timing, "
                       "inflate = the closed loop's error bound + 1 mm, feed-forward)");
         cmd->add_flag("--compare", c->compare, "run the default pairing and the paper's on the same query and print them side by side");
+        addOnlineOptions(cmd, c->online);
         cmd->add_flag("--tracking-aware", c->trackingAware, "the default pairing's timing (kept for old command lines; refused with --paper)");
         return {cmd, [c] { return c->run(); }};
     }

@@ -67,35 +67,52 @@ namespace ompl_aatsipp::online
         };
 
         /**
-         * The first time in [now, until] at which the plan's clearance to a predicted obstacle (less
-         * radii and tracking margin) falls below the prediction's margin at that lookahead; obstacles
-         * the plan was allowed to pass within its inflation (waived) are held to contact only.
+         * The first time from `now` at which the plan's clearance to a predicted obstacle (less
+         * radii and tracking margin) falls below the prediction's margin at that lookahead;
+         * obstacles the plan was allowed to pass within its inflation (waived) are held to contact
+         * only, and no obstacle to more than the margin the plan was made with (`planMargin`: less
+         * when no plan kept the prediction's). Obstacles `which` are checked over the whole plan and until they rest (the robot
+         * rests at the plan's end for ever), all the others up to `near`.
          */
-        std::optional<Conflict> firstConflict(const std::vector<TimedPose> &plan, double now, double until, const Prediction &p,
-                                              const std::vector<std::size_t> &waived, double robotRadius, double trackingMargin,
+        std::optional<Conflict> firstConflict(const std::vector<TimedPose> &plan, double now, double near, const Prediction &p,
+                                              const std::vector<std::size_t> &which, const std::vector<std::size_t> &waived,
+                                              double robotRadius, double trackingMargin, double planMargin,
                                               const control::TrackerParams &params, double step)
         {
-            PlannedMotion motion(plan, params);
             const std::size_t n = p.obstacles().size();
-            std::vector<char> isWaived(n, 0);
+            std::vector<char> isWaived(n, 0), isFar(n, 0);
             for (std::size_t w : waived)
                 if (w < n)
                     isWaived[w] = 1;
-            const std::size_t steps = static_cast<std::size_t>(std::ceil((until - now) / step - 1e-9));
-            for (std::size_t k = 0; k <= steps; ++k)
+            double far = near;
+            for (std::size_t i : which)
+                if (i < n)
+                {
+                    isFar[i] = 1;
+                    far = std::max({far, plan.back().t, p.obstacles()[i].endTime()});
+                }
+            PlannedMotion motion(plan, params);
+            std::optional<Conflict> first;
+            const std::size_t steps = static_cast<std::size_t>(std::ceil((far - now) / step - 1e-9));
+            for (std::size_t k = 0; k <= steps && !first; ++k)
             {
-                const double t = std::min(until, now + step * static_cast<double>(k));
+                const double t = std::min(far, now + step * static_cast<double>(k));
                 const Point2 r = motion.at(t);
-                const double margin = p.margin(t - now);
+                const double margin = std::min(p.margin(t - now), planMargin);
                 for (std::size_t i = 0; i < n; ++i)
                 {
+                    if (t > near && !isFar[i])
+                        continue;
                     const Point2 o = p.position(i, t);
                     const double contact = std::hypot(r.x - o.x, r.y - o.y) - robotRadius - p.obstacles()[i].radius;
                     if (isWaived[i] ? contact < -1e-9 : contact - trackingMargin < margin - 1e-9)
-                        return Conflict{t, i};
+                    {
+                        first = Conflict{t, i};
+                        break;
+                    }
                 }
             }
-            return std::nullopt;
+            return first;
         }
 
         /**
@@ -238,6 +255,7 @@ namespace ompl_aatsipp::online
 
         std::vector<TimedPose> active;  // the plan from the current action's start on
         std::vector<std::size_t> waived;
+        double planMargin = std::numeric_limits<double>::infinity();  // the prediction's margin the plan keeps
         bool needPlan = false;
         std::optional<double> lastStart;  // start time of the last replan
         const MotionTiming timing{known.robot.moveSpeed, known.robot.rotationSpeed, options_.tracker.aMax};
@@ -261,7 +279,10 @@ namespace ompl_aatsipp::online
             rec.margin = a.inflate;
             result.plans.push_back(rec);
             if (a.plan)
+            {
                 waived = a.waived;
+                planMargin = a.inflate - trackingMargin_;
+            }
             return a.plan;
         };
 
@@ -328,8 +349,9 @@ namespace ompl_aatsipp::online
                 const double ts = sensor.tickTime(tick);
                 readUntil(ts);
                 const double until = std::max(ts + prediction.horizon(), b.t);
-                const std::optional<Conflict> c = firstConflict(active, ts, until, prediction, waived, robotRadius,
-                                                                trackingMargin_, options_.tracker, options_.monitorStep);
+                const std::optional<Conflict> c = firstConflict(active, ts, until, prediction, predictor.changed(), waived,
+                                                                robotRadius, trackingMargin_, planMargin, options_.tracker,
+                                                                options_.monitorStep);
                 if (!c)
                     continue;
                 ++result.rechecks;

@@ -114,13 +114,20 @@ namespace ompl_aatsipp::online
 
     void Predictor::update(const std::vector<Observation> &readings)
     {
+        changed_.clear();
         for (const Observation &o : readings)
         {
             if (o.obstacle >= known_.size())
                 throw std::out_of_range("Predictor::update: obstacle " + std::to_string(o.obstacle) + " of " +
                                         std::to_string(known_.size()));
+            const std::size_t before = corrections_;
             take(o);
+            if ((corrections_ != before || beliefs_[o.obstacle].held) &&
+                (changed_.empty() || changed_.back() != o.obstacle))
+                changed_.push_back(o.obstacle);
         }
+        std::sort(changed_.begin(), changed_.end());
+        changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
     }
 
     void Predictor::take(const Observation &o)

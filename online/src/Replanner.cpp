@@ -18,6 +18,23 @@ namespace ompl_aatsipp::online
 {
     namespace
     {
+        std::string statusName(const ob::PlannerStatus &status, bool exhausted)
+        {
+            switch (ob::PlannerStatus::StatusType(status))
+            {
+                case ob::PlannerStatus::EXACT_SOLUTION:
+                    return "solved";
+                case ob::PlannerStatus::TIMEOUT:
+                    return "no plan within the time limit";
+                case ob::PlannerStatus::INVALID_START:
+                    return "invalid start";
+                case ob::PlannerStatus::INVALID_GOAL:
+                    return "invalid goal";
+                default:
+                    return exhausted ? "no plan exists against the prediction" : "no plan (" + status.asString() + ")";
+            }
+        }
+
         double seconds(std::chrono::steady_clock::time_point since)
         {
             return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -101,14 +118,44 @@ namespace ompl_aatsipp::online
         const Point2 p = scenario->grid.center(start);
         st->as<TimeAugmentedStateSpace::StateType>()->set(p.x, p.y, heading, t0);
         pdef->addStartState(st);
+        if (!si->isValid(st.get()))
+        {
+            // The planner would skip the start (OMPL logs it): say why instead.
+            out.status = "start (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") at t = " + std::to_string(t0) +
+                         " s is in collision";
+            for (std::size_t i = 0; i < prediction.obstacles().size(); ++i)
+            {
+                const Point2 o = prediction.position(i, t0);
+                const double d = std::hypot(o.x - p.x, o.y - p.y) - prediction.obstacles()[i].radius - scenario->robot.radius;
+                if (d < 0.0)
+                {
+                    out.status += " with the predicted obstacle '" + prediction.obstacles()[i].id + "' (" + std::to_string(-d) +
+                                  " m deep)";
+                    break;
+                }
+            }
+            out.latency = seconds(begin);
+            return out;
+        }
+        // With the prediction's margin first; when no plan keeps it, with the tracking margin alone
+        // (the predicted obstacles only need to be missed), before the robot is left waiting.
         AATSIPP planner(si);
         planner.applySettings(scenario->settings);
         planner.setAcceleration(options_.acceleration);
-        planner.setInflate(out.inflate);
         planner.setProblemDefinition(pdef);
+        planner.setInflate(out.inflate);
         planner.setup();
-        const ob::PlannerStatus status = planner.solve(options_.timeLimit);
-        out.status = status.asString();
+        ob::PlannerStatus status;
+        for (const double inflate : {out.inflate, options_.trackingMargin})
+        {
+            out.inflate = inflate;
+            planner.setInflate(inflate);  // the table is rebuilt by solve()
+            status = planner.solve(options_.timeLimit);
+            if (status == ob::PlannerStatus::EXACT_SOLUTION || !planner.searchExhausted() || inflate <= options_.trackingMargin)
+                break;
+            pdef->clearSolutionPaths();
+        }
+        out.status = statusName(status, planner.searchExhausted());
         out.latency = seconds(begin);
         if (status != ob::PlannerStatus::EXACT_SOLUTION)
             return out;

@@ -69,3 +69,49 @@ if(TARGET aatsipp)
   set_tests_properties(cli_run_paper_refuses_the_default_pairings_flags PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "aatsipp: error: --paper runs the paper's pairing [^\n]*; --tracking-aware belongs to the default pairing")
 endif()
+
+# The closed loop (aatsipp run --online): a delayed world, replanned and collision-free on the
+# bundled scenario; execution.json carries the replanning record; bad values refused by name.
+if(TARGET aatsipp)
+  set(online_out ${CMAKE_CURRENT_BINARY_DIR}/online_delay)
+  add_test(NAME cli_run_online_delay_replans_and_arrives
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --online --disturbance delay:1 --seed 3 --output ${online_out})
+  set_tests_properties(cli_run_online_delay_replans_and_arrives PROPERTIES LABELS cli FIXTURES_SETUP online_out
+    PASS_REGULAR_EXPRESSION "online: +disturbance delay:1, seed 3, sensor 10 Hz.*replans: +[1-9][0-9]* \\(.*, 0 unverified\nlatency: +p50 [0-9.]+ ms, p99 [0-9.]+ ms, max [0-9.]+ ms\narrival: +arrived.*collisions: +0 with the true motion.*success: +yes")
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME cli_run_online_writes_the_replanning_record
+      COMMAND ${Python3_EXECUTABLE} -c "import json,sys; j=json.load(open(sys.argv[1])); r=j['replanning']; assert j['summary']['success'] is True, j['summary']; assert r['count'] >= 1 and r['count'] == len(r['plans']) - 1, r['count']; assert sum(r['reasons'].values()) == r['count']; assert r['latency_ms']['p50'] <= r['latency_ms']['p99'] <= r['latency_ms']['max']; assert all(p['verified'] for p in r['plans'] if p['solved']); assert j['collision']['collisions'] == []; print('replanning record ok')" ${online_out}/execution.json)
+    set_tests_properties(cli_run_online_writes_the_replanning_record PROPERTIES LABELS cli FIXTURES_REQUIRED online_out
+      PASS_REGULAR_EXPRESSION "replanning record ok")
+  endif()
+  foreach(bad "wind:2;unknown name 'wind' \\(known: none, executed, delay, speed, noise\\)"
+              "delay:nan;value 'nan' is not finite"
+              "delay;delay needs a value, delay:VALUE \\(seconds\\)"
+              "speed:1.5;value 1.5 must be below 1"
+              "noise:-0.1;value -0.1 is negative")
+    list(GET bad 0 value)
+    list(GET bad 1 message)
+    string(MAKE_C_IDENTIFIER "${value}" name)
+    add_test(NAME cli_run_online_refuses_disturbance_${name}
+      COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --online --disturbance ${value})
+    set_tests_properties(cli_run_online_refuses_disturbance_${name} PROPERTIES LABELS cli
+      PASS_REGULAR_EXPRESSION "aatsipp: error: disturbance '${value}': ${message}")
+  endforeach()
+  add_test(NAME cli_run_online_options_need_online
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --disturbance delay:1)
+  set_tests_properties(cli_run_online_options_need_online PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: --disturbance belongs to the closed loop: add --online")
+  add_test(NAME cli_run_online_refuses_the_papers_pairing
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --online --paper)
+  set_tests_properties(cli_run_online_refuses_the_papers_pairing PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: --online plans tracking-aware with its own margin; --paper cannot be combined with it")
+  add_test(NAME cli_run_online_refuses_a_negative_seed
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --online --seed -3)
+  set_tests_properties(cli_run_online_refuses_a_negative_seed PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: --seed -3: give a number >= 0")
+  add_test(NAME cli_run_online_refuses_a_zero_sensor_rate
+    COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --online --sensor-rate 0)
+  set_tests_properties(cli_run_online_refuses_a_zero_sensor_rate PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: --sensor-rate 0.000000: give a positive number of readings per second")
+endif()
