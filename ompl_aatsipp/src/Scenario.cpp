@@ -228,18 +228,22 @@ namespace ompl_aatsipp
             for (std::size_t k = 0; k < o.waypoints.size(); ++k)
             {
                 const TimedPose &w = o.waypoints[k];
-                const std::string at = name + " waypoint " + std::to_string(k);
-                requireFinite(w.t, at + " time");
-                requireFinite(w.x, at + " x");
-                requireFinite(w.y, at + " y");
-                requireFinite(w.yaw, at + " yaw");
+                // The waypoint's name is spelled out only for a message: thousands of waypoints pass.
+                const auto at = [&] { return name + " waypoint " + std::to_string(k); };
+                if (!(std::isfinite(w.t) && std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.yaw)))
+                {
+                    requireFinite(w.t, at() + " time");
+                    requireFinite(w.x, at() + " x");
+                    requireFinite(w.y, at() + " y");
+                    requireFinite(w.yaw, at() + " yaw");
+                }
                 if (w.t > kHorizon)
-                    throw ScenarioError(at + " time " + str(w.t) + " s is beyond the 1e9 s time horizon");
+                    throw ScenarioError(at() + " time " + str(w.t) + " s is beyond the 1e9 s time horizon");
                 if (k > 0 && w.t < o.waypoints[k - 1].t)
-                    throw ScenarioError(at + " goes back in time: t = " + str(w.t) + " after t = " + str(o.waypoints[k - 1].t));
+                    throw ScenarioError(at() + " goes back in time: t = " + str(w.t) + " after t = " + str(o.waypoints[k - 1].t));
                 // Cells outside the grid are walls: a centre beyond them is a unit or frame error.
                 if (w.x < 0.0 || w.x > extentX || w.y < 0.0 || w.y > extentY)
-                    throw ScenarioError(at + " (" + str(w.x) + ", " + str(w.y) + ") m is outside the grid's " + str(extentX) +
+                    throw ScenarioError(at() + " (" + str(w.x) + ", " + str(w.y) + ") m is outside the grid's " + str(extentX) +
                                         " x " + str(extentY) + " m workspace");
                 // An obstacle that crosses its own diameter in less than a microsecond (1e100 m/s,
                 // or a move over 1e-320 s) would be unsafe for windows shorter than the planner's
@@ -248,7 +252,7 @@ namespace ompl_aatsipp
                 {
                     const double speed = std::hypot(w.x - p->x, w.y - p->y) / (w.t - p->t);
                     if (!(speed <= 2.0 * o.radius / 1e-6))
-                        throw ScenarioError(at + " is reached from waypoint " + std::to_string(k - 1) + " at " + str(speed) +
+                        throw ScenarioError(at() + " is reached from waypoint " + std::to_string(k - 1) + " at " + str(speed) +
                                             " m/s, faster than the obstacle's diameter (" + str(2.0 * o.radius) +
                                             " m) per microsecond");
                 }
