@@ -3,6 +3,7 @@
 # ties them to the tracker. Uses the planner and the control library; neither depends on it.
 add_library(ompl_aatsipp_online
   src/Disturbance.cpp
+  src/Conditions.cpp
   src/World.cpp
   src/Sensor.cpp
   src/Predictor.cpp

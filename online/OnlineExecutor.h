@@ -24,6 +24,9 @@ namespace ompl_aatsipp::online
         /// m kept beyond the prediction's margin for the closed loop's own error; < 0: its bound
         /// (control::worstCaseTrackingErrorBound) + 1 mm
         double trackingMargin = -1.0;
+        /// m planned beyond the prediction's margin (ReplannerOptions::hysteresis): predictions that
+        /// move by less trigger no replan; >= 0
+        double replanHysteresis = 0.05;
         double monitorStep = 0.05;       ///< s between the points where the plan's predicted clearance is checked; > 0
         double maxDuration = 600.0;      ///< s of simulated time before the robot gives up; > 0
         bool classifyFailures = true;    ///< ask a planner that knows the true motion whether a collision at rest had an escape

@@ -22,7 +22,10 @@ namespace ompl_aatsipp::online
         double horizon = 2.0;       ///< s: the margin grows up to this lookahead and is held there; finite, > 0
         double holdTime = 0.5;      ///< s an obstacle seen waiting behind its schedule is predicted to keep waiting; finite, >= 0
         double fitWindow = 4.0;     ///< s of readings on the move the rate is fitted over; finite, > 0
-        double minFitSpan = 0.5;    ///< s: readings spanning less give no rate (only the progress); finite, > 0
+        double minFitSpan = 1.0;    ///< s: readings spanning less give no rate (only the progress); finite, > 0
+        /// a fitted rate within this of 1 is taken as 1: an obstacle that lags its schedule and
+        /// catches up (a tracked robot) keeps its schedule's rate; finite, >= 0
+        double rateDeadband = 0.05;
         double searchWindow = 3.0;  ///< s of progress around the belief in which a reading is placed on the path; finite, > 0
 
         /** @brief Throws std::invalid_argument naming the field and its limit. */
@@ -41,7 +44,8 @@ namespace ompl_aatsipp::online
      * Each reading is placed on the path near the current belief (the times of the known schedule
      * at which the path passes within positionTolerance). A reading on the move is a fix; the
      * belief's progress and rate are refitted (least squares over the fixes of the last fitWindow
-     * seconds) when a reading departs from the belief by more than positionTolerance. A reading
+     * seconds, a rate within rateDeadband of 1 taken as 1) when a reading departs from the belief
+     * by more than positionTolerance. A reading
      * at rest behind the schedule holds the obstacle there for holdTime more seconds; ahead of
      * it, moves the belief on.
      */

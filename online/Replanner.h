@@ -17,6 +17,9 @@ namespace ompl_aatsipp::online
     {
         double acceleration = 5.0;  ///< m/s^2, the controller's a_max: every action timed as it is commanded; > 0
         double trackingMargin = 0.001;  ///< m, the closed loop's error bound (+ rounding), kept beyond the prediction's margin; >= 0
+        /// m planned beyond the prediction's largest margin, so that a prediction that moves by
+        /// less does not make the plan fall below the margin the monitor holds it to; >= 0
+        double hysteresis = 0.05;
         double timeLimit = 1.0;     ///< s of wall time per planner call; > 0
     };
 
@@ -38,7 +41,8 @@ namespace ompl_aatsipp::online
      * at rest at a cell centre at any time, and verifies every plan against that prediction.
      *
      * The planner sees the predicted trajectories as the scenario's obstacles and keeps the
-     * prediction's largest margin plus the tracking margin from them (its inflation). The plan is
+     * prediction's largest margin plus the hysteresis plus the tracking margin from them (its
+     * inflation); when no plan keeps that, the tracking margin alone. The plan is
      * verified with verifyPlan() in the frame of its start (time shifted by the start time, the
      * predicted obstacles starting where they are predicted then); obstacles the prediction puts
      * on top of each other at that time (the true ones may collide among themselves) are checked

@@ -19,6 +19,7 @@
 #include <ompl/util/Console.h>
 
 #include "control/TrackingErrorBound.h"
+#include "online/Conditions.h"
 #include "online/OnlineExecutor.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
 #include "ompl_aatsipp/io/AASippM.h"
@@ -134,19 +135,10 @@ int main(int argc, char **argv)
             oo.tracker.aMax = aMaxes[a];
             oo.tracker.feedForward = true;
             oo.maxDuration = maxDuration;
-            WorldOptions wo;
-            wo.disturbance = parseDisturbance(disturbances[d]);
-            wo.seed = r.seed;
-            wo.obstacleTracker = oo.tracker;
-            World world(scenarios[i], wo);
-            SensorOptions so;
-            so.seed = r.seed;
-            PredictorOptions po;
-            if (wo.disturbance.kind == DisturbanceKind::Noise)
-            {
-                so.noise = wo.disturbance.value;
-                po.positionTolerance += so.noise;
-            }
+            const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
+            World world(scenarios[i], conditions.world);
+            const SensorOptions &so = conditions.sensor;
+            const PredictorOptions &po = conditions.predictor;
             Sensor sensor(world, so);
             Predictor predictor(scenarios[i]->obstacles, po);
             const OnlineResult res = OnlineExecutor(scenarios[i], oo).run(world, sensor, predictor);

@@ -8,6 +8,7 @@
 
 #include "Steps.h"
 #include "control/ReportWriter.h"
+#include "online/Conditions.h"
 #include "online/OnlineExecutor.h"
 #include "online/ResultJson.h"
 #include "ompl_aatsipp/io/PlanJson.h"
@@ -65,19 +66,12 @@ namespace aatsipp_cli
         oo.tracker.feedForward = true;
         oo.integrator = tracking.integrator;
         oo.planningTimeLimit = planning.timeLimit;
-        online::WorldOptions wo;
-        wo.disturbance = online::parseDisturbance(online.disturbance);
-        wo.seed = static_cast<std::uint64_t>(online.seed);
-        wo.obstacleTracker = oo.tracker;
-        online::SensorOptions so;
+        const online::Conditions conditions =
+            online::conditionsFor(online::parseDisturbance(online.disturbance), static_cast<std::uint64_t>(online.seed), oo.tracker);
+        const online::WorldOptions &wo = conditions.world;
+        online::SensorOptions so = conditions.sensor;
         so.rate = online.sensorRate;
-        so.seed = static_cast<std::uint64_t>(online.seed);
-        online::PredictorOptions po;
-        if (wo.disturbance.kind == online::DisturbanceKind::Noise)
-        {
-            so.noise = wo.disturbance.value;
-            po.positionTolerance += so.noise;
-        }
+        const online::PredictorOptions &po = conditions.predictor;
         online::World world(knownPtr, wo);
         online::Sensor sensor(world, so);
         online::Predictor predictor(known.obstacles, po);

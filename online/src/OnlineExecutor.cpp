@@ -71,7 +71,8 @@ namespace ompl_aatsipp::online
          * radii and tracking margin) falls below the prediction's margin at that lookahead;
          * obstacles the plan was allowed to pass within its inflation (waived) are held to contact
          * only, and no obstacle to more than the margin the plan was made with (`planMargin`: less
-         * when no plan kept the prediction's). Obstacles `which` are checked over the whole plan and until they rest (the robot
+         * when no plan kept the prediction's); beyond the prediction's horizon only to contact.
+         * Obstacles `which` are checked over the whole plan and until they rest (the robot
          * rests at the plan's end for ever), all the others up to `near`.
          */
         std::optional<Conflict> firstConflict(const std::vector<TimedPose> &plan, double now, double near, const Prediction &p,
@@ -98,7 +99,9 @@ namespace ompl_aatsipp::online
             {
                 const double t = std::min(far, now + step * static_cast<double>(k));
                 const Point2 r = motion.at(t);
-                const double margin = std::min(p.margin(t - now), planMargin);
+                // Within the horizon the margin, beyond it contact: far predictions drift with every
+                // refit of a rate, and a near miss there is checked again as it comes closer.
+                const double margin = t - now <= p.horizon() ? std::min(p.margin(t - now), planMargin) : 0.0;
                 for (std::size_t i = 0; i < n; ++i)
                 {
                     if (t > near && !isFar[i])
@@ -210,6 +213,8 @@ namespace ompl_aatsipp::online
         require(planningTimeLimit > 0.0 && std::isfinite(planningTimeLimit), "planningTimeLimit", "finite and > 0 s",
                 planningTimeLimit);
         require(std::isfinite(trackingMargin), "trackingMargin", "finite (< 0: the closed loop's bound)", trackingMargin);
+        require(replanHysteresis >= 0.0 && std::isfinite(replanHysteresis), "replanHysteresis", "finite and >= 0 m",
+                replanHysteresis);
         require(monitorStep > 0.0 && std::isfinite(monitorStep), "monitorStep", "finite and > 0 s", monitorStep);
         require(maxDuration > 0.0 && std::isfinite(maxDuration), "maxDuration", "finite and > 0 s", maxDuration);
     }
@@ -232,6 +237,7 @@ namespace ompl_aatsipp::online
         ro.acceleration = options_.tracker.aMax;
         ro.trackingMargin = trackingMargin_;
         ro.timeLimit = options_.planningTimeLimit;
+        ro.hysteresis = options_.replanHysteresis;
         const Replanner replanner(known_, ro);
         const control::Tracker tracker(options_.tracker, options_.integrator);
         const double period = sensor.period();
@@ -281,22 +287,30 @@ namespace ompl_aatsipp::online
             if (a.plan)
             {
                 waived = a.waived;
-                planMargin = a.inflate - trackingMargin_;
+                planMargin = a.inflate - trackingMargin_ - ro.hysteresis;
             }
             return a.plan;
         };
 
-        readUntil(0.0);
+        // A robot that does not start at its start cell's centre first moves there, rest to rest,
+        // in the time that move takes at a_max; the first plan starts when it arrives.
+        const Point2 startCentre = known.startPoint();
+        const Eigen::Vector3d &p0 = world.robotState().position;
+        const double offset = std::hypot(p0.x() - startCentre.x, p0.y() - startCentre.y);
+        const double planStart = offset > 1e-9 ? timing.moveDuration(offset) : 0.0;
+        readUntil(planStart);
         {
-            const std::optional<Plan> first = callPlanner(ReplanReason::Initial, 0.0, 0.0, known.robot.start, known.robot.startHeading, 0.0);
+            const std::optional<Plan> first =
+                callPlanner(ReplanReason::Initial, planStart, 0.0, known.robot.start, known.robot.startHeading, planStart);
             if (first)
                 active = first->waypoints;
             else
             {
-                const Point2 s = known.startPoint();
-                active = {{0.0, s.x, s.y, known.robot.startHeading}};
+                active = {{planStart, startCentre.x, startCentre.y, known.robot.startHeading}};
                 needPlan = true;
             }
+            if (planStart > 0.0)
+                active.insert(active.begin(), TimedPose{0.0, p0.x(), p0.y(), known.robot.startHeading});
         }
         result.executed.waypoints.push_back(active.front());
         const Point2 goal = known.goalPoint();

@@ -76,6 +76,7 @@ namespace ompl_aatsipp::online
         require(holdTime >= 0.0 && std::isfinite(holdTime), "holdTime", "finite and >= 0 s", holdTime);
         require(fitWindow > 0.0 && std::isfinite(fitWindow), "fitWindow", "finite and > 0 s", fitWindow);
         require(minFitSpan > 0.0 && std::isfinite(minFitSpan), "minFitSpan", "finite and > 0 s", minFitSpan);
+        require(rateDeadband >= 0.0 && std::isfinite(rateDeadband), "rateDeadband", "finite and >= 0", rateDeadband);
         require(searchWindow > 0.0 && std::isfinite(searchWindow), "searchWindow", "finite and > 0 s", searchWindow);
     }
 
@@ -174,25 +175,35 @@ namespace ompl_aatsipp::online
             if (a0 <= a1)
                 places.push_back({s0 + a0, s0 + a1, false});
         };
-        if (w.size() == 1 || lo >= end)
-            consider(end, end, w.back(), 0.0, 0.0);
-        else
-        {
-            auto first = std::upper_bound(w.begin(), w.end(), lo, [](double p, const TimedPose &q) { return p < q.t; });
+        auto scan = [&](double from, double to) {
+            if (w.size() == 1 || from >= end)
+            {
+                consider(end, end, w.back(), 0.0, 0.0);
+                return;
+            }
+            auto first = std::upper_bound(w.begin(), w.end(), from, [](double p, const TimedPose &q) { return p < q.t; });
             std::size_t k = first == w.begin() ? 0 : static_cast<std::size_t>(first - w.begin()) - 1;
-            for (; k + 1 < w.size() && w[k].t <= hi; ++k)
+            for (; k + 1 < w.size() && w[k].t <= to; ++k)
             {
                 const TimedPose &a = w[k], &c = w[k + 1];
                 const double dt = c.t - a.t;
                 if (!(dt > 0.0))
                     continue;
-                const double s0 = std::max(a.t, lo), s1 = std::min(c.t, hi);
+                const double s0 = std::max(a.t, from), s1 = std::min(c.t, to);
                 if (s0 > s1)
                     continue;
                 const double ux = (c.x - a.x) / dt, uy = (c.y - a.y) / dt;
                 const TimedPose at0{s0, a.x + (s0 - a.t) * ux, a.y + (s0 - a.t) * uy, a.yaw};
                 consider(s0, s1, at0, ux, uy);
             }
+        };
+        // Near the belief first; the whole schedule when the reading is nowhere near it there.
+        scan(lo, hi);
+        const bool jumped = places.empty();
+        if (jumped)
+        {
+            bestDistance = std::numeric_limits<double>::infinity();
+            scan(0.0, end);
         }
         // The ends of the schedule are rests: before the start and after the end the obstacle stands still.
         for (Place &p : places)
@@ -220,6 +231,8 @@ namespace ompl_aatsipp::online
             }
         }
 
+        if (jumped)
+            track.fixes.clear();  // the belief was lost: the fixes before describe another timing
         if (!place.rest)
         {
             track.fixes.emplace_back(o.t, 0.5 * (place.lo + place.hi));
@@ -255,6 +268,8 @@ namespace ompl_aatsipp::online
                     stt += (t - mt) * (t - mt);
                 }
                 b.rate = std::clamp(stp / stt, kMinRate, kMaxRate);
+                if (std::abs(b.rate - 1.0) <= options_.rateDeadband)
+                    b.rate = 1.0;
                 b.progress = mp + b.rate * (o.t - mt);
             }
             return;

@@ -83,6 +83,8 @@ namespace ompl_aatsipp::online
         if (!(options.trackingMargin >= 0.0 && std::isfinite(options.trackingMargin)))
             throw std::invalid_argument("ReplannerOptions.trackingMargin must be finite and >= 0 m, got " +
                                         std::to_string(options.trackingMargin));
+        if (!(options.hysteresis >= 0.0 && std::isfinite(options.hysteresis)))
+            throw std::invalid_argument("ReplannerOptions.hysteresis must be finite and >= 0 m, got " + std::to_string(options.hysteresis));
         if (!(options.timeLimit > 0.0 && std::isfinite(options.timeLimit)))
             throw std::invalid_argument("ReplannerOptions.timeLimit must be finite and > 0 s, got " + std::to_string(options.timeLimit));
     }
@@ -90,7 +92,7 @@ namespace ompl_aatsipp::online
     PlanAttempt Replanner::plan(const Prediction &prediction, Cell start, double heading, double t0) const
     {
         PlanAttempt out;
-        out.inflate = options_.trackingMargin + prediction.maxMargin();
+        out.inflate = options_.trackingMargin + prediction.maxMargin() + options_.hysteresis;
         const auto begin = std::chrono::steady_clock::now();
 
         auto scenario = std::make_shared<Scenario>();
