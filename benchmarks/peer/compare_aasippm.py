@@ -47,7 +47,7 @@ INSTANCE_FORMAT = 1  # bump when the files a family writes change, so cached ins
 FAMILIES = {
     "paper": {"map": "data/warehouse-70x46.xml", "obstacles": 128, "tasks": 100, "traffic": "aatsipp"},
     "peer-traffic": {"map": "data/warehouse-70x46.xml", "obstacles": 128, "tasks": 100, "traffic": "peer"},
-    "large": {"map": "data/warehouse-256x256.map", "obstacles": 500, "tasks": 30, "traffic": "peer"},
+    "large": {"map": "data/warehouse-256x256.map", "obstacles": 500, "tasks": 150, "traffic": "peer"},
 }
 
 # The robot and the obstacles of every family: the paper's disk of radius 0.5 cells, 1 cell/s, and
@@ -312,7 +312,7 @@ def run_peer(peer, xml, timeout):
         log.unlink()
     p, wall = run_process([str(peer), xml.name], xml.parent, timeout)
     if p is None:
-        return {"solved": False, "cost": None, "ms": wall, "wall_ms": wall, "note": "process timeout"}
+        return {"solved": False, "cost": None, "ms": wall, "search_ms": None, "wall_ms": wall, "note": "process timeout"}
     # AA-SIPP-m returns 1 after a search and 0 when it rejects its input.
     if p.returncode != 1 or not log.exists():
         raise Failure(f"{PEER_NAME} failed on {xml} (exit {p.returncode}, log {'missing' if not log.exists() else log}):\n"
@@ -322,13 +322,16 @@ def run_peer(peer, xml, timeout):
     if summary is None or summary.get("runtime") is None:
         raise Failure(f"{log}: no <summary runtime=...>")
     solved = (summary.get("agentssolved") or "").split(" ")[0] == "1"
-    cost = None
+    cost, search = None, None
+    path = root.find("log/agent/path")
+    if path is not None and path.get("runtime") is not None:
+        search = float(path.get("runtime")) * 1e3
     if solved:
-        path = root.find("log/agent/path")
         if path is None or path.get("pathfound") != "true" or path.get("duration") is None:
             raise Failure(f"{log}: the summary says solved but there is no <path pathfound=\"true\" duration=...>")
         cost = float(path.get("duration"))
-    return {"solved": solved, "cost": cost, "ms": float(summary.get("runtime")) * 1e3, "wall_ms": wall, "note": ""}
+    return {"solved": solved, "cost": cost, "ms": float(summary.get("runtime")) * 1e3, "search_ms": search, "wall_ms": wall,
+            "note": ""}
 
 
 OURS_LINE = {
@@ -516,7 +519,7 @@ def make_family(name, args, peer, aatsipp, log):
 # ------------------------------------------------------------------ the comparison
 
 CSV_FIELDS = ["family", "task", "file", "first", "ours_solved", "ours_status", "ours_verified", "ours_cost",
-              "ours_expansions", "ours_ms", "ours_wall_ms", "peer_solved", "peer_cost", "peer_ms", "peer_wall_ms",
+              "ours_expansions", "ours_ms", "ours_wall_ms", "peer_solved", "peer_cost", "peer_ms", "peer_search_ms", "peer_wall_ms",
               "ratio", "wall_ratio", "note"]
 
 
@@ -553,6 +556,7 @@ def compare_family(fam, args, peer, aatsipp, log):
             "ours_ms": repr(ours_ms), "ours_wall_ms": repr(ours_wall),
             "peer_solved": int(p["solved"]), "peer_cost": "" if p["cost"] is None else repr(p["cost"]),
             "peer_ms": repr(peer_ms), "peer_wall_ms": repr(peer_wall),
+            "peer_search_ms": "" if any(x["search_ms"] is None for x in theirs) else repr(median([x["search_ms"] for x in theirs])),
             "ratio": repr(peer_ms / ours_ms) if ours_ms > 0 else "inf",
             "wall_ratio": repr(peer_wall / ours_wall) if ours_wall > 0 else "inf",
             "note": "; ".join(note),
@@ -703,7 +707,7 @@ def parse_args(argv):
     ap.add_argument("--generate-with", type=Path, metavar="AATSIPP",
                     help="the aatsipp whose `generate` makes the paper family (default: --aatsipp), to compare builds on one set")
     ap.add_argument("--family", action="append", help="a family, or several separated by commas; may be repeated")
-    ap.add_argument("--tasks", type=int, help="tasks per family (default: paper 100, peer-traffic 100, large 30)")
+    ap.add_argument("--tasks", type=int, help="tasks per family (default: paper 100, peer-traffic 100, large 150)")
     ap.add_argument("--obstacles", type=int, help="obstacles per family (default: paper 128, peer-traffic 128, large 500)")
     ap.add_argument("--seed", type=int, default=1, help="seed of the obstacles and tasks (default %(default)s)")
     ap.add_argument("--out", type=Path, help="folder for the instances, logs, plans, report.md and results.csv")
