@@ -97,9 +97,12 @@ def median(values):
 
 def file_digest(path):
     h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
+    try:
+        with open(path, "rb") as f:
+            for block in iter(lambda: f.read(1 << 20), b""):
+                h.update(block)
+    except OSError as e:
+        raise Failure(f"cannot read {path}: {e.strerror}", EXIT_USAGE) from e
     return h.hexdigest()[:16]
 
 
@@ -734,7 +737,7 @@ def parse_args(argv):
             if name not in names:
                 names.append(name)
     args.families = names
-    for opt, lo in (("tasks", 1), ("obstacles", 0), ("repeat", 1), ("slowest", 0)):
+    for opt, lo in (("tasks", 1), ("obstacles", 1), ("repeat", 1), ("slowest", 0)):
         v = getattr(args, opt)
         if v is not None and v < lo:
             ap.error(f"--{opt.replace('_', '-')}: {v} is below {lo}")
