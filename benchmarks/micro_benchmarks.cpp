@@ -193,7 +193,7 @@ namespace
             auto planner = bench::makePlanner(t.si, cfg);
             planner->setProblemDefinition(pdef);
             planner->setup();
-            solved += planner->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION;
+            solved += planner->solveWithin(10.0) == ob::PlannerStatus::EXACT_SOLUTION;
             expansions += planner->getExpansions();
         }
         state.counters["solved"] = benchmark::Counter(static_cast<double>(solved), benchmark::Counter::kAvgIterations);
@@ -272,7 +272,7 @@ namespace
                 auto planner = bench::makePlanner(t.si, bench::sippConfig("AATSIPP"));
                 planner->setProblemDefinition(pdef);
                 planner->setup();
-                if (planner->solve(10.0) != ob::PlannerStatus::EXACT_SOLUTION)
+                if (planner->solveWithin(10.0) != ob::PlannerStatus::EXACT_SOLUTION)
                     continue;
                 const Plan p = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
                 if (b.second.waypoints.empty() || std::abs(p.cost() - 100.0) < std::abs(b.second.cost() - 100.0))

@@ -90,12 +90,13 @@ namespace
     };
 
     /**
-     * AATSIPP::solve(double), whose search reads the clock itself; with --ompl-solve the base
-     * class's, which for limits of 1 s or more evaluates the limit on a thread of its own.
+     * AATSIPP::solveWithin(), whose search reads the clock itself; with --ompl-solve
+     * ompl::base::Planner::solve(double), which for limits of 1 s or more evaluates the limit on a
+     * thread of its own.
      */
     ob::PlannerStatus solveQuery(AATSIPP &planner, const Options &opt)
     {
-        return opt.omplSolve ? static_cast<ob::Planner &>(planner).solve(opt.timeLimit) : planner.solve(opt.timeLimit);
+        return opt.omplSolve ? planner.solve(opt.timeLimit) : planner.solveWithin(opt.timeLimit);
     }
 
     /** The configuration `name` with the --param settings added. */
@@ -411,7 +412,7 @@ int main(int argc, char **argv)
                  "(clear() between queries), in each environment asked for: its safe-interval table, cached move windows and line-of-sight answers carry over");
     app.add_flag("--ompl-solve", opt.omplSolve,
                  "solve through ompl::base::Planner::solve(double), as calls through an ob::PlannerPtr or SimpleSetup do "
-                 "(for limits of 1 s or more OMPL evaluates the limit on a thread of its own), instead of AATSIPP::solve(double)");
+                 "(for limits of 1 s or more OMPL evaluates the limit on a thread of its own), instead of AATSIPP::solveWithin()");
     app.add_option("--param", opt.params,
                    "NAME=VALUE: a planner parameter set by name on every configuration (repeatable), e.g. arrival_tolerance=0");
     CLI11_PARSE(app, argc, argv);

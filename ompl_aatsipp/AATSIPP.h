@@ -20,6 +20,28 @@ namespace ompl_aatsipp::detail
 namespace ompl_aatsipp
 {
     /**
+     * @brief Constants that tune how AATSIPP searches, not what it plans for: code-level
+     * options (AATSIPP::setTuning()), not OMPL parameters, since a user choosing a planner has
+     * no reason to turn them. SIPP's plans are equally early for any values; any-angle plans,
+     * not strictly optimal, can differ slightly with the order of expansion.
+     */
+    struct SearchTuning
+    {
+        /// Heuristic: the larger of the straight-line distance and the grid distance to the goal
+        /// around blocked cells (and cells an obstacle covers for ever from the start), a lower
+        /// bound on any path's length (detail/GoalDistance.h) computed on demand by a reverse
+        /// resumable A*; it steers the search out of dead ends a straight line points into.
+        /// false = the straight line alone, as in the paper.
+        bool gridHeuristic = true;
+        /// Order among states of equal queue key. The key is max(g + h, the time the goal is free
+        /// for good), so every state the robot reaches before then ties. For this many expansions
+        /// the tied state nearest the goal comes first, which quickly finds a plan arriving as soon
+        /// as the goal is free when there is one; then A*'s order (least g + h), which expands each
+        /// state once, for searches that must expand the whole tie. 0 = A*'s order from the start.
+        unsigned int greedyTieExpansions = 256;
+    };
+
+    /**
      * @brief AAt-SIPP: any-angle Safe Interval Path Planning with rotate-in-place actions.
      *
      * Algorithm 1 of K. Yakovlev, A. Andreychuk, J. Belinskaya, D. Makarov, "Combining Safe
@@ -33,7 +55,9 @@ namespace ompl_aatsipp
      *
      * With `any_angle` off the planner is SIPP, with `plan_for_turns` off it is AA-SIPP (turns
      * take no time and are not counted). The environment comes from the SpaceInformation's
-     * FclValidityChecker, which owns the Scenario.
+     * FclValidityChecker, which owns the Scenario: the robot's radius and speeds are the
+     * scenario's, and the inflation is the checker's unless `inflate` is set, so planner and
+     * checker plan for the same robot and the same clearance.
      *
      * solve() answers EXACT_SOLUTION with a PathGeometric of (x, y, yaw, t) waypoints, one at
      * every wait/turn/translate boundary; INVALID_START / INVALID_GOAL when the start or goal is
@@ -50,13 +74,12 @@ namespace ompl_aatsipp
         using ompl::base::Planner::solve;
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         /**
-         * @brief solve() within `solveTime` seconds, the search reading the clock itself (every 32
-         * expansions). ompl::base::Planner::solve(double), which calls through an
-         * ompl::base::PlannerPtr or SimpleSetup reach, starts a thread for limits of 1 s or more
-         * that evaluates the limit every millisecond and is joined at the end, so a short query
-         * also waits for the thread's creation and its next wake-up. Same answers, same limit.
+         * @brief solve() within `seconds` of wall time, the search reading the clock itself (every
+         * 32 expansions). ompl::base::Planner::solve(double) gives the same answers under the same
+         * limit, but for limits of 1 s or more it runs a thread that evaluates the limit every
+         * millisecond and joins it at the end, which costs a fraction of a millisecond per query.
          */
-        ompl::base::PlannerStatus solve(double solveTime);
+        ompl::base::PlannerStatus solveWithin(double seconds);
         void clear() override;
         void setup() override;
         void getPlannerData(ompl::base::PlannerData &data) const override;
@@ -70,9 +93,13 @@ namespace ompl_aatsipp
         /** @brief Neighbourhood 2^k, k in 2..5 (4, 8, 16, 32 moves), as AA-SIPP-m's connectedness. */
         void setConnectedness(unsigned int k);
         unsigned int getConnectedness() const { return connectedness_; }
-        /** @brief Extra clearance from dynamic obstacles, metres (the paper's delta), >= 0. */
+        /**
+         * @brief Extra clearance from dynamic obstacles, metres (the paper's delta), >= 0. Until
+         * set, the planner keeps the clearance of its FclValidityChecker (0 when the space
+         * information has none), so that its plans pass that checker.
+         */
         void setInflate(double metres);
-        double getInflate() const { return inflate_; }
+        double getInflate() const;
         /**
          * @brief Acceleration-aware timing, m/s^2 (>= 0): every translation follows the trapezoidal
          * profile the tracking library commands at this a_max (and turns its cubic yaw profile),
@@ -87,24 +114,9 @@ namespace ompl_aatsipp
          */
         void setWaiveInflationAtEnds(bool on) { waiveAtEnds_ = on; }
         bool getWaiveInflationAtEnds() const { return waiveAtEnds_; }
-        /**
-         * @brief Heuristic: on (default), the larger of the straight-line distance and the grid
-         * distance to the goal around blocked cells (a lower bound, computed on demand); off,
-         * the straight line alone, as in the paper. Plans are equally early either way for SIPP;
-         * with any-angle shortcuts, which are not optimal, the order of expansion can pick a
-         * slightly different plan.
-         */
-        void setGridHeuristic(bool on) { gridHeuristic_ = on; }
-        bool getGridHeuristic() const { return gridHeuristic_; }
-        /**
-         * @brief Order among states of equal queue key (they tie below the goal's last free
-         * time): for this many expansions (default 256) the state nearest the goal first, which
-         * quickly finds a plan arriving as soon as the goal is free when there is one, then
-         * A*'s order, which expands each state once. 0 = A*'s order from the start. Any value
-         * keeps SIPP's plans equally early; any-angle plans, not strictly optimal, can differ.
-         */
-        void setGreedyTieExpansions(unsigned int n) { greedyTieExpansions_ = n; }
-        unsigned int getGreedyTieExpansions() const { return greedyTieExpansions_; }
+        /** @brief The search's code-level options (SearchTuning). */
+        void setTuning(const SearchTuning &tuning) { tuning_ = tuning; }
+        const SearchTuning &getTuning() const { return tuning_; }
         /**
          * @brief Seconds (>= 0, default 0.05) by which a plan may arrive later than the earliest
          * arrival the search can still prove possible: the search ends once it holds a plan
@@ -114,16 +126,6 @@ namespace ompl_aatsipp
          */
         void setArrivalTolerance(double seconds);
         double getArrivalTolerance() const { return arrivalTolerance_; }
-        /** @brief Translation speed override, m/s (> 0); 0 means the scenario's. */
-        void setMoveSpeed(double v);
-        double getMoveSpeed() const;
-        /** @brief Rotation speed override, rad/s (> 0); 0 means the scenario's. */
-        void setRotationSpeed(double w);
-        double getRotationSpeed() const;
-        /** @brief Robot radius override, m (> 0); 0 means the scenario's. */
-        void setRobotRadius(double r);
-        double getRobotRadius() const;
-
         /** @brief Applies a scenario file's suggested settings (any-angle, turns, connectedness, inflate). */
         void applySettings(const PlannerSettings &settings);
 
@@ -148,19 +150,16 @@ namespace ompl_aatsipp
         bool anyAngle_ = true;
         bool planForTurns_ = true;
         unsigned int connectedness_ = 2;
-        double inflate_ = 0.0;
+        std::optional<double> inflate_;  // empty: the validity checker's
         double acceleration_ = 0.0;
         bool waiveAtEnds_ = true;
-        bool gridHeuristic_ = true;
-        unsigned int greedyTieExpansions_ = 256;
+        SearchTuning tuning_;
         double arrivalTolerance_ = 0.05;
-        double moveSpeed_ = 0.0;
-        double rotationSpeed_ = 0.0;
-        double robotRadius_ = 0.0;
 
         std::shared_ptr<const Scenario> scenario_;
         std::unique_ptr<SafeIntervalTable> table_;
         bool tableStale_ = true;
+        double tableInflate_ = 0.0;  // the inflation table_ was built with
         std::unique_ptr<detail::SippSearch> search_;  // reused while its options and table stay
         std::unique_ptr<detail::SearchOptions> searchOptions_;
         const SafeIntervalTable *searchTable_ = nullptr;

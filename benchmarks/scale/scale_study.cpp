@@ -50,7 +50,7 @@ namespace
         planner->setup();  // builds the safe-interval table
         r.tableMs = (scale::now() - t) * 1e3;
         t = scale::now();
-        const ob::PlannerStatus status = planner->solve(timeLimit);
+        const ob::PlannerStatus status = planner->solveWithin(timeLimit);
         r.solveMs = (scale::now() - t) * 1e3;
         r.heapMiB = scale::heapInUseMiB() - heap0;  // table, search nodes and queue, still held by the planner
         r.status = scale::statusName(status);

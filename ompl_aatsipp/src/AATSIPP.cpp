@@ -9,6 +9,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include "ompl_aatsipp/FclValidityChecker.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
 #include "ompl_aatsipp/detail/SippSearch.h"
@@ -24,13 +25,6 @@ namespace ompl_aatsipp
 
         // Beyond this the geometry's cell arithmetic leaves the range of int (see detail::forEachCellNear).
         constexpr double kMaxMetres = 1e6;
-
-        void requireOverride(double v, const char *name)
-        {
-            if (!std::isfinite(v) || v < 0.0 || v > kMaxMetres)
-                throw ompl::Exception("AATSIPP: " + std::string(name) + " must be positive and at most 1e6 (or 0 for the scenario's value), got " +
-                                      std::to_string(v));
-        }
 
         // An unsigned parameter declared as a signed integer: a string "-5" is refused with its
         // own value, not wrapped to 2^32 - 5 by the string conversion. `what` says what is valid.
@@ -65,15 +59,8 @@ namespace ompl_aatsipp
         declareParam<double>("acceleration", this, &AATSIPP::setAcceleration, &AATSIPP::getAcceleration, "0.:0.5:50.");
         declareParam<bool>("waive_inflation_at_ends", this, &AATSIPP::setWaiveInflationAtEnds, &AATSIPP::getWaiveInflationAtEnds,
                            "0,1");
-        declareParam<bool>("grid_heuristic", this, &AATSIPP::setGridHeuristic, &AATSIPP::getGridHeuristic, "0,1");
-        declareUnsignedParam(
-            params(), "greedy_tie_expansions", "a number of expansions, 0 to " + std::to_string(std::numeric_limits<unsigned int>::max()),
-            [this](unsigned int n) { setGreedyTieExpansions(n); }, [this] { return getGreedyTieExpansions(); }, "0:64:65536");
         declareParam<double>("arrival_tolerance", this, &AATSIPP::setArrivalTolerance, &AATSIPP::getArrivalTolerance,
                              "0.:0.01:1.");
-        declareParam<double>("move_speed", this, &AATSIPP::setMoveSpeed, &AATSIPP::getMoveSpeed, "0.:0.1:10.");
-        declareParam<double>("rotation_speed", this, &AATSIPP::setRotationSpeed, &AATSIPP::getRotationSpeed, "0.:0.1:20.");
-        declareParam<double>("robot_radius", this, &AATSIPP::setRobotRadius, &AATSIPP::getRobotRadius, "0.:0.05:5.");
 
         addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
         addPlannerProgressProperty("generated states INTEGER", [this] { return std::to_string(generated_); });
@@ -106,7 +93,14 @@ namespace ompl_aatsipp
             throw ompl::Exception("AATSIPP: inflate must be a non-negative number of metres, at most 1e6, got " +
                                   std::to_string(metres));
         inflate_ = metres;
-        tableStale_ = true;
+    }
+
+    double AATSIPP::getInflate() const
+    {
+        if (inflate_)
+            return *inflate_;
+        const auto *checker = dynamic_cast<const FclValidityChecker *>(si_->getStateValidityChecker().get());
+        return checker ? checker->getInflate() : 0.0;
     }
 
     void AATSIPP::setAcceleration(double a)
@@ -125,33 +119,6 @@ namespace ompl_aatsipp
                                   std::to_string(seconds));
         arrivalTolerance_ = seconds;
     }
-
-    void AATSIPP::setMoveSpeed(double v)
-    {
-        requireOverride(v, "move_speed");
-        moveSpeed_ = v;
-        tableStale_ = true;
-    }
-
-    void AATSIPP::setRotationSpeed(double w)
-    {
-        requireOverride(w, "rotation_speed");
-        rotationSpeed_ = w;
-    }
-
-    void AATSIPP::setRobotRadius(double r)
-    {
-        requireOverride(r, "robot_radius");
-        robotRadius_ = r;
-        tableStale_ = true;
-    }
-
-    double AATSIPP::getMoveSpeed() const { return moveSpeed_ > 0.0 || !scenario_ ? moveSpeed_ : scenario_->robot.moveSpeed; }
-    double AATSIPP::getRotationSpeed() const
-    {
-        return rotationSpeed_ > 0.0 || !scenario_ ? rotationSpeed_ : scenario_->robot.rotationSpeed;
-    }
-    double AATSIPP::getRobotRadius() const { return robotRadius_ > 0.0 || !scenario_ ? robotRadius_ : scenario_->robot.radius; }
 
     void AATSIPP::applySettings(const PlannerSettings &settings)
     {
@@ -188,11 +155,14 @@ namespace ompl_aatsipp
 
     void AATSIPP::ensureTable()
     {
-        if (table_ && !tableStale_)
+        const double inflate = getInflate();
+        if (table_ && !tableStale_ && tableInflate_ == inflate)
             return;
         waived_.clear();
-        table_ = std::make_unique<SafeIntervalTable>(
-            *scenario_, getRobotRadius(), MotionTiming{getMoveSpeed(), getRotationSpeed(), acceleration_}, inflate_);
+        const RobotSpec &robot = scenario_->robot;
+        table_ = std::make_unique<SafeIntervalTable>(*scenario_, robot.radius,
+                                                     MotionTiming{robot.moveSpeed, robot.rotationSpeed, acceleration_}, inflate);
+        tableInflate_ = inflate;
         tableStale_ = false;
     }
 
@@ -202,12 +172,12 @@ namespace ompl_aatsipp
         options.anyAngle = anyAngle_;
         options.planForTurns = planForTurns_;
         options.connectedness = connectedness_;
-        options.moveSpeed = getMoveSpeed();
-        options.rotationSpeed = getRotationSpeed();
-        options.radius = getRobotRadius();
+        options.moveSpeed = scenario_->robot.moveSpeed;
+        options.rotationSpeed = scenario_->robot.rotationSpeed;
+        options.radius = scenario_->robot.radius;
         options.acceleration = acceleration_;
-        options.gridHeuristic = gridHeuristic_;
-        options.greedyTieExpansions = greedyTieExpansions_;
+        options.gridHeuristic = tuning_.gridHeuristic;
+        options.greedyTieExpansions = tuning_.greedyTieExpansions;
         options.arrivalTolerance = arrivalTolerance_;
         if (search_ && searchTable_ == table_.get() && *searchOptions_ == options)
             return;
@@ -216,10 +186,10 @@ namespace ompl_aatsipp
         searchTable_ = table_.get();
     }
 
-    ob::PlannerStatus AATSIPP::solve(double solveTime)
+    ob::PlannerStatus AATSIPP::solveWithin(double seconds)
     {
         // Without an evaluation thread: the search polls the condition every 32 expansions.
-        return solve(ob::timedPlannerTerminationCondition(solveTime));
+        return solve(ob::timedPlannerTerminationCondition(seconds));
     }
 
     ob::PlannerStatus AATSIPP::solve(const ob::PlannerTerminationCondition &ptc)
@@ -270,14 +240,15 @@ namespace ompl_aatsipp
             goalHeading = stg->getHeading();
 
         ensureTable();
+        const double inflate = tableInflate_;
         std::vector<std::size_t> waived;
-        if (inflate_ > 0.0 && waiveAtEnds_)
+        if (inflate > 0.0 && waiveAtEnds_)
         {
             const Point2 sp = grid.center(*startCell), gp = grid.center(*goalCell);
             for (std::size_t i = 0; i < scenario_->obstacles.size(); ++i)
             {
                 const DynamicObstacle &o = scenario_->obstacles[i];
-                const double R = getRobotRadius() + o.radius + inflate_;
+                const double R = scenario_->robot.radius + o.radius + inflate;
                 const TimedPose now = o.at(s->getTime()), last = o.at(o.endTime());
                 if (std::hypot(now.x - sp.x, now.y - sp.y) < R || std::hypot(last.x - gp.x, last.y - gp.y) < R)
                     waived.push_back(i);

@@ -34,7 +34,7 @@ namespace ompl_aatsipp
         planner->setup();
         out.setupSeconds = secondsSince(begin);
         begin = std::chrono::steady_clock::now();
-        out.status = planner->solve(request.timeLimit);
+        out.status = planner->solveWithin(request.timeLimit);
         out.solveSeconds = secondsSince(begin);
 
         out.searchExhausted = planner->searchExhausted();

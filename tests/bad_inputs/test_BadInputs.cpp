@@ -102,7 +102,7 @@ namespace
     std::string planOutcome(const std::string &path)
     {
         auto scenario = std::make_shared<Scenario>(io::loadScenario(path));
-        const ob::SpaceInformationPtr si = createSpaceInformation(scenario, scenario->settings.inflate);
+        const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
         const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si);
         auto planner = std::make_shared<AATSIPP>(si);
         planner->applySettings(scenario->settings);
@@ -253,9 +253,10 @@ TEST(BadInputCatalogue, ParametersSetInCodeAreRefusedByName)
     EXPECT_EQ(messageOf([&] { planner->params().setParam("inflate", "-1"); }),
               "AATSIPP: inflate must be a non-negative number of metres, at most 1e6, got -1.000000");
     EXPECT_EQ(planner->getInflate(), 0.0);  // refused, not stored
-    EXPECT_EQ(messageOf([&] { planner->params().setParam("greedy_tie_expansions", "-5"); }),
-              "AATSIPP: greedy_tie_expansions must be a number of expansions, 0 to 4294967295, got -5");
-    EXPECT_EQ(planner->getGreedyTieExpansions(), 256u);
+    // An unsigned parameter given a negative string is refused with that value, not wrapped to 2^32 - 5.
+    EXPECT_EQ(messageOf([&] { planner->params().setParam("connectedness", "-5"); }),
+              "AATSIPP: connectedness must be 2..5 (2^k neighbourhood), got -5");
+    EXPECT_EQ(planner->getConnectedness(), 2u);
     EXPECT_EQ(messageOf([&] { planner->params().setParam("arrival_tolerance", "-0.5"); }),
               "AATSIPP: arrival_tolerance must be a non-negative number of seconds, at most 1e9, got -0.500000");
     EXPECT_EQ(messageOf([&] { planner->params().setParam("arrival_tolerance", "2e9"); }),
@@ -266,7 +267,9 @@ TEST(BadInputCatalogue, ParametersSetInCodeAreRefusedByName)
     EXPECT_EQ(messageOf([&] { planner->params().setParam("connectedness", "7"); }),
               "AATSIPP: connectedness must be 2..5 (2^k neighbourhood), got 7");
     EXPECT_EQ(planner->getConnectedness(), 2u);
-    EXPECT_EQ(messageOf([&] { planner->setRotationSpeed(-2.0); }),
-              "AATSIPP: rotation_speed must be positive and at most 1e6 (or 0 for the scenario's value), got -2.000000");
+    Scenario turning = s;  // the rotation speed is the scenario's, refused there
+    turning.robot.rotationSpeed = -2.0;
+    EXPECT_EQ(messageOf([&] { createSpaceInformation(std::make_shared<Scenario>(turning)); }),
+              "robot.rotationSpeed must be a positive finite number, got -2");
     EXPECT_EQ(messageOf([] { Grid(0, 5); }), "grid size must be positive, got width 0 and height 5");
 }

@@ -80,23 +80,57 @@ TEST(AATSIPP, ParametersAreDeclaredAndRefuseBadValues)
     const Query q = solve(open(5, 5, {0, 0}, {4, 4}));
     const ob::ParamSet &p = q.planner->params();
     for (const char *name : {"any_angle", "plan_for_turns", "connectedness", "inflate", "acceleration", "waive_inflation_at_ends",
-                             "grid_heuristic", "greedy_tie_expansions", "arrival_tolerance", "move_speed", "rotation_speed",
-                             "robot_radius"})
+                             "arrival_tolerance"})
         EXPECT_TRUE(p.hasParam(name)) << name;
-    EXPECT_EQ(p.getParam("greedy_tie_expansions")->getValue(), "256");
-    EXPECT_TRUE(q.planner->params().setParam("greedy_tie_expansions", "0"));
-    EXPECT_EQ(q.planner->getGreedyTieExpansions(), 0u);
+    // The search's tuning is a code-level option; the robot's radius and speeds are the scenario's.
+    for (const char *name : {"grid_heuristic", "greedy_tie_expansions", "move_speed", "rotation_speed", "robot_radius"})
+        EXPECT_FALSE(p.hasParam(name)) << name;
+    EXPECT_EQ(q.planner->getTuning().greedyTieExpansions, 256u);
+    EXPECT_TRUE(q.planner->getTuning().gridHeuristic);
+    SearchTuning tuning;
+    tuning.greedyTieExpansions = 0;
+    q.planner->setTuning(tuning);
+    EXPECT_EQ(q.planner->getTuning().greedyTieExpansions, 0u);
     EXPECT_EQ(p.getParam("arrival_tolerance")->getValue(), "0.05");
     EXPECT_TRUE(q.planner->params().setParam("arrival_tolerance", "0"));
     EXPECT_EQ(q.planner->getArrivalTolerance(), 0.0);
     EXPECT_THROW(q.planner->setArrivalTolerance(std::nan("")), ompl::Exception);
-    EXPECT_EQ(q.planner->getMoveSpeed(), 1.0);  // the scenario's
+    Scenario fast = open(5, 5, {0, 0}, {4, 0});  // the scenario's speed times the plan
+    fast.robot.moveSpeed = 2.0;
+    EXPECT_NEAR(solve(fast).plan.cost(), 2.0, 1e-9);
     EXPECT_THROW(q.planner->setConnectedness(6), ompl::Exception);
     EXPECT_THROW(q.planner->setInflate(-0.1), ompl::Exception);
     EXPECT_THROW(q.planner->setInflate(std::nan("")), ompl::Exception);
-    EXPECT_THROW(q.planner->setMoveSpeed(-1.0), ompl::Exception);
+    fast.robot.moveSpeed = -1.0;
+    EXPECT_THROW(createSpaceInformation(std::make_shared<const Scenario>(fast)), ScenarioError);
     EXPECT_EQ(q.planner->getConnectedness(), 2u);
     EXPECT_EQ(q.planner->getInflate(), 0.0);
+}
+
+TEST(AATSIPP, KeepsItsCheckersInflationUntilSetAndPlansForTheScenariosRobot)
+{
+    Scenario s = open(9, 5, {0, 2}, {8, 2});
+    DynamicObstacle o;  // parked beside the straight line: 0.5 + 0.5 from the robot's centre at x = 4.5 leaves 0.5 m
+    o.id = "parked";
+    o.waypoints = {{0.0, 4.5, 4.0, 0.0}};
+    s.obstacles.push_back(o);
+    s.settings.inflate = 0.6;  // more than the 0.5 m the straight line leaves
+    const Query q = plannerFor(s);
+    EXPECT_DOUBLE_EQ(q.planner->getInflate(), 0.6);  // the checker's, from the scenario
+    q.planner->setup();
+    ASSERT_EQ(q.planner->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    const Plan detour = toPlan(*q.pdef->getSolutionPath()->as<og::PathGeometric>());
+    EXPECT_GT(detour.cost(), 8.0 + 1e-6);
+    VerifierOptions clearance;
+    clearance.inflate = 0.6;
+    EXPECT_TRUE(verifyPlan(s, detour, clearance).valid);
+    EXPECT_TRUE(q.pdef->getSolutionPath()->as<og::PathGeometric>()->check());  // the checker agrees
+
+    q.planner->setInflate(0.0);  // set: the planner's own from now on
+    q.planner->clear();
+    q.pdef->clearSolutionPaths();
+    ASSERT_EQ(q.planner->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NEAR(q.planner->getSolutionCost(), 8.0, 1e-9);
 }
 
 TEST(AATSIPP, EmptyGridStraightLineAndPathWaypoints)
@@ -190,14 +224,14 @@ TEST(AATSIPP, SolveWithATimeLimitStartsNoThreadAndHonoursTheLimit)
     ompl::msg::useOutputHandler(&handler);
     ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
     const int before = threadCount();
-    // A limit of 1 s or more: the planner's own solve(double) polls the clock from the search.
-    const ob::PlannerStatus own = planner.solve(2.0);
+    // A limit of 1 s or more: solveWithin() polls the clock from the search.
+    const ob::PlannerStatus own = planner.solveWithin(2.0);
     const std::vector<int> ownThreads = handler.threads;
     handler.threads.clear();
     planner.clear();
     q.pdef->clearSolutionPaths();
-    // The base class's, as an ob::PlannerPtr calls it, runs the search beside OMPL's evaluation thread.
-    const ob::PlannerStatus base = static_cast<ob::Planner &>(planner).solve(2.0);
+    // solve(double), the base class's whatever the static type, runs the search beside OMPL's evaluation thread.
+    const ob::PlannerStatus base = planner.solve(2.0);
     const std::vector<int> baseThreads = handler.threads;
     ompl::msg::setLogLevel(level);
     ompl::msg::useOutputHandler(previous);
@@ -216,9 +250,9 @@ TEST(AATSIPP, SolveWithATimeLimitStartsNoThreadAndHonoursTheLimit)
     const Query maze = plannerFor(serpentine(200));
     AATSIPP &slow = *maze.planner;
     slow.setup();
-    EXPECT_EQ(slow.solve(1e-4), ob::PlannerStatus::TIMEOUT);
+    EXPECT_EQ(slow.solveWithin(1e-4), ob::PlannerStatus::TIMEOUT);
     EXPECT_FALSE(slow.searchExhausted());
-    EXPECT_EQ(slow.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(slow.solveWithin(60.0), ob::PlannerStatus::EXACT_SOLUTION);
 }
 
 TEST(AATSIPP, RepeatedSolveClearAndPlannerData)
@@ -330,8 +364,12 @@ TEST(AATSIPP, SolveTwiceWithoutClearPlansAgainAndHugeValuesAreRefused)
     ASSERT_EQ(planner.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner.getSolutionCost(), first);
     EXPECT_THROW(planner.setInflate(1e300), ompl::Exception);
-    EXPECT_THROW(planner.setRobotRadius(1e300), ompl::Exception);
-    EXPECT_THROW(planner.setMoveSpeed(1e7), ompl::Exception);
+    Scenario huge = open(10, 10, {0, 0}, {9, 9});  // the radius and the speed are the scenario's, refused there
+    huge.robot.radius = 1e300;
+    EXPECT_THROW(createSpaceInformation(std::make_shared<const Scenario>(huge)), ScenarioError);
+    huge.robot.radius = 0.5;
+    huge.robot.moveSpeed = 1e7;
+    EXPECT_THROW(createSpaceInformation(std::make_shared<const Scenario>(huge)), ScenarioError);
     EXPECT_EQ(planner.getInflate(), 0.0);
 }
 

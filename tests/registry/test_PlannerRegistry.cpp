@@ -151,7 +151,7 @@ TEST(PlannerRegistry, UnknownKeysAndRefusedValuesAreReportedNotApplied)
                                 {"inflate", "lots"},         // not a number
                                 {"any_angle", "maybe"},      // OMPL would read this as true
                                 {"plan_for_turns", "no"},    // YAML's false, which OMPL would read as true
-                                {"rotation_speed", "1.5"}},
+                                {"arrival_tolerance", "0.2"}},  // valid: applied
                                0};
     const ConfiguredPlanner c = defaultPlannerRegistry().allocate(config, si);
     EXPECT_FALSE(c.report.ok());
@@ -167,7 +167,7 @@ TEST(PlannerRegistry, UnknownKeysAndRefusedValuesAreReportedNotApplied)
     EXPECT_DOUBLE_EQ(p.getInflate(), 0.0);
     EXPECT_TRUE(p.getAnyAngle());
     EXPECT_FALSE(p.getPlanForTurns());
-    EXPECT_DOUBLE_EQ(p.getRotationSpeed(), 1.5);
+    EXPECT_DOUBLE_EQ(p.getArrivalTolerance(), 0.2);
 }
 
 TEST(PlannerRegistry, BooleansTakeYamlSpellings)
