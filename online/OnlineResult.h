@@ -32,6 +32,7 @@ namespace ompl_aatsipp::online
         double conflictTime = 0.0;   ///< s, when the old plan's predicted clearance fell below the margin (0 for Initial, Retry)
         std::string conflictObstacle;  ///< id of the predicted obstacle it fell below the margin for (empty for Initial, Retry)
         double latency = 0.0;        ///< s of wall time: the planner's environment brought up to date and the search
+        double cpuLatency = 0.0;     ///< s of CPU time of the same (wall time less waiting for a core on a shared machine)
         double verifyTime = 0.0;     ///< s of wall time verifying the plan against the prediction
         bool solved = false;
         bool verified = false;       ///< verifyPlan() accepted the plan against the prediction it was made for
@@ -76,7 +77,8 @@ namespace ompl_aatsipp::online
         bool arrived = false;  ///< the robot reached its goal within the time allowed
         double arrival = 0.0;  ///< s, end of the last action (the time allowed when not arrived)
         std::vector<ReplanRecord> plans;  ///< every planner call, the initial one first
-        LatencyStats latency;             ///< over the replans (every call after the initial plan)
+        LatencyStats latency;             ///< wall time, over the replans (every call after the initial plan)
+        LatencyStats cpuLatency;          ///< CPU time, over the same
         std::size_t rechecks = 0;         ///< sensor readings after which the plan was checked against a corrected prediction
         std::vector<Failure> failures;    ///< dynamic collisions, classified
         bool success = false;             ///< arrived and no collision (dynamic or static) with the true world

@@ -28,6 +28,7 @@ namespace ompl_aatsipp::online
     {
         std::optional<Plan> plan;       ///< from the start pose at the start time to the goal
         double latency = 0.0;           ///< s of wall time: environment and search
+        double cpuLatency = 0.0;        ///< s of the calling thread's CPU time for the same (wall time less waiting for a core)
         double verifyTime = 0.0;        ///< s of wall time in verifyPlan
         bool verified = false;
         std::string verification;       ///< first violation or why it could not be checked

@@ -1,7 +1,7 @@
 // The robustness study in closed loop: the paper's set (the warehouse, 128 obstacles, random
 // tasks, as `aatsipp generate` makes it), every disturbance at every a_max, several seeds per
 // task, executed by the online executor; the nominal tracking-aware plan of each task is the
-// reference for the arrival time. Writes runs.csv and tables.md (docs/online.md).
+// reference for the arrival time. Writes runs.csv, replans.csv (every planner call) and tables.md (docs/online.md).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -39,7 +39,8 @@ namespace
         bool arrived = false, success = false, withinLimits = true, allVerified = true;
         double arrival = 0.0;
         std::size_t replans = 0;
-        std::vector<double> latencies;
+        std::vector<double> latencies, cpu;
+        std::vector<ReplanRecord> plans;
         std::size_t moving = 0, atRest = 0, unavoidable = 0, staticHits = 0;
         double wall = 0.0;
     };
@@ -78,6 +79,8 @@ int main(int argc, char **argv)
     std::vector<double> aMaxes = {5.0, 8.0, 15.0};
     std::vector<std::string> disturbances = {"executed", "delay:1", "speed:0.2", "noise:0.05"};
     double maxDuration = 300.0;
+    PredictorOptions predictorDefaults;
+    double hysteresis = OnlineOptions{}.replanHysteresis;
     app.add_option("--map", map, "grid: AA-SIPP-m map .xml")->capture_default_str();
     app.add_option("--obstacles", gen.numObstacles, "dynamic obstacles")->capture_default_str();
     app.add_option("--tasks", gen.numTasks, "robot tasks")->capture_default_str();
@@ -87,6 +90,9 @@ int main(int argc, char **argv)
     app.add_option("--disturbance", disturbances, "disturbances NAME[:VALUE]")->capture_default_str();
     app.add_option("--threads", threads, "runs at once")->capture_default_str();
     app.add_option("--max-duration", maxDuration, "s of simulated time per run")->capture_default_str();
+    app.add_option("--rate-uncertainty", predictorDefaults.rateUncertainty, "PredictorOptions::rateUncertainty")->capture_default_str();
+    app.add_option("--horizon", predictorDefaults.horizon, "PredictorOptions::horizon, s")->capture_default_str();
+    app.add_option("--hysteresis", hysteresis, "OnlineOptions::replanHysteresis, m")->capture_default_str();
     app.add_option("--output", outDir, "folder for runs.csv and tables.md")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     try
@@ -135,10 +141,13 @@ int main(int argc, char **argv)
             oo.tracker.aMax = aMaxes[a];
             oo.tracker.feedForward = true;
             oo.maxDuration = maxDuration;
+            oo.replanHysteresis = hysteresis;
             const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
             World world(scenarios[i], conditions.world);
             const SensorOptions &so = conditions.sensor;
-            const PredictorOptions &po = conditions.predictor;
+            PredictorOptions po = conditions.predictor;
+            po.rateUncertainty = predictorDefaults.rateUncertainty;
+            po.horizon = predictorDefaults.horizon;
             Sensor sensor(world, so);
             Predictor predictor(scenarios[i]->obstacles, po);
             const OnlineResult res = OnlineExecutor(scenarios[i], oo).run(world, sensor, predictor);
@@ -147,9 +156,13 @@ int main(int argc, char **argv)
             r.arrival = res.arrival;
             r.replans = res.replans();
             r.allVerified = res.allVerified();
+            r.plans = res.plans;
             r.withinLimits = res.execution.limits.referenceWithinLimits && res.execution.limits.executedWithinLimits;
             for (std::size_t k = 1; k < res.plans.size(); ++k)
+            {
                 r.latencies.push_back(res.plans[k].latency);
+                r.cpu.push_back(res.plans[k].cpuLatency);
+            }
             for (const Failure &f : res.failures)
                 (f.kind == FailureKind::Moving ? r.moving : f.kind == FailureKind::AtRest ? r.atRest : r.unavoidable) += 1;
             r.staticHits = res.execution.collision->count(control::CollisionKind::Static);
@@ -182,16 +195,31 @@ int main(int argc, char **argv)
                 throw std::runtime_error("cannot write " + tmp);
             std::filesystem::rename(tmp, outDir + "/runs.csv");
         }
+        {
+            const std::string tmp = outDir + "/replans.csv.tmp";
+            std::ofstream csv(tmp);
+            csv << "task,seed,a_max,disturbance,time,start_time,reason,conflict_time,latency_ms,cpu_latency_ms,solved,verified,margin,"
+                   "note\n";
+            for (const Run &r : runs)
+                for (const ReplanRecord &p : r.plans)
+                    csv << r.task << ',' << r.seed << ',' << r.aMax << ',' << r.disturbance << ',' << p.time << ',' << p.startTime << ','
+                        << reasonName(p.reason) << ',' << p.conflictTime << ',' << 1e3 * p.latency << ',' << 1e3 * p.cpuLatency << ','
+                        << p.solved << ',' << p.verified << ',' << p.margin << ",\"" << p.verification << "\"\n";
+            csv.close();
+            if (!csv)
+                throw std::runtime_error("cannot write " + tmp);
+            std::filesystem::rename(tmp, outDir + "/replans.csv");
+        }
         std::ostringstream md;
-        md << "| disturbance | a_max | runs | success | arrival vs nominal | replans / run | latency p50 / p99 / max (ms) | "
+        md << "| disturbance | a_max | runs | success | arrival vs nominal | replans / run | CPU latency p50 / p99 / max (ms) | wall p99 (ms) | "
               "limit violations | unverified plans | failures: moving / at rest / unavoidable | not arrived |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|\n";
+              "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (std::size_t d = 0; d < D; ++d)
             for (std::size_t a = 0; a < A; ++a)
             {
                 std::size_t n = 0, ok = 0, viol = 0, unver = 0, mov = 0, rest = 0, unav = 0, lost = 0, replans = 0;
                 double sumOnline = 0.0, sumNominal = 0.0;
-                std::vector<double> lat;
+                std::vector<double> lat, cpu;
                 for (const Run &r : runs)
                     if (r.nominalSolved && r.disturbance == disturbances[d] && r.aMax == aMaxes[a])
                     {
@@ -210,13 +238,14 @@ int main(int argc, char **argv)
                             sumNominal += r.nominalArrival;
                         }
                         lat.insert(lat.end(), r.latencies.begin(), r.latencies.end());
+                        cpu.insert(cpu.end(), r.cpu.begin(), r.cpu.end());
                     }
-                const LatencyStats ls = latencyStats(lat);
+                const LatencyStats ls = latencyStats(lat), cs = latencyStats(cpu);
                 md << "| " << disturbances[d] << " | " << aMaxes[a] << " | " << n << " | "
                    << fixed(100.0 * ok / std::max<std::size_t>(n, 1), 1) << " % | " << (sumOnline >= sumNominal ? "+" : "")
                    << fixed(100.0 * (sumOnline / std::max(sumNominal, 1e-12) - 1.0), 2) << " % | "
-                   << fixed(static_cast<double>(replans) / std::max<std::size_t>(n, 1), 2) << " | " << fixed(1e3 * ls.p50, 2) << " / "
-                   << fixed(1e3 * ls.p99, 2) << " / " << fixed(1e3 * ls.max, 2) << " | " << viol << " | " << unver << " | " << mov
+                   << fixed(static_cast<double>(replans) / std::max<std::size_t>(n, 1), 2) << " | " << fixed(1e3 * cs.p50, 2) << " / "
+                   << fixed(1e3 * cs.p99, 2) << " / " << fixed(1e3 * cs.max, 2) << " | " << fixed(1e3 * ls.p99, 2) << " | " << viol << " | " << unver << " | " << mov
                    << " / " << rest << " / " << unav << " | " << lost << " |\n";
             }
         std::size_t unsolved = 0;

@@ -92,7 +92,9 @@ namespace aatsipp_cli
         for (std::size_t k = 1; k < r.plans.size(); ++k)
             std::printf("%s%s at %.1f s", k > 1 ? ", " : "", online::reasonName(r.plans[k].reason).c_str(), r.plans[k].time);
         std::printf("), %zu unverified\n", unverified);
-        std::printf("latency:     p50 %.2f ms, p99 %.2f ms, max %.2f ms\n", 1e3 * r.latency.p50, 1e3 * r.latency.p99, 1e3 * r.latency.max);
+        std::printf("latency:     p50 %.2f ms, p99 %.2f ms, max %.2f ms (CPU: p50 %.2f ms, p99 %.2f ms, max %.2f ms)\n",
+                    1e3 * r.latency.p50, 1e3 * r.latency.p99, 1e3 * r.latency.max, 1e3 * r.cpuLatency.p50, 1e3 * r.cpuLatency.p99,
+                    1e3 * r.cpuLatency.max);
         std::printf("arrival:     %s at %.3f s\n", r.arrived ? "arrived" : "not arrived", r.arrival);
         const control::ExecutionReport &e = r.execution;
         std::printf("RMSE1:       %.5f m (executed vs carried-out plan), RMSE2 %.5f m (executed vs reference)\n", e.rmse1, e.rmse2);

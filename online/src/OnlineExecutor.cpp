@@ -277,6 +277,7 @@ namespace ompl_aatsipp::online
             if (reason != ReplanReason::Initial && reason != ReplanReason::Retry)
                 rec.conflictObstacle = conflictObstacle;
             rec.latency = a.latency;
+            rec.cpuLatency = a.cpuLatency;
             rec.verifyTime = a.verifyTime;
             rec.solved = a.plan.has_value();
             rec.verified = a.verified;
@@ -443,10 +444,14 @@ namespace ompl_aatsipp::online
         report.success = report.collision->collisionFree();
         result.success = result.arrived && report.success;
 
-        std::vector<double> latencies;
+        std::vector<double> latencies, cpu;
         for (std::size_t k = 1; k < result.plans.size(); ++k)
+        {
             latencies.push_back(result.plans[k].latency);
+            cpu.push_back(result.plans[k].cpuLatency);
+        }
         result.latency = latencyStats(latencies);
+        result.cpuLatency = latencyStats(cpu);
 
         for (const control::CollisionRecord &c : report.collision->collisions)
         {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 #include <ompl/base/ScopedState.h>
@@ -33,6 +34,13 @@ namespace ompl_aatsipp::online
                 default:
                     return exhausted ? "no plan exists against the prediction" : "no plan (" + status.asString() + ")";
             }
+        }
+
+        double threadSeconds()
+        {
+            timespec ts{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+            return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
         }
 
         double seconds(std::chrono::steady_clock::time_point since)
@@ -94,6 +102,7 @@ namespace ompl_aatsipp::online
         PlanAttempt out;
         out.inflate = options_.trackingMargin + prediction.maxMargin() + options_.hysteresis;
         const auto begin = std::chrono::steady_clock::now();
+        const double cpuBegin = threadSeconds();
 
         auto scenario = std::make_shared<Scenario>();
         scenario->name = known_->name;
@@ -112,6 +121,7 @@ namespace ompl_aatsipp::online
         {
             out.status = std::string("invalid prediction: ") + e.what();
             out.latency = seconds(begin);
+            out.cpuLatency = threadSeconds() - cpuBegin;
             return out;
         }
         auto pdef = createProblemDefinition(si);
@@ -137,6 +147,7 @@ namespace ompl_aatsipp::online
                 }
             }
             out.latency = seconds(begin);
+            out.cpuLatency = threadSeconds() - cpuBegin;
             return out;
         }
         // With the prediction's margin first; when no plan keeps it, with the tracking margin alone
@@ -159,6 +170,7 @@ namespace ompl_aatsipp::online
         }
         out.status = statusName(status, planner.searchExhausted());
         out.latency = seconds(begin);
+        out.cpuLatency = threadSeconds() - cpuBegin;
         if (status != ob::PlannerStatus::EXACT_SOLUTION)
             return out;
         out.plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());

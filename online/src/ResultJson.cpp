@@ -23,6 +23,8 @@ namespace ompl_aatsipp::online
             ++reasons[reasonName(result.plans[k].reason)];
         r["reasons"] = reasons;
         r["latency_ms"] = {{"p50", 1e3 * result.latency.p50}, {"p99", 1e3 * result.latency.p99}, {"max", 1e3 * result.latency.max}};
+        r["cpu_latency_ms"] = {
+            {"p50", 1e3 * result.cpuLatency.p50}, {"p99", 1e3 * result.cpuLatency.p99}, {"max", 1e3 * result.cpuLatency.max}};
         r["arrived"] = result.arrived;
         r["arrival"] = result.arrival;
         r["rechecks"] = result.rechecks;
@@ -39,6 +41,7 @@ namespace ompl_aatsipp::online
                              {"conflict_time", p.conflictTime},
                              {"conflict_obstacle", p.conflictObstacle},
                              {"latency_ms", 1e3 * p.latency},
+                             {"cpu_latency_ms", 1e3 * p.cpuLatency},
                              {"verify_ms", 1e3 * p.verifyTime},
                              {"solved", p.solved},
                              {"verified", p.verified},
