@@ -77,7 +77,7 @@ if(TARGET aatsipp)
   add_test(NAME cli_run_online_delay_replans_and_arrives
     COMMAND aatsipp run ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --online --disturbance delay:1 --seed 3 --output ${online_out})
   set_tests_properties(cli_run_online_delay_replans_and_arrives PROPERTIES LABELS cli FIXTURES_SETUP online_out
-    PASS_REGULAR_EXPRESSION "online: +disturbance delay:1, seed 3, sensor 10 Hz.*replans: +[1-9][0-9]* \\(.*, 0 unverified\nlatency: +p50 [0-9.]+ ms, p99 [0-9.]+ ms, max [0-9.]+ ms\narrival: +arrived.*collisions: +0 with the true motion.*success: +yes")
+    PASS_REGULAR_EXPRESSION "online: +disturbance delay:1, seed 3, sensor 10 Hz.*replans: +[1-9][0-9]* \\(.*, 0 unverified\nlatency: +p50 [0-9.]+ ms, p99 [0-9.]+ ms, max [0-9.]+ ms \\(CPU: p50 [0-9.]+ ms, p99 [0-9.]+ ms, max [0-9.]+ ms\\)\narrival: +arrived.*collisions: +0 with the true motion.*success: +yes")
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_FOUND)
     add_test(NAME cli_run_online_writes_the_replanning_record
