@@ -51,8 +51,8 @@ namespace ompl_aatsipp::detail
 
     /**
      * One visit of the sections in which each is reported once: mark(section) is true the first
-     * time (ObstacleIndex::startVisit). A value, so a query's inner loop holds it in its own
-     * closure; valid until the next visit or addition.
+     * time (ObstacleIndex::startVisit). A local value, so a query's inner loop reaches the
+     * stamps in one step rather than through the index; valid until the next visit or addition.
      */
     class SectionMarks
     {
@@ -106,8 +106,8 @@ namespace ompl_aatsipp::detail
 
         /** Unsafe times (open intervals, sorted, disjoint) of a robot resting at point p. */
         std::vector<Interval> unsafeAtRest(Point2 p) const;
-        /** The same into `out` (its capacity reused). */
-        void unsafeAtRest(Point2 p, std::vector<Interval> &out) const;
+        /** The same into `out` (its capacity reused); `inflated` false: with contact distances (Rplain). */
+        void unsafeAtRest(Point2 p, std::vector<Interval> &out, bool inflated = true) const;
         /** Unsafe departure times (sorted, disjoint, open) from a to b (arbitrary points), over the whole timeline. */
         std::vector<Interval> unsafeDepartures(Point2 a, Point2 b) const;
 
