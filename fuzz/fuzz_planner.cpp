@@ -115,7 +115,7 @@ namespace
 
     Outcome plan(const std::shared_ptr<const Scenario> &s)
     {
-        const ob::SpaceInformationPtr si = createSpaceInformation(s);
+        const ob::SpaceInformationPtr si = createSpaceInformation(s, s->settings.inflate);
         const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si);
         auto planner = std::make_shared<AATSIPP>(si);
         planner->applySettings(s->settings);

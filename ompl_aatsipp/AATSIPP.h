@@ -101,6 +101,13 @@ namespace ompl_aatsipp
         void setInflate(double metres);
         double getInflate() const;
         /**
+         * @brief Where the inflation applies: on (default), the paper's delta, at rest in a cell
+         * (the cells' safe intervals, and so the waits) and while moving; off, AA-SIPP-m's
+         * inflatecollisionintervals, in move checks only, a wait keeping contact as its only limit.
+         */
+        void setInflateWaits(bool on);
+        bool getInflateWaits() const { return inflateWaits_; }
+        /**
          * @brief Acceleration-aware timing, m/s^2 (>= 0): every translation follows the trapezoidal
          * profile the tracking library commands at this a_max (and turns its cubic yaw profile),
          * so the plan is the controller's reference; 0 = the paper's instantaneous model.
@@ -151,6 +158,7 @@ namespace ompl_aatsipp
         bool planForTurns_ = true;
         unsigned int connectedness_ = 2;
         std::optional<double> inflate_;  // empty: the validity checker's
+        bool inflateWaits_ = true;
         double acceleration_ = 0.0;
         bool waiveAtEnds_ = true;
         SearchTuning tuning_;

@@ -17,6 +17,7 @@ namespace ompl_aatsipp
         PlannerSettingsOverrides settings;       ///< over the scenario's settings
         std::optional<double> acceleration;      ///< m/s^2; empty = AATSIPP's default (0, instantaneous timing)
         std::optional<double> arrivalTolerance;  ///< s; empty = AATSIPP's default
+        std::optional<bool> inflateWaits;        ///< empty = AATSIPP's default (waits and moves); false = moves only (AA-SIPP-m's)
         double timeLimit = 10.0;                 ///< s of wall time for solve()
     };
 
@@ -28,6 +29,7 @@ namespace ompl_aatsipp
         bool searchExhausted = false;         ///< no path exists for the query
         PlannerSettings settings;             ///< any-angle, turns, connectedness and inflate the planner used
         double acceleration = 0.0;            ///< m/s^2, the planner's timing (0 = instantaneous)
+        bool inflateWaits = true;             ///< the inflation also held the waits (false: moves only)
         unsigned long long expansions = 0;
         unsigned long long generated = 0;
         double setupSeconds = 0.0;            ///< s of wall time for setup() (the safe-interval table)

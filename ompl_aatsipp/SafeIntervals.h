@@ -20,6 +20,16 @@ namespace ompl_aatsipp
         double end = std::numeric_limits<double>::infinity();
     };
 
+    /** @brief Where the inflation (the extra clearance from dynamic obstacles) applies. */
+    enum class InflationScope
+    {
+        /// The paper's delta: at rest in a cell (the cells' safe intervals, and so the waits) and while moving.
+        WaitsAndMoves,
+        /// AA-SIPP-m's inflatecollisionintervals: in move checks only; the cells' safe intervals,
+        /// and so the waits, keep contact as their only limit.
+        MovesOnly,
+    };
+
     /**
      * @brief Exact safe intervals of a disk robot among the scenario's dynamic obstacles.
      *
@@ -66,6 +76,9 @@ namespace ompl_aatsipp
          * distance at the start, which no plan could keep away; an empty list restores all.
          */
         void waiveInflation(const std::vector<std::size_t> &obstacles);
+        /** @brief Where the inflation applies (default WaitsAndMoves); a change clears the cells' intervals. */
+        void setInflationScope(InflationScope scope);
+        InflationScope inflationScope() const;
         std::size_t numObstacles() const;
         const MotionTiming &timing() const;
 

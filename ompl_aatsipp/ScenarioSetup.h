@@ -31,11 +31,12 @@ namespace ompl_aatsipp
     /**
      * @brief SpaceInformation for a scenario: TimeAugmentedStateSpace bounded by the grid, an
      * FclValidityChecker owning the scenario, and a TimeAugmentedMotionValidator. Calls setup().
-     * Validates the scenario first (throws ScenarioError). The scenario's settings say what the
-     * checker demands: clearance settings.inflate from dynamic obstacles (AATSIPP keeps it unless
-     * its `inflate` is set), and turns that take no time when settings.planForTurns is false.
+     * Validates the scenario first (throws ScenarioError). The validator's turns are instantaneous
+     * when scenario->settings.planForTurns is false. The checker demands `inflate` metres of
+     * clearance from dynamic obstacles (0: contact), not settings.inflate; AATSIPP plans with
+     * the checker's value unless its own `inflate` is set.
      */
-    ompl::base::SpaceInformationPtr createSpaceInformation(std::shared_ptr<const Scenario> scenario);
+    ompl::base::SpaceInformationPtr createSpaceInformation(std::shared_ptr<const Scenario> scenario, double inflate = 0.0);
 
     /** @brief Start (start cell, start heading, t = 0) and SpaceTimeGoal (goal cell, goal heading or any). */
     ompl::base::ProblemDefinitionPtr createProblemDefinition(const ompl::base::SpaceInformationPtr &si);

@@ -75,10 +75,12 @@ namespace
         return c.deviationPlan > c.plannedClearance ? "deviation exceeds planned margin" : "other";
     }
 
+    // inflateWaits false: AA-SIPP-m's inflation, in move checks only (AATSIPP's inflate_waits).
     PlanResult planTask(const std::shared_ptr<const Scenario> &scenario, unsigned connectedness, double inflate,
-                        double acceleration, double timeLimit)
+                        double acceleration, double timeLimit, bool inflateWaits = true)
     {
         PlanRequest request;
+        request.inflateWaits = inflateWaits;
         request.settings.connectedness = static_cast<int>(connectedness);
         request.settings.inflate = inflate;
         request.acceleration = acceleration;
@@ -190,6 +192,15 @@ namespace
             bar->finish();
     }
 
+    void writeRun(std::ostream &csv, std::size_t task, double inflate, double aMax, const PlanResult &p, const Execution &e,
+                  bool inflateWaits)
+    {
+        csv << task << ',' << inflate << ',' << aMax << ',' << p.solved << ',' << p.verified << ','
+            << (p.solved ? p.plan.cost() : std::nan("")) << ',' << p.planningTime * 1e3 << ',' << e.dynamicFree << ',' << e.staticFree
+            << ',' << e.rmse1 << ',' << e.rmse2 << ',' << e.minDynamicClearance << ',' << e.referenceWithinLimits << ','
+            << e.referenceMaxSpeed << ',' << e.referenceMaxAcceleration << ',' << inflateWaits << '\n';
+    }
+
     double mean(const std::vector<double> &v)
     {
         double s = 0.0;
@@ -251,6 +262,28 @@ int main(int argc, char **argv)
             runs[job * A + a] = execute(scenarios[i], plans[job], tp);
         }
     }, &bar);
+
+    // Table 2 again with AA-SIPP-m's inflation (move checks only; the waits keep contact as
+    // their only limit); without inflation the two are the same plans.
+    std::vector<PlanResult> movesOnlyPlans(I * T);
+    std::vector<Execution> movesOnlyRuns(I * T * A);
+    render::ProgressBar barMovesOnly(I * T, "plans, inflation in moves only", barMode);
+    parallelFor(I * T, threads, [&](std::size_t job) {
+        const std::size_t d = job / T, i = job % T;
+        if (inflates[d] == 0.0)
+        {
+            movesOnlyPlans[job] = plans[job];
+            std::copy_n(runs.begin() + job * A, A, movesOnlyRuns.begin() + job * A);
+            return;
+        }
+        movesOnlyPlans[job] = planTask(scenarios[i], connectedness, inflates[d], 0.0, timeLimit, false);
+        for (std::size_t a = 0; a < A; ++a)
+        {
+            ctl::TrackerParams tp = tracker;
+            tp.aMax = aMaxes[a];
+            movesOnlyRuns[job * A + a] = execute(scenarios[i], movesOnlyPlans[job], tp);
+        }
+    }, &barMovesOnly);
 
     // Tracking-aware pairing: the planner times every action as the controller will command it
     // (acceleration = a_max), and keeps the closed loop's own error bound as inflation.
@@ -368,7 +401,7 @@ int main(int argc, char **argv)
     std::filesystem::create_directories(outDir);
     std::ofstream runsCsv(outDir + "/runs.csv"), colCsv(outDir + "/collisions.csv"), md(outDir + "/tables.md");
     runsCsv << "task,inflate,a_max,solved,verified,cost,planning_ms,dynamic_free,static_free,rmse1,rmse2,min_dynamic_clearance,"
-               "reference_within_limits,reference_max_speed,reference_max_acceleration\n";
+               "reference_within_limits,reference_max_speed,reference_max_acceleration,inflate_waits\n";
     colCsv << "task,inflate,a_max,obstacle,time,depth,planned_clearance,deviation_plan,deviation_reference,along_track,"
               "planned_at_rest,cause\n";
     std::map<std::string, int> causes;
@@ -379,10 +412,7 @@ int main(int argc, char **argv)
             for (std::size_t a = 0; a < A; ++a)
             {
                 const Execution &e = runs[(d * T + i) * A + a];
-                runsCsv << i << ',' << inflates[d] << ',' << aMaxes[a] << ',' << p.solved << ',' << p.verified << ','
-                        << (p.solved ? p.plan.cost() : std::nan("")) << ',' << p.planningTime * 1e3 << ',' << e.dynamicFree << ','
-                        << e.staticFree << ',' << e.rmse1 << ',' << e.rmse2 << ',' << e.minDynamicClearance << ','
-                        << e.referenceWithinLimits << ',' << e.referenceMaxSpeed << ',' << e.referenceMaxAcceleration << '\n';
+                writeRun(runsCsv, i, inflates[d], aMaxes[a], p, e, true);
                 for (const Collision &c : e.collisions)
                 {
                     colCsv << i << ',' << inflates[d] << ',' << aMaxes[a] << ',' << c.obstacle << ',' << c.time << ',' << c.depth
@@ -393,6 +423,10 @@ int main(int argc, char **argv)
                 }
             }
         }
+    for (std::size_t d = 0; d < I; ++d)
+        for (std::size_t i = 0; i < T && inflates[d] != 0.0; ++i)
+            for (std::size_t a = 0; a < A; ++a)
+                writeRun(runsCsv, i, inflates[d], aMaxes[a], movesOnlyPlans[d * T + i], movesOnlyRuns[(d * T + i) * A + a], false);
 
     const double paperSuccess[3] = {57, 69, 73}, paperRmse1[3] = {0.06980, 0.04705, 0.03077}, paperRmse2[3] = {0.02156, 0.01997, 0.01878};
     const auto paperIdx = [&](double a) { return a == 5.0 ? 0 : a == 8.0 ? 1 : a == 15.0 ? 2 : -1; };
@@ -432,52 +466,60 @@ int main(int argc, char **argv)
 
     const double paperT2[3][4] = {{72, 82, 86, 84}, {82, 86, 87, 85}, {86, 86, 87, 85}};
     const double paperCost[4] = {100.3, 100.96, 101.45, 103.7};
-    out << "\nTable 2: success rate and mean planned cost normalised by the uninflated plan's cost (tasks solved at both), "
-           "paper's values in brackets.\n\n| a_max |";
-    for (std::size_t d = 0; d < I; ++d)
-        out << " inflate " << inflates[d] << " success | cost |";
-    out << "\n|---|";
-    for (std::size_t d = 0; d < I; ++d)
-        out << "---|---|";
-    out << "\n";
-    for (std::size_t a = 0; a < A; ++a)
-    {
-        out << "| " << aMaxes[a] << " |";
+    // Success rate and cost at each inflate of one set of plans, with the paper's in brackets.
+    const auto table2 = [&](const std::vector<PlanResult> &planned, const std::vector<Execution> &executed) {
+        out << "| a_max |";
+        for (std::size_t d = 0; d < I; ++d)
+            out << " inflate " << inflates[d] << " success | cost |";
+        out << "\n|---|";
+        for (std::size_t d = 0; d < I; ++d)
+            out << "---|---|";
+        out << "\n";
+        for (std::size_t a = 0; a < A; ++a)
+        {
+            out << "| " << aMaxes[a] << " |";
+            for (std::size_t d = 0; d < I; ++d)
+            {
+                std::size_t ok = 0, n = 0;
+                std::vector<double> rel;
+                for (std::size_t i = 0; i < T; ++i)
+                {
+                    const PlanResult &p = planned[d * T + i];
+                    if (!p.solved)
+                        continue;
+                    ++n;
+                    ok += executed[(d * T + i) * A + a].dynamicFree;
+                    if (plans[i].solved)
+                        rel.push_back(100.0 * p.plan.cost() / plans[i].plan.cost());
+                }
+                const int p = paperIdx(aMaxes[a]);
+                const int q = inflates[d] == 0.05 ? 0 : inflates[d] == 0.1 ? 1 : inflates[d] == 0.2 ? 2 : inflates[d] == 0.5 ? 3 : -1;
+                out << " " << 100.0 * ok / std::max<std::size_t>(n, 1) << " %";
+                if (p >= 0 && q >= 0)
+                    out << " (" << paperT2[p][q] << " %)";
+                out << " | " << mean(rel) << " %";
+                if (q >= 0)
+                    out << " (" << paperCost[q] << " %)";
+                out << " |";
+            }
+            out << "\n";
+        }
+        out << "| planner solved |";
         for (std::size_t d = 0; d < I; ++d)
         {
-            std::size_t ok = 0, n = 0;
-            std::vector<double> rel;
+            std::size_t n = 0;
             for (std::size_t i = 0; i < T; ++i)
-            {
-                const PlanResult &p = plans[d * T + i];
-                if (!p.solved)
-                    continue;
-                ++n;
-                ok += runs[(d * T + i) * A + a].dynamicFree;
-                if (plans[i].solved)
-                    rel.push_back(100.0 * p.plan.cost() / plans[i].plan.cost());
-            }
-            const int p = paperIdx(aMaxes[a]);
-            const int q = inflates[d] == 0.05 ? 0 : inflates[d] == 0.1 ? 1 : inflates[d] == 0.2 ? 2 : inflates[d] == 0.5 ? 3 : -1;
-            out << " " << 100.0 * ok / std::max<std::size_t>(n, 1) << " %";
-            if (p >= 0 && q >= 0)
-                out << " (" << paperT2[p][q] << " %)";
-            out << " | " << mean(rel) << " %";
-            if (q >= 0)
-                out << " (" << paperCost[q] << " %)";
-            out << " |";
+                n += planned[d * T + i].solved;
+            out << " " << n << " / " << T << " | |";
         }
         out << "\n";
-    }
-    out << "| planner solved |";
-    for (std::size_t d = 0; d < I; ++d)
-    {
-        std::size_t n = 0;
-        for (std::size_t i = 0; i < T; ++i)
-            n += plans[d * T + i].solved;
-        out << " " << n << " / " << T << " | |";
-    }
-    out << "\n";
+    };
+    out << "\nTable 2: success rate and mean planned cost normalised by the uninflated plan's cost (tasks solved at both), "
+           "paper's values in brackets.\n\n";
+    table2(plans, runs);
+    out << "\nTable 2 with AA-SIPP-m's inflation (inflate_waits = 0: the margin in move checks only, the waits keep "
+           "contact as their only limit), same measures.\n\n";
+    table2(movesOnlyPlans, movesOnlyRuns);
     out << "\nCollision causes without inflation (all a_max together):\n\n| cause | collisions |\n|---|---|\n";
     for (const auto &[cause, n] : causes)
         out << "| " << cause << " | " << n << " |\n";
@@ -556,7 +598,7 @@ int main(int argc, char **argv)
             out << "\n";
         }
     std::size_t verified = 0, solvedAll = 0;
-    for (const auto *set : {&plans, &awarePlans})
+    for (const auto *set : {&plans, &movesOnlyPlans, &awarePlans})
         for (const PlanResult &p : *set)
         {
             solvedAll += p.solved;

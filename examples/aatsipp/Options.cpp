@@ -63,6 +63,7 @@ namespace aatsipp_cli
         r.settings.inflate = inflate;
         r.acceleration = acceleration;
         r.arrivalTolerance = arrivalTolerance;
+        r.inflateWaits = inflateWaits;
         r.timeLimit = timeLimit;
         return r;
     }
@@ -73,6 +74,8 @@ namespace aatsipp_cli
         cmd->add_option("--plan-for-turns", p.planForTurns, "count turn durations (0 = AA-SIPP); default: the scenario's");
         cmd->add_option("--connectedness", p.connectedness, "2^k neighbourhood, k in 2..5; default: the scenario's");
         cmd->add_option("--inflate", p.inflate, "extra clearance from dynamic obstacles, m; default: the scenario's");
+        cmd->add_option("--inflate-waits", p.inflateWaits,
+                        "1: the clearance holds at rest and in moves (the paper's delta, default); 0: in moves only (AA-SIPP-m's)");
         cmd->add_option("--acceleration", p.acceleration,
                         "acceleration-aware timing, m/s^2: every action timed as the controller commands it (0 = instantaneous)");
         cmd->add_option("--arrival-tolerance", p.arrivalTolerance,

@@ -56,6 +56,7 @@ namespace ompl_aatsipp
             params(), "connectedness", "2..5 (2^k neighbourhood)", [this](unsigned int k) { setConnectedness(k); },
             [this] { return getConnectedness(); }, "2:1:5");
         declareParam<double>("inflate", this, &AATSIPP::setInflate, &AATSIPP::getInflate, "0.:0.05:2.");
+        declareParam<bool>("inflate_waits", this, &AATSIPP::setInflateWaits, &AATSIPP::getInflateWaits, "0,1");
         declareParam<double>("acceleration", this, &AATSIPP::setAcceleration, &AATSIPP::getAcceleration, "0.:0.5:50.");
         declareParam<bool>("waive_inflation_at_ends", this, &AATSIPP::setWaiveInflationAtEnds, &AATSIPP::getWaiveInflationAtEnds,
                            "0,1");
@@ -94,6 +95,8 @@ namespace ompl_aatsipp
                                   std::to_string(metres));
         inflate_ = metres;
     }
+
+    void AATSIPP::setInflateWaits(bool on) { inflateWaits_ = on; }
 
     double AATSIPP::getInflate() const
     {
@@ -156,14 +159,16 @@ namespace ompl_aatsipp
     void AATSIPP::ensureTable()
     {
         const double inflate = getInflate();
-        if (table_ && !tableStale_ && tableInflate_ == inflate)
-            return;
-        waived_.clear();
-        const RobotSpec &robot = scenario_->robot;
-        table_ = std::make_unique<SafeIntervalTable>(*scenario_, robot.radius,
-                                                     MotionTiming{robot.moveSpeed, robot.rotationSpeed, acceleration_}, inflate);
-        tableInflate_ = inflate;
-        tableStale_ = false;
+        if (!table_ || tableStale_ || tableInflate_ != inflate)
+        {
+            waived_.clear();
+            const RobotSpec &robot = scenario_->robot;
+            table_ = std::make_unique<SafeIntervalTable>(*scenario_, robot.radius,
+                                                         MotionTiming{robot.moveSpeed, robot.rotationSpeed, acceleration_}, inflate);
+            tableInflate_ = inflate;
+            tableStale_ = false;
+        }
+        table_->setInflationScope(inflateWaits_ ? InflationScope::WaitsAndMoves : InflationScope::MovesOnly);
     }
 
     void AATSIPP::ensureSearch()

@@ -446,14 +446,23 @@ namespace ompl_aatsipp::detail
         return out;
     }
 
-    void ObstacleIndex::unsafeAtRest(Point2 p, std::vector<Interval> &out) const
+    void ObstacleIndex::unsafeAtRest(Point2 p, std::vector<Interval> &out, bool inflated) const
     {
         std::vector<std::uint32_t> &near = scratch_;
         sectionsNear(p, p, near);
         out.clear();
         out.reserve(near.size());
         for (std::uint32_t i : near)
-            restUnsafe(sections_[i], p, out);
+        {
+            if (inflated)
+                restUnsafe(sections_[i], p, out);
+            else
+            {
+                ObstacleSection contact = sections_[i];
+                contact.R = contact.Rplain;
+                restUnsafe(contact, p, out);
+            }
+        }
         mergeIntervals(out);
     }
 

@@ -27,6 +27,8 @@ namespace ompl_aatsipp
             planner->setAcceleration(*request.acceleration);
         if (request.arrivalTolerance)
             planner->setArrivalTolerance(*request.arrivalTolerance);
+        if (request.inflateWaits)
+            planner->setInflateWaits(*request.inflateWaits);
         planner->setProblemDefinition(pdef);
 
         PlanOutcome out;
@@ -43,6 +45,7 @@ namespace ompl_aatsipp
         out.settings.connectedness = static_cast<int>(planner->getConnectedness());
         out.settings.inflate = planner->getInflate();
         out.acceleration = planner->getAcceleration();
+        out.inflateWaits = planner->getInflateWaits();
         out.expansions = planner->getExpansions();
         out.generated = planner->getGeneratedStates();
         if (out.status == ompl::base::PlannerStatus::EXACT_SOLUTION)

@@ -40,6 +40,7 @@ namespace ompl_aatsipp
         std::vector<std::size_t> touched;   // additions: the cells whose lists grew
         std::vector<std::pair<std::uint32_t, double>> covered;  // permanentlyCoveredCells, cached
         bool coveredValid = false;
+        InflationScope scope = InflationScope::WaitsAndMoves;
     };
 
     void SafeIntervalTable::Impl::added(std::size_t sectionsBefore)
@@ -102,6 +103,19 @@ namespace ompl_aatsipp
             c.clear();
     }
 
+    void SafeIntervalTable::setInflationScope(InflationScope scope)
+    {
+        Impl &m = *impl_;
+        if (scope == m.scope)
+            return;
+        m.scope = scope;
+        std::fill(m.cellCached.begin(), m.cellCached.end(), 0);
+        for (auto &c : m.cellLists)
+            c.clear();
+    }
+
+    InflationScope SafeIntervalTable::inflationScope() const { return impl_->scope; }
+
     std::vector<Interval> SafeIntervalTable::edgeUnsafeDepartures(Cell from, Cell to) const
     {
         const Grid &grid = impl_->index.grid();
@@ -122,7 +136,7 @@ namespace ompl_aatsipp
         if (m.cellList[idx] == nullptr)
             m.cellList[idx] = &m.cellLists.emplace_back();  // a deque: no list moves
         std::vector<Interval> &safe = *m.cellList[idx];
-        m.index.unsafeAtRest(m.index.grid().center(c), m.restScratch);
+        m.index.unsafeAtRest(m.index.grid().center(c), m.restScratch, m.scope == InflationScope::WaitsAndMoves);
         safe.reserve(m.restScratch.size() + 1);
         double cur = 0.0;
         for (const Interval &u : m.restScratch)

@@ -35,7 +35,7 @@ namespace ompl_aatsipp
         return d;
     }
 
-    ompl::base::SpaceInformationPtr createSpaceInformation(std::shared_ptr<const Scenario> scenario)
+    ompl::base::SpaceInformationPtr createSpaceInformation(std::shared_ptr<const Scenario> scenario, double inflate)
     {
         if (!scenario)
             throw ompl::Exception("createSpaceInformation: the scenario is null");
@@ -49,7 +49,7 @@ namespace ompl_aatsipp
         space->setSpaceBounds(bounds);
 
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-        si->setStateValidityChecker(std::make_shared<FclValidityChecker>(si, scenario, scenario->settings.inflate));
+        si->setStateValidityChecker(std::make_shared<FclValidityChecker>(si, scenario, inflate));
         auto validator = std::make_shared<TimeAugmentedMotionValidator>(si);
         // Plans of the AA-SIPP configuration turn in zero time; the validator must accept them.
         validator->setInstantaneousTurns(!scenario->settings.planForTurns);

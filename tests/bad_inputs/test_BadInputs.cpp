@@ -102,7 +102,7 @@ namespace
     std::string planOutcome(const std::string &path)
     {
         auto scenario = std::make_shared<Scenario>(io::loadScenario(path));
-        const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
+        const ob::SpaceInformationPtr si = createSpaceInformation(scenario, scenario->settings.inflate);
         const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si);
         auto planner = std::make_shared<AATSIPP>(si);
         planner->applySettings(scenario->settings);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -114,9 +115,12 @@ TEST(AATSIPP, KeepsItsCheckersInflationUntilSetAndPlansForTheScenariosRobot)
     o.id = "parked";
     o.waypoints = {{0.0, 4.5, 4.0, 0.0}};
     s.obstacles.push_back(o);
-    s.settings.inflate = 0.6;  // more than the 0.5 m the straight line leaves
-    const Query q = plannerFor(s);
-    EXPECT_DOUBLE_EQ(q.planner->getInflate(), 0.6);  // the checker's, from the scenario
+    Query q;
+    q.si = createSpaceInformation(std::make_shared<const Scenario>(s), 0.6);  // more than the 0.5 m the straight line leaves
+    q.pdef = createProblemDefinition(q.si);
+    q.planner = std::make_shared<AATSIPP>(q.si);
+    q.planner->setProblemDefinition(q.pdef);
+    EXPECT_DOUBLE_EQ(q.planner->getInflate(), 0.6);  // the checker's
     q.planner->setup();
     ASSERT_EQ(q.planner->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const Plan detour = toPlan(*q.pdef->getSolutionPath()->as<og::PathGeometric>());
@@ -453,4 +457,103 @@ TEST(PlanScenario, LayersTheRequestOverTheScenarioSettings)
     EXPECT_THROW(planScenario(scenario, request), ompl::Exception);
     s.robot.goal = {30, 30};
     EXPECT_THROW(planScenario(std::make_shared<const Scenario>(s)), ScenarioError);
+}
+
+TEST(AATSIPP, InflationInMoveChecksOnlyKeepsTheWaitsThatContactAllows)
+{
+    // An obstacle passes 1.1 m from a cell's centre (contact at 1.0 m, inflated contact at 1.2 m):
+    // the paper's delta cuts the cell's safe interval while it passes, AA-SIPP-m's leaves it whole.
+    Scenario s = open(7, 5, {3, 2}, {3, 4});
+    DynamicObstacle o;
+    o.id = "passing";
+    o.waypoints = {{0.0, 0.5, 3.6, 0.0}, {6.0, 6.5, 3.6, 0.0}};
+    s.obstacles.push_back(o);
+    SafeIntervalTable table(s, 0.5, 1.0, 0.2);
+    EXPECT_EQ(table.inflationScope(), InflationScope::WaitsAndMoves);
+    const std::vector<Interval> inflated = table.cellIntervals({3, 2});
+    ASSERT_EQ(inflated.size(), 2u);
+    const std::vector<Interval> moveBefore = table.edgeUnsafeDepartures({3, 2}, {4, 2});
+    table.setInflationScope(InflationScope::MovesOnly);
+    ASSERT_EQ(table.cellIntervals({3, 2}).size(), 1u);
+    EXPECT_EQ(table.cellIntervals({3, 2}).front().begin, 0.0);
+    const std::vector<Interval> moveAfter = table.edgeUnsafeDepartures({3, 2}, {4, 2});
+    ASSERT_EQ(moveAfter.size(), moveBefore.size());  // moves keep the margin
+    for (std::size_t k = 0; k < moveAfter.size(); ++k)
+    {
+        EXPECT_EQ(moveAfter[k].begin, moveBefore[k].begin);
+        EXPECT_EQ(moveAfter[k].end, moveBefore[k].end);
+    }
+    table.setInflationScope(InflationScope::WaitsAndMoves);
+    EXPECT_EQ(table.cellIntervals({3, 2}).size(), 2u);
+
+    // Seeded sweep, SIPP exact: safe intervals only grow, the moves stay, so every query solved
+    // with the margin at rest is solved without it, never later; and some arrive earlier. The
+    // obstacles move like the robot, between cell centres, so rows and columns pass one cell apart.
+    std::mt19937 rng(77);
+    std::uniform_int_distribution<int> col(0, 11), row(0, 8), len(1, 5), dir(0, 3);
+    int compared = 0;
+    for (int k = 0; k < 40; ++k)
+    {
+        Scenario r = open(12, 9, {0, 4}, {11, 4});
+        for (int i = 0; i < 10; ++i)
+        {
+            DynamicObstacle m;
+            m.id = "o" + std::to_string(i);
+            Cell c{col(rng), row(rng)};
+            double t = 0.0;
+            m.waypoints.push_back({t, r.grid.center(c).x, r.grid.center(c).y, 0.0});
+            for (int leg = 0; leg < 4; ++leg)
+            {
+                const int d = dir(rng), n = len(rng);
+                const Cell next{std::clamp(c.col + (d == 0 ? n : d == 1 ? -n : 0), 0, 11),
+                                std::clamp(c.row + (d == 2 ? n : d == 3 ? -n : 0), 0, 8)};
+                t += std::abs(next.col - c.col) + std::abs(next.row - c.row);
+                c = next;
+                m.waypoints.push_back({t, r.grid.center(c).x, r.grid.center(c).y, 0.0});
+            }
+            r.obstacles.push_back(m);
+        }
+        try
+        {
+            r.validate();
+        }
+        catch (const ScenarioError &)
+        {
+            continue;
+        }
+        const std::map<std::string, std::string> sipp = {
+            {"any_angle", "0"}, {"plan_for_turns", "0"}, {"connectedness", "3"}, {"arrival_tolerance", "0"},
+            {"inflate", "0.2"}, {"waive_inflation_at_ends", "0"}};
+        std::map<std::string, std::string> movesOnly = sipp;
+        movesOnly["inflate_waits"] = "0";
+        const Query both = solve(r, sipp), moves = solve(r, movesOnly);
+        if (both.status != ob::PlannerStatus::EXACT_SOLUTION)
+            continue;
+        ASSERT_EQ(moves.status, ob::PlannerStatus::EXACT_SOLUTION) << "scenario " << k;
+        EXPECT_LE(moves.plan.cost(), both.plan.cost() + 1e-9) << "scenario " << k;
+        VerifierOptions contact;
+        contact.instantaneousTurns = true;
+        EXPECT_TRUE(verifyPlan(r, moves.plan, contact).valid) << "scenario " << k;
+        ++compared;
+    }
+    EXPECT_GE(compared, 10);
+
+    // A corridor (the bottom row) blocked by `blocker` until t = 6, while `passing` sweeps the
+    // row above it: with the margin at rest no cell of the corridor can be waited in while it
+    // passes; in move checks only, the robot waits at its start, touching it, and then goes.
+    Scenario corridor = open(6, 3, {0, 2}, {5, 2});
+    DynamicObstacle blocker, passing;
+    blocker.id = "blocker";
+    blocker.waypoints = {{0.0, 2.5, 0.5, 0.0}, {6.0, 2.5, 0.5, 0.0}, {7.0, 2.5, 1.5, 0.0}, {8.0, 2.5, 2.5, 0.0}};
+    passing.id = "passing";
+    passing.waypoints = {{0.0, 5.5, 1.5, 0.0}, {5.0, 0.5, 1.5, 0.0}, {6.0, 0.5, 2.5, 0.0}};
+    corridor.obstacles = {blocker, passing};
+    const std::map<std::string, std::string> params = {{"inflate", "0.2"}, {"waive_inflation_at_ends", "0"}};
+    std::map<std::string, std::string> movesOnly = params;
+    movesOnly["inflate_waits"] = "0";
+    const Query both = solve(corridor, params), moves = solve(corridor, movesOnly);
+    ASSERT_EQ(moves.status, ob::PlannerStatus::EXACT_SOLUTION);
+    VerifierOptions contact;
+    EXPECT_TRUE(verifyPlan(corridor, moves.plan, contact).valid);
+    EXPECT_LT(moves.plan.cost(), both.status == ob::PlannerStatus::EXACT_SOLUTION ? both.plan.cost() : 1e9);
 }

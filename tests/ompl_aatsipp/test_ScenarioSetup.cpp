@@ -43,9 +43,8 @@ namespace
 
 TEST(ScenarioSetup, CreatesASpaceBoundedByTheGrid)
 {
-    Scenario inflated = *smallRoom();
-    inflated.settings.inflate = 0.05;
-    const auto si = createSpaceInformation(std::make_shared<const Scenario>(inflated));
+    const auto scenario = smallRoom();
+    const auto si = createSpaceInformation(scenario, 0.05);
     EXPECT_TRUE(si->isSetup());
     const auto *space = dynamic_cast<const TimeAugmentedStateSpace *>(si->getStateSpace().get());
     ASSERT_NE(space, nullptr);
@@ -76,13 +75,7 @@ TEST(ScenarioSetup, RefusesInvalidScenarios)
     expectThrowWith<ScenarioError>([&] { createSpaceInformation(std::make_shared<const Scenario>(s)); },
                                    {"robot.start", "blocked"});
     expectThrowWith<ompl::Exception>([] { createSpaceInformation(nullptr); }, {"null"});
-    const auto si = createSpaceInformation(smallRoom());  // the checker's inflation is the scenario's, refused by both
-    auto *checker = dynamic_cast<FclValidityChecker *>(si->getStateValidityChecker().get());
-    ASSERT_NE(checker, nullptr);
-    expectThrowWith<ompl::Exception>([&] { checker->setInflate(-0.5); }, {"inflate", "-0.5"});
-    s = *smallRoom();
-    s.settings.inflate = -0.5;
-    expectThrowWith<ScenarioError>([&] { createSpaceInformation(std::make_shared<const Scenario>(s)); }, {"inflate", "-0.5"});
+    expectThrowWith<ompl::Exception>([] { createSpaceInformation(smallRoom(), -0.5); }, {"inflate", "-0.5"});
 }
 
 TEST(ScenarioSetup, ProblemStartsAtTheStartCellAtTimeZero)

@@ -23,20 +23,13 @@ namespace
 {
     using State = ompl::base::ScopedState<TimeAugmentedStateSpace>;
 
-    // The checker's inflation is the scenario's.
-    std::shared_ptr<const Scenario> withInflate(Scenario s, double inflate)
-    {
-        s.settings.inflate = inflate;
-        return std::make_shared<const Scenario>(std::move(s));
-    }
-
     struct Room
     {
         ompl::base::SpaceInformationPtr si;
         std::shared_ptr<TimeAugmentedMotionValidator> mv;
 
         explicit Room(const Scenario &s, double inflate = 0.0)
-          : si(createSpaceInformation(withInflate(s, inflate)))
+          : si(createSpaceInformation(std::make_shared<const Scenario>(s), inflate))
           , mv(std::dynamic_pointer_cast<TimeAugmentedMotionValidator>(si->getMotionValidator()))
         {
         }
