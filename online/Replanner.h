@@ -43,7 +43,7 @@ namespace ompl_aatsipp::online
      *
      * The planner sees the predicted trajectories as the scenario's obstacles and keeps the
      * prediction's largest margin plus the hysteresis plus the tracking margin from them (its
-     * inflation); when no plan keeps that, the tracking margin alone. The plan is
+     * inflation); when no plan keeps that, half of the margin, then the tracking margin alone. The plan is
      * verified with verifyPlan() in the frame of its start (time shifted by the start time, the
      * predicted obstacles starting where they are predicted then); obstacles the prediction puts
      * on top of each other at that time (the true ones may collide among themselves) are checked

@@ -41,7 +41,8 @@ namespace
         std::size_t replans = 0;
         std::vector<double> latencies, cpu;
         std::vector<ReplanRecord> plans;
-        std::size_t moving = 0, atRest = 0, unavoidable = 0, staticHits = 0;
+        std::size_t moving = 0, atRest = 0, unavoidable = 0, staticHits = 0, staticAtStart = 0;
+        bool dynamicFree = false;
         double wall = 0.0;
     };
 
@@ -166,6 +167,9 @@ int main(int argc, char **argv)
             for (const Failure &f : res.failures)
                 (f.kind == FailureKind::Moving ? r.moving : f.kind == FailureKind::AtRest ? r.atRest : r.unavoidable) += 1;
             r.staticHits = res.execution.collision->count(control::CollisionKind::Static);
+            for (const control::CollisionRecord &c : res.execution.collision->collisions)
+                r.staticAtStart += c.kind == control::CollisionKind::Static && c.startTime < 1e-9;
+            r.dynamicFree = res.arrived && res.execution.collision->count(control::CollisionKind::Dynamic) == 0;
             r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             const std::size_t n = ++done;
             std::lock_guard<std::mutex> lock(printMutex);
@@ -211,20 +215,22 @@ int main(int argc, char **argv)
             std::filesystem::rename(tmp, outDir + "/replans.csv");
         }
         std::ostringstream md;
-        md << "| disturbance | a_max | runs | success | arrival vs nominal | replans / run | CPU latency p50 / p99 / max (ms) | wall p99 (ms) | "
+        md << "| disturbance | a_max | runs | success | static contacts (at the start) | arrival vs nominal | replans / run | CPU latency p50 / p99 / max (ms) | wall p99 (ms) | "
               "limit violations | unverified plans | failures: moving / at rest / unavoidable | not arrived |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (std::size_t d = 0; d < D; ++d)
             for (std::size_t a = 0; a < A; ++a)
             {
-                std::size_t n = 0, ok = 0, viol = 0, unver = 0, mov = 0, rest = 0, unav = 0, lost = 0, replans = 0;
+                std::size_t n = 0, ok = 0, stat = 0, statStart = 0, viol = 0, unver = 0, mov = 0, rest = 0, unav = 0, lost = 0, replans = 0;
                 double sumOnline = 0.0, sumNominal = 0.0;
                 std::vector<double> lat, cpu;
                 for (const Run &r : runs)
                     if (r.nominalSolved && r.disturbance == disturbances[d] && r.aMax == aMaxes[a])
                     {
                         ++n;
-                        ok += r.success;
+                        ok += r.dynamicFree;
+                        stat += r.staticHits > 0;
+                        statStart += r.staticAtStart > 0;
                         viol += !r.withinLimits;
                         unver += !r.allVerified;
                         mov += r.moving;
@@ -242,7 +248,7 @@ int main(int argc, char **argv)
                     }
                 const LatencyStats ls = latencyStats(lat), cs = latencyStats(cpu);
                 md << "| " << disturbances[d] << " | " << aMaxes[a] << " | " << n << " | "
-                   << fixed(100.0 * ok / std::max<std::size_t>(n, 1), 1) << " % | " << (sumOnline >= sumNominal ? "+" : "")
+                   << fixed(100.0 * ok / std::max<std::size_t>(n, 1), 1) << " % | " << stat << " (" << statStart << ") | " << (sumOnline >= sumNominal ? "+" : "")
                    << fixed(100.0 * (sumOnline / std::max(sumNominal, 1e-12) - 1.0), 2) << " % | "
                    << fixed(static_cast<double>(replans) / std::max<std::size_t>(n, 1), 2) << " | " << fixed(1e3 * cs.p50, 2) << " / "
                    << fixed(1e3 * cs.p99, 2) << " / " << fixed(1e3 * cs.max, 2) << " | " << fixed(1e3 * ls.p99, 2) << " | " << viol << " | " << unver << " | " << mov
@@ -251,6 +257,8 @@ int main(int argc, char **argv)
         std::size_t unsolved = 0;
         for (std::size_t k = 0; k < nominal.size(); ++k)
             unsolved += !nominal[k].plan;
+ md << "\nsuccess: arrived without a dynamic collision (the paper's measure); static contacts: runs that touched a wall, "
+              "(at the start): those whose start was already in one.\n";
         md << "\n" << T << " tasks x " << seeds << " seeds, " << gen.numObstacles << " obstacles (set seed " << gen.seed << "); "
            << unsolved << " of " << nominal.size() << " nominal plans not found (their runs skipped); wall " << fixed(wall, 1)
            << " s on " << threads << " threads.\n";

@@ -288,7 +288,7 @@ namespace ompl_aatsipp::online
             if (a.plan)
             {
                 waived = a.waived;
-                planMargin = a.inflate - trackingMargin_ - ro.hysteresis;
+                planMargin = std::max(0.0, a.inflate - trackingMargin_ - ro.hysteresis);
             }
             return a.plan;
         };

@@ -158,13 +158,20 @@ namespace ompl_aatsipp::online
         planner.setProblemDefinition(pdef);
         planner.setInflate(out.inflate);
         planner.setup();
+        // Then with half of the margin beyond the tracking margin, then the tracking margin alone;
+        // the attempts before the last have a tenth of the time limit each (a search that finds
+        // no plan explores everything reachable, the slowest kind).
+        const double full = out.inflate, track = options_.trackingMargin;
+        const double ladder[] = {full, track + 0.5 * (full - track), track};
         ob::PlannerStatus status;
-        for (const double inflate : {out.inflate, options_.trackingMargin})
+        for (std::size_t k = 0; k < 3; ++k)
         {
-            out.inflate = inflate;
-            planner.setInflate(inflate);  // the table is rebuilt by solve()
-            status = planner.solve(options_.timeLimit);
-            if (status == ob::PlannerStatus::EXACT_SOLUTION || !planner.searchExhausted() || inflate <= options_.trackingMargin)
+            const bool last = k == 2 || ladder[k] <= track;
+            out.inflate = ladder[k];
+            planner.setInflate(ladder[k]);  // the table is rebuilt by solve()
+            status = planner.solve(last ? options_.timeLimit : 0.1 * options_.timeLimit);
+            if (status == ob::PlannerStatus::EXACT_SOLUTION || last ||
+                (!planner.searchExhausted() && status != ob::PlannerStatus::TIMEOUT))
                 break;
             pdef->clearSolutionPaths();
         }
