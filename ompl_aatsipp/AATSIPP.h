@@ -3,6 +3,7 @@
 
 #include <limits>
 #include <memory>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -136,6 +137,16 @@ namespace ompl_aatsipp
         /** @brief Applies a scenario file's suggested settings (any-angle, turns, connectedness, inflate). */
         void applySettings(const PlannerSettings &settings);
 
+        /**
+         * @brief Replaces dynamic obstacle i's trajectory (a new prediction of it, say) in the
+         * planner's safe-interval data without rebuilding it (SafeIntervalTable::replaceObstacle).
+         * The scenario of the SpaceInformation's checker is not changed: the planner keeps the
+         * replaced trajectories itself, for its waivers and across a rebuild of its data, until
+         * setup() finds another scenario. Call after setup(); throws ompl::Exception before it or
+         * for an index out of range.
+         */
+        void replaceObstacle(std::size_t i, const DynamicObstacle &obstacle);
+
         /** @brief Counters of the last solve(). */
         unsigned long long getExpansions() const { return expansions_; }
         unsigned long long getGeneratedStates() const { return generated_; }
@@ -165,6 +176,9 @@ namespace ompl_aatsipp
         double arrivalTolerance_ = 0.05;
 
         std::shared_ptr<const Scenario> scenario_;
+        std::map<std::size_t, DynamicObstacle> replaced_;  // replaceObstacle()'s trajectories, by obstacle
+        /** Obstacle i as the planner sees it: replaced, or the scenario's. */
+        const DynamicObstacle &obstacle(std::size_t i) const;
         std::unique_ptr<SafeIntervalTable> table_;
         bool tableStale_ = true;
         double tableInflate_ = 0.0;  // the inflation table_ was built with

@@ -84,6 +84,14 @@ namespace ompl_aatsipp
 
         /** @brief Adds an obstacle (its collision distance uses this table's robot radius and inflate); clears caches it affects. */
         void addObstacle(const DynamicObstacle &obstacle);
+        /**
+         * @brief Replaces obstacle i's trajectory (e.g. with a new prediction of it), keeping its
+         * radius rules and its waiver: clears only the cell intervals its old or new motion comes
+         * near, and the moves' spans, instead of rebuilding the table. The old motion's sections
+         * stay listed (inert), so a table that is replaced into many times grows; rebuild it then.
+         * Throws std::out_of_range for i >= numObstacles().
+         */
+        void replaceObstacle(std::size_t i, const DynamicObstacle &obstacle);
         /** @brief Adds a disk resting at p during [t0, t1] only (a reservation, e.g. a robot's start before it is planned). */
         void addReservation(Point2 p, double radius, double t0, double t1);
 

@@ -139,6 +139,7 @@ namespace ompl_aatsipp
         {
             scenario_ = std::move(scenario);
             tableStale_ = true;
+            replaced_.clear();
         }
         // The obstacles are bucketed and the search's per-cell arrays allocated here, outside
         // any termination condition; solve() only rebuilds them when a parameter changed since.
@@ -167,8 +168,27 @@ namespace ompl_aatsipp
                                                          MotionTiming{robot.moveSpeed, robot.rotationSpeed, acceleration_}, inflate);
             tableInflate_ = inflate;
             tableStale_ = false;
+            for (const auto &[i, o] : replaced_)
+                table_->replaceObstacle(i, o);
         }
         table_->setInflationScope(inflateWaits_ ? InflationScope::WaitsAndMoves : InflationScope::MovesOnly);
+    }
+
+    const DynamicObstacle &AATSIPP::obstacle(std::size_t i) const
+    {
+        const auto it = replaced_.find(i);
+        return it != replaced_.end() ? it->second : scenario_->obstacles[i];
+    }
+
+    void AATSIPP::replaceObstacle(std::size_t i, const DynamicObstacle &o)
+    {
+        if (!table_)
+            throw ompl::Exception("AATSIPP::replaceObstacle: call setup() first");
+        if (i >= scenario_->obstacles.size())
+            throw ompl::Exception("AATSIPP::replaceObstacle: obstacle " + std::to_string(i) + " of " +
+                                  std::to_string(scenario_->obstacles.size()));
+        replaced_[i] = o;
+        table_->replaceObstacle(i, o);
     }
 
     void AATSIPP::ensureSearch()
@@ -252,7 +272,7 @@ namespace ompl_aatsipp
             const Point2 sp = grid.center(*startCell), gp = grid.center(*goalCell);
             for (std::size_t i = 0; i < scenario_->obstacles.size(); ++i)
             {
-                const DynamicObstacle &o = scenario_->obstacles[i];
+                const DynamicObstacle &o = obstacle(i);
                 const double R = scenario_->robot.radius + o.radius + inflate;
                 const TimedPose now = o.at(s->getTime()), last = o.at(o.endTime());
                 if (std::hypot(now.x - sp.x, now.y - sp.y) < R || std::hypot(last.x - gp.x, last.y - gp.y) < R)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 namespace ompl_aatsipp::detail
@@ -312,6 +313,34 @@ namespace ompl_aatsipp::detail
         addSection({p, {0.0, 0.0}, t0, t1, radius_ + radius + inflate_, radius_ + radius, obstacleCount_++}, cells);
     }
 
+    void ObstacleIndex::replaceObstacle(std::size_t i, const DynamicObstacle &o, std::vector<std::size_t> &cells)
+    {
+        if (i >= obstacleCount_)
+            throw std::out_of_range("ObstacleIndex::replaceObstacle: obstacle " + std::to_string(i) + " of " +
+                                    std::to_string(obstacleCount_));
+        bool waived = false;
+        for (ObstacleSection &s : sections_)
+            if (s.obstacle == i && s.Rplain > 0.0)
+            {
+                waived = s.R == s.Rplain && inflate_ > 0.0;
+                forEachBucketOf(s, [&](std::size_t idx) { cells.push_back(idx); });
+                s.R = s.Rplain = 0.0;  // retired
+            }
+        // forEachSectionOf numbers the sections as the next obstacle: as obstacle i here.
+        const std::uint32_t count = obstacleCount_;
+        obstacleCount_ = static_cast<std::uint32_t>(i);
+        forEachSectionOf(o, [&](ObstacleSection s, Point2) {
+            if (waived)
+                s.R = s.Rplain;
+            addSection(s, cells);
+        });
+        obstacleCount_ = count;
+        if (!restingForever_.empty())
+            restingForever_.erase(std::remove_if(restingForever_.begin(), restingForever_.end(),
+                                                 [&](std::uint32_t k) { return sections_[k].Rplain == 0.0; }),
+                                  restingForever_.end());
+    }
+
     void ObstacleIndex::waiveInflation(const std::vector<std::size_t> &obstacles)
     {
         std::vector<std::uint8_t> waived(obstacleCount_, 0);
@@ -319,7 +348,8 @@ namespace ompl_aatsipp::detail
             if (i < waived.size())
                 waived[i] = 1;
         for (ObstacleSection &s : sections_)
-            s.R = waived[s.obstacle] ? s.Rplain : s.Rplain + inflate_;
+            if (s.Rplain > 0.0)  // retired sections stay out of reach
+                s.R = waived[s.obstacle] ? s.Rplain : s.Rplain + inflate_;
     }
 
     BucketEntry ObstacleIndex::cellEntry(const BucketEntry &whole, std::size_t idx) const

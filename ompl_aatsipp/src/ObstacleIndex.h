@@ -101,6 +101,13 @@ namespace ompl_aatsipp::detail
         void addObstacle(const DynamicObstacle &obstacle, std::vector<std::size_t> &cells);
         /** Adds a disk resting at p during [t0, t1] only; appends the cells whose list grew. */
         void addReservation(Point2 p, double radius, double t0, double t1, std::vector<std::size_t> &cells);
+        /**
+         * Replaces obstacle i's motion: its sections are retired (collision distances 0, so never
+         * unsafe; they stay in their lists) and `obstacle`'s added as obstacle i's, as additions
+         * are, with i's inflation or waiver; appends every cell whose list held a retired section
+         * or grew. Throws std::out_of_range for i >= numObstacles().
+         */
+        void replaceObstacle(std::size_t i, const DynamicObstacle &obstacle, std::vector<std::size_t> &cells);
         /** Checks the given obstacles without the inflation margin; an empty list restores all. */
         void waiveInflation(const std::vector<std::size_t> &obstacles);
 

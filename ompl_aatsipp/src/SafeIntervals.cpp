@@ -86,6 +86,16 @@ namespace ompl_aatsipp
         impl_->added(before);
     }
 
+    void SafeIntervalTable::replaceObstacle(std::size_t i, const DynamicObstacle &o)
+    {
+        const std::size_t before = impl_->index.numSections();
+        impl_->index.replaceObstacle(i, o, impl_->touched);
+        impl_->added(before);
+        impl_->coveredValid = false;
+        if (!impl_->moves.empty())
+            impl_->moves.clear();
+    }
+
     void SafeIntervalTable::addReservation(Point2 p, double radius, double t0, double t1)
     {
         const std::size_t before = impl_->index.numSections();
