@@ -21,6 +21,13 @@ namespace ompl_aatsipp::online
         /// less does not make the plan fall below the margin the monitor holds it to; >= 0
         double hysteresis = 0.05;
         double timeLimit = 1.0;     ///< s of wall time per planner call; > 0
+        /// one planner for the whole run: each call replaces only the predicted trajectories that
+        /// changed in its safe-interval data (AATSIPP::replaceObstacle); false: a new planner and
+        /// data for every call
+        bool incremental = true;
+        /// the data is built afresh once this many times the number of obstacles have been
+        /// replaced (replaced trajectories stay in it, inert); >= 0
+        std::size_t rebuildAfter = 4;
     };
 
     /** @brief One planner call's answer. */
@@ -40,6 +47,7 @@ namespace ompl_aatsipp::online
     /**
      * @brief Plans for the robot against a Prediction with AATSIPP through the OMPL API, from a pose
      * at rest at a cell centre at any time, and verifies every plan against that prediction.
+     * One planner serves every call (see ReplannerOptions::incremental); not thread-safe.
      *
      * The planner sees the predicted trajectories as the scenario's obstacles and keeps the
      * prediction's largest margin plus the hysteresis plus the tracking margin from them (its
@@ -55,13 +63,24 @@ namespace ompl_aatsipp::online
         /** @brief `known`: the grid, the robot and its goal; its obstacles are not used. */
         Replanner(std::shared_ptr<const Scenario> known, const ReplannerOptions &options);
 
+        ~Replanner();
+        Replanner(Replanner &&) noexcept;
+
         const ReplannerOptions &options() const { return options_; }
-        /** @brief A plan from (start, heading) at rest at time t0 to the goal, against `prediction`. */
+        /**
+         * @brief A plan from (start, heading) at rest at time t0 to the goal, against `prediction`
+         * (whose obstacles must be the same, in the same order, from call to call).
+         */
         PlanAttempt plan(const Prediction &prediction, Cell start, double heading, double t0) const;
 
     private:
+        struct Session;
+        /** Brings the planner's data up to `prediction` (incrementally, or a new planner). */
+        void prepare(const std::shared_ptr<Scenario> &scenario, const Prediction &prediction) const;
+
         std::shared_ptr<const Scenario> known_;
         ReplannerOptions options_;
+        mutable std::unique_ptr<Session> session_;  // the planner kept between calls
     };
 
     /**

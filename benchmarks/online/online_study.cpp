@@ -82,6 +82,7 @@ int main(int argc, char **argv)
     double maxDuration = 300.0;
     PredictorOptions predictorDefaults;
     double hysteresis = OnlineOptions{}.replanHysteresis;
+    bool rebuild = false;
     app.add_option("--map", map, "grid: AA-SIPP-m map .xml")->capture_default_str();
     app.add_option("--obstacles", gen.numObstacles, "dynamic obstacles")->capture_default_str();
     app.add_option("--tasks", gen.numTasks, "robot tasks")->capture_default_str();
@@ -94,6 +95,7 @@ int main(int argc, char **argv)
     app.add_option("--rate-uncertainty", predictorDefaults.rateUncertainty, "PredictorOptions::rateUncertainty")->capture_default_str();
     app.add_option("--horizon", predictorDefaults.horizon, "PredictorOptions::horizon, s")->capture_default_str();
     app.add_option("--hysteresis", hysteresis, "OnlineOptions::replanHysteresis, m")->capture_default_str();
+    app.add_flag("--rebuild", rebuild, "a new planner and safe-interval data for every planner call (not incremental)");
     app.add_option("--output", outDir, "folder for runs.csv and tables.md")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     try
@@ -143,6 +145,7 @@ int main(int argc, char **argv)
             oo.tracker.feedForward = true;
             oo.maxDuration = maxDuration;
             oo.replanHysteresis = hysteresis;
+            oo.incrementalUpdate = !rebuild;
             const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
             World world(scenarios[i], conditions.world);
             const SensorOptions &so = conditions.sensor;

@@ -238,6 +238,7 @@ namespace ompl_aatsipp::online
         ro.trackingMargin = trackingMargin_;
         ro.timeLimit = options_.planningTimeLimit;
         ro.hysteresis = options_.replanHysteresis;
+        ro.incremental = options_.incrementalUpdate;
         const Replanner replanner(known_, ro);
         const control::Tracker tracker(options_.tracker, options_.integrator);
         const double period = sensor.period();

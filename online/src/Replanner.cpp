@@ -9,6 +9,7 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/FclValidityChecker.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
 
@@ -97,6 +98,65 @@ namespace ompl_aatsipp::online
             throw std::invalid_argument("ReplannerOptions.timeLimit must be finite and > 0 s, got " + std::to_string(options.timeLimit));
     }
 
+    struct Replanner::Session
+    {
+        ob::SpaceInformationPtr si;
+        ob::ProblemDefinitionPtr pdef;
+        std::unique_ptr<AATSIPP> planner;
+        std::vector<DynamicObstacle> applied;  // the trajectories in the planner's data
+        std::size_t replaced = 0;              // obstacles replaced since it was built
+    };
+
+    Replanner::~Replanner() = default;
+    Replanner::Replanner(Replanner &&) noexcept = default;
+
+    namespace
+    {
+        bool sameTrajectory(const DynamicObstacle &a, const DynamicObstacle &b)
+        {
+            if (a.radius != b.radius || a.waypoints.size() != b.waypoints.size())
+                return false;
+            for (std::size_t k = 0; k < a.waypoints.size(); ++k)
+            {
+                const TimedPose &u = a.waypoints[k], &v = b.waypoints[k];
+                if (u.t != v.t || u.x != v.x || u.y != v.y)
+                    return false;
+            }
+            return true;
+        }
+    }
+
+    void Replanner::prepare(const std::shared_ptr<Scenario> &scenario, const Prediction &prediction) const
+    {
+        const std::size_t n = prediction.obstacles().size();
+        if (session_ && options_.incremental && session_->applied.size() == n && session_->replaced <= options_.rebuildAfter * n)
+        {
+            // Only the trajectories that changed go into the planner's data; the checker that
+            // tells OMPL whether the start is valid gets the new scenario (no table of its own).
+            Session &s = *session_;
+            for (std::size_t i = 0; i < n; ++i)
+                if (!sameTrajectory(s.applied[i], prediction.obstacles()[i]))
+                {
+                    s.planner->replaceObstacle(i, prediction.obstacles()[i]);
+                    s.applied[i] = prediction.obstacles()[i];
+                    ++s.replaced;
+                }
+            s.si->setStateValidityChecker(std::make_shared<FclValidityChecker>(s.si, scenario));
+            return;
+        }
+        auto s = std::make_unique<Session>();
+        s->si = createSpaceInformation(scenario);
+        s->pdef = createProblemDefinition(s->si);
+        s->planner = std::make_unique<AATSIPP>(s->si);
+        s->planner->applySettings(scenario->settings);
+        s->planner->setAcceleration(options_.acceleration);
+        s->planner->setInflate(options_.trackingMargin + prediction.maxMargin() + options_.hysteresis);
+        s->planner->setProblemDefinition(s->pdef);
+        s->planner->setup();
+        s->applied = prediction.obstacles();
+        session_ = std::move(s);
+    }
+
     PlanAttempt Replanner::plan(const Prediction &prediction, Cell start, double heading, double t0) const
     {
         PlanAttempt out;
@@ -112,53 +172,44 @@ namespace ompl_aatsipp::online
         scenario->robot.startHeading = heading;
         scenario->settings = known_->settings;
         scenario->obstacles = prediction.obstacles();
-        ob::SpaceInformationPtr si;
+        const Point2 p = scenario->grid.center(start);
+        for (std::size_t i = 0; i < prediction.obstacles().size(); ++i)
+        {
+            const Point2 o = prediction.position(i, t0);
+            const double d = std::hypot(o.x - p.x, o.y - p.y) - prediction.obstacles()[i].radius - scenario->robot.radius;
+            if (d < 0.0)
+            {
+                // The planner would skip the start (OMPL logs it): say why instead.
+                out.status = "start (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") at t = " + std::to_string(t0) +
+                             " s is in collision with the predicted obstacle '" + prediction.obstacles()[i].id + "' (" +
+                             std::to_string(-d) + " m deep)";
+                out.latency = seconds(begin);
+                out.cpuLatency = threadSeconds() - cpuBegin;
+                return out;
+            }
+        }
         try
         {
-            si = createSpaceInformation(scenario);
+            prepare(scenario, prediction);
         }
         catch (const std::exception &e)
         {
+            session_.reset();
             out.status = std::string("invalid prediction: ") + e.what();
             out.latency = seconds(begin);
             out.cpuLatency = threadSeconds() - cpuBegin;
             return out;
         }
-        auto pdef = createProblemDefinition(si);
+        const ob::SpaceInformationPtr &si = session_->si;
+        const ob::ProblemDefinitionPtr &pdef = session_->pdef;
+        AATSIPP &planner = *session_->planner;
+        pdef->clearSolutionPaths();
         pdef->clearStartStates();
         ob::ScopedState<> st(si);
-        const Point2 p = scenario->grid.center(start);
         st->as<TimeAugmentedStateSpace::StateType>()->set(p.x, p.y, heading, t0);
         pdef->addStartState(st);
-        if (!si->isValid(st.get()))
-        {
-            // The planner would skip the start (OMPL logs it): say why instead.
-            out.status = "start (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") at t = " + std::to_string(t0) +
-                         " s is in collision";
-            for (std::size_t i = 0; i < prediction.obstacles().size(); ++i)
-            {
-                const Point2 o = prediction.position(i, t0);
-                const double d = std::hypot(o.x - p.x, o.y - p.y) - prediction.obstacles()[i].radius - scenario->robot.radius;
-                if (d < 0.0)
-                {
-                    out.status += " with the predicted obstacle '" + prediction.obstacles()[i].id + "' (" + std::to_string(-d) +
-                                  " m deep)";
-                    break;
-                }
-            }
-            out.latency = seconds(begin);
-            out.cpuLatency = threadSeconds() - cpuBegin;
-            return out;
-        }
-        // With the prediction's margin first; when no plan keeps it, with the tracking margin alone
-        // (the predicted obstacles only need to be missed), before the robot is left waiting.
-        AATSIPP planner(si);
-        planner.applySettings(scenario->settings);
-        planner.setAcceleration(options_.acceleration);
-        planner.setProblemDefinition(pdef);
-        planner.setInflate(out.inflate);
-        planner.setup();
-        // Then with half of the margin beyond the tracking margin, then the tracking margin alone;
+        // With the prediction's margin first; when no plan keeps it, with half of the margin beyond
+        // the tracking margin, then the tracking margin alone (the prediction only to be missed);
         // the attempts before the last have a tenth of the time limit each (a search that finds
         // no plan explores everything reachable, the slowest kind).
         const double full = out.inflate, track = options_.trackingMargin;
