@@ -22,9 +22,10 @@ namespace ompl_aatsipp::online
         double hysteresis = 0.05;
         double timeLimit = 1.0;     ///< s of wall time per planner call; > 0
         /// one planner for the whole run: each call replaces only the predicted trajectories that
-        /// changed in its safe-interval data (AATSIPP::replaceObstacle); false: a new planner and
-        /// data for every call
-        bool incremental = true;
+        /// changed in its safe-interval data (AATSIPP::replaceObstacle); false (default): a new
+        /// planner and data for every call, which is faster on the warehouse study, where most
+        /// predictions change between calls and replaced trajectories stay in the data (docs/online.md)
+        bool incremental = false;
         /// the data is built afresh once this many times the number of obstacles have been
         /// replaced (replaced trajectories stay in it, inert); >= 0
         std::size_t rebuildAfter = 4;

@@ -82,7 +82,7 @@ int main(int argc, char **argv)
     double maxDuration = 300.0;
     PredictorOptions predictorDefaults;
     double hysteresis = OnlineOptions{}.replanHysteresis;
-    bool rebuild = false;
+    bool incremental = false;
     app.add_option("--map", map, "grid: AA-SIPP-m map .xml")->capture_default_str();
     app.add_option("--obstacles", gen.numObstacles, "dynamic obstacles")->capture_default_str();
     app.add_option("--tasks", gen.numTasks, "robot tasks")->capture_default_str();
@@ -95,7 +95,8 @@ int main(int argc, char **argv)
     app.add_option("--rate-uncertainty", predictorDefaults.rateUncertainty, "PredictorOptions::rateUncertainty")->capture_default_str();
     app.add_option("--horizon", predictorDefaults.horizon, "PredictorOptions::horizon, s")->capture_default_str();
     app.add_option("--hysteresis", hysteresis, "OnlineOptions::replanHysteresis, m")->capture_default_str();
-    app.add_flag("--rebuild", rebuild, "a new planner and safe-interval data for every planner call (not incremental)");
+    app.add_flag("--incremental", incremental,
+                 "one planner per run, updated with the predictions that changed (default: a new planner per call)");
     app.add_option("--output", outDir, "folder for runs.csv and tables.md")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     try
@@ -145,7 +146,7 @@ int main(int argc, char **argv)
             oo.tracker.feedForward = true;
             oo.maxDuration = maxDuration;
             oo.replanHysteresis = hysteresis;
-            oo.incrementalUpdate = !rebuild;
+            oo.incrementalUpdate = incremental;
             const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
             World world(scenarios[i], conditions.world);
             const SensorOptions &so = conditions.sensor;

@@ -6,6 +6,7 @@
 #include <ompl/util/Console.h>
 
 #include "OnlineFixtures.h"
+#include "../ompl_aatsipp/ScenarioFixtures.h"
 #include "control/Tracker.h"
 #include "online/OnlineExecutor.h"
 #include "ompl_aatsipp/AATSIPP.h"
@@ -168,4 +169,17 @@ TEST_F(OnlineExecutorTest, ASeedReproducesTheRunExactly)
         EXPECT_EQ(a.result.plans[k].arrival, b.result.plans[k].arrival);
     }
     EXPECT_NE(a.result.execution.samples.front().executed.position, c.result.execution.samples.front().executed.position);
+}
+
+TEST_F(OnlineExecutorTest, OnePlannerUpdatedIncrementallyPlansAsANewPlannerPerCall)
+{
+    OnlineOptions incremental = loopOptions();
+    incremental.incrementalUpdate = true;
+    for (const char *d : {"delay:3", "speed:0.2", "executed"})
+        for (std::uint64_t seed = 1; seed <= 4; ++seed)
+        {
+            const LoopRun a = runLoop(room, d, seed), b = runLoop(room, d, seed, PredictorOptions{}, incremental);
+            ASSERT_EQ(a.result.plans.size(), b.result.plans.size()) << d << " seed " << seed;
+            EXPECT_TRUE(test::sameWaypoints(a.result.executed.waypoints, b.result.executed.waypoints)) << d << " seed " << seed;
+        }
 }
