@@ -40,6 +40,11 @@ namespace ompl_aatsipp
         /// as the goal is free when there is one; then A*'s order (least g + h), which expands each
         /// state once, for searches that must expand the whole tie. 0 = A*'s order from the start.
         unsigned int greedyTieExpansions = 256;
+        /// Expansions before relative_arrival_tolerance applies: a search this short proves its
+        /// plan to within arrival_tolerance alone, since proving it costs little; a longer one,
+        /// typically a long wait for the goal in dense traffic, may end at the first plan within
+        /// the relative bound. The bound on the plan holds either way.
+        unsigned int relativeToleranceAfter = 1000;
     };
 
     /**
@@ -134,6 +139,18 @@ namespace ompl_aatsipp
          */
         void setArrivalTolerance(double seconds);
         double getArrivalTolerance() const { return arrivalTolerance_; }
+        /**
+         * @brief The same bound as a fraction (0 to 1, default 0.03) of the plan's duration from
+         * the start: once the search has expanded SearchTuning::relativeToleranceAfter states, it
+         * ends as soon as it holds a plan arriving no later than its least queue key plus this
+         * fraction of the time from the start to that key, so the plan takes at most 3 % longer
+         * than the best plan of the search space. The larger of the two bounds applies; both 0
+         * keep SIPP's plans exactly optimal. Why: in dense traffic the goal often frees only
+         * late, every state the robot reaches before then ties with the best arrival, and proving
+         * a plan a few tenths of a second better means expanding all of them.
+         */
+        void setRelativeArrivalTolerance(double fraction);
+        double getRelativeArrivalTolerance() const { return relativeArrivalTolerance_; }
         /** @brief Applies a scenario file's suggested settings (any-angle, turns, connectedness, inflate). */
         void applySettings(const PlannerSettings &settings);
 
@@ -174,6 +191,7 @@ namespace ompl_aatsipp
         bool waiveAtEnds_ = true;
         SearchTuning tuning_;
         double arrivalTolerance_ = 0.05;
+        double relativeArrivalTolerance_ = 0.03;
 
         std::shared_ptr<const Scenario> scenario_;
         std::map<std::size_t, DynamicObstacle> replaced_;  // replaceObstacle()'s trajectories, by obstacle

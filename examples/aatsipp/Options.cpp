@@ -63,6 +63,7 @@ namespace aatsipp_cli
         r.settings.inflate = inflate;
         r.acceleration = acceleration;
         r.arrivalTolerance = arrivalTolerance;
+        r.relativeArrivalTolerance = relativeArrivalTolerance;
         r.inflateWaits = inflateWaits;
         r.timeLimit = timeLimit;
         return r;
@@ -79,7 +80,10 @@ namespace aatsipp_cli
         cmd->add_option("--acceleration", p.acceleration,
                         "acceleration-aware timing, m/s^2: every action timed as the controller commands it (0 = instantaneous)");
         cmd->add_option("--arrival-tolerance", p.arrivalTolerance,
-                        "s: the plan may arrive this much later than the best the search can prove (0 = exact); default 0.05");
+                        "s: the plan may arrive this much later than the best the search can prove; default 0.05");
+        cmd->add_option("--relative-arrival-tolerance", p.relativeArrivalTolerance,
+                        "fraction of the plan's duration by which it may take longer than the best the search can prove; default "
+                        "0.03 (the larger bound applies; both 0 = exact)");
         cmd->add_option("--time-limit", p.timeLimit, "planning time limit, s")->capture_default_str();
     }
 

@@ -44,6 +44,7 @@ namespace aatsipp_cli
         std::optional<double> inflate;
         std::optional<double> acceleration;
         std::optional<double> arrivalTolerance;
+        std::optional<double> relativeArrivalTolerance;
         std::optional<bool> inflateWaits;
         double timeLimit = 10.0;
 

@@ -40,6 +40,8 @@ namespace ompl_aatsipp::detail
         // lets a long query in dense traffic stop at the first plan close to the optimum
         // instead of proving every state that ties with it.
         double relativeArrivalTolerance = 0.0;
+        // Expansions before the relative tolerance applies (before, only the additive one).
+        unsigned int relativeToleranceAfter = 0;
 
         MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
         bool operator==(const SearchOptions &o) const
@@ -48,7 +50,8 @@ namespace ompl_aatsipp::detail
                    moveSpeed == o.moveSpeed && rotationSpeed == o.rotationSpeed && radius == o.radius &&
                    acceleration == o.acceleration && gridHeuristic == o.gridHeuristic &&
                    greedyTieExpansions == o.greedyTieExpansions && arrivalTolerance == o.arrivalTolerance &&
-                   relativeArrivalTolerance == o.relativeArrivalTolerance;
+                   relativeArrivalTolerance == o.relativeArrivalTolerance &&
+                   relativeToleranceAfter == o.relativeToleranceAfter;
         }
     };
 

@@ -62,6 +62,8 @@ namespace ompl_aatsipp
                            "0,1");
         declareParam<double>("arrival_tolerance", this, &AATSIPP::setArrivalTolerance, &AATSIPP::getArrivalTolerance,
                              "0.:0.01:1.");
+        declareParam<double>("relative_arrival_tolerance", this, &AATSIPP::setRelativeArrivalTolerance,
+                             &AATSIPP::getRelativeArrivalTolerance, "0.:0.01:0.2");
 
         addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
         addPlannerProgressProperty("generated states INTEGER", [this] { return std::to_string(generated_); });
@@ -121,6 +123,14 @@ namespace ompl_aatsipp
             throw ompl::Exception("AATSIPP: arrival_tolerance must be a non-negative number of seconds, at most 1e9, got " +
                                   std::to_string(seconds));
         arrivalTolerance_ = seconds;
+    }
+
+    void AATSIPP::setRelativeArrivalTolerance(double fraction)
+    {
+        if (!std::isfinite(fraction) || fraction < 0.0 || fraction > 1.0)
+            throw ompl::Exception("AATSIPP: relative_arrival_tolerance must be a fraction between 0 and 1, got " +
+                                  std::to_string(fraction));
+        relativeArrivalTolerance_ = fraction;
     }
 
     void AATSIPP::applySettings(const PlannerSettings &settings)
@@ -203,7 +213,9 @@ namespace ompl_aatsipp
         options.acceleration = acceleration_;
         options.gridHeuristic = tuning_.gridHeuristic;
         options.greedyTieExpansions = tuning_.greedyTieExpansions;
+        options.relativeToleranceAfter = tuning_.relativeToleranceAfter;
         options.arrivalTolerance = arrivalTolerance_;
+        options.relativeArrivalTolerance = relativeArrivalTolerance_;
         if (search_ && searchTable_ == table_.get() && *searchOptions_ == options)
             return;
         search_ = std::make_unique<detail::SippSearch>(scenario_->grid, *table_, options);

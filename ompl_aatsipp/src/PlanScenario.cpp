@@ -27,6 +27,8 @@ namespace ompl_aatsipp
             planner->setAcceleration(*request.acceleration);
         if (request.arrivalTolerance)
             planner->setArrivalTolerance(*request.arrivalTolerance);
+        if (request.relativeArrivalTolerance)
+            planner->setRelativeArrivalTolerance(*request.relativeArrivalTolerance);
         if (request.inflateWaits)
             planner->setInflateWaits(*request.inflateWaits);
         planner->setProblemDefinition(pdef);

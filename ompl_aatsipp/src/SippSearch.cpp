@@ -242,8 +242,8 @@ namespace ompl_aatsipp::detail
             open_.pop_back();
             // Every plan not found yet arrives no earlier than the least key, top.f: a plan
             // already found within the tolerance of it is returned now.
-            const double tolerance =
-                std::max(options_.arrivalTolerance, options_.relativeArrivalTolerance * (top.f - q.startTime));
+            const double relative = expansions >= options_.relativeToleranceAfter ? options_.relativeArrivalTolerance : 0.0;
+            const double tolerance = std::max(options_.arrivalTolerance, relative * (top.f - q.startTime));
             if (incumbent_ >= 0 && nodes_[incumbent_].cost <= top.f + tolerance + kTimeEps)
                 top.id = incumbent_;
             if (top.id < 0)

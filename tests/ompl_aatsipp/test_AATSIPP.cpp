@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -81,7 +82,7 @@ TEST(AATSIPP, ParametersAreDeclaredAndRefuseBadValues)
     const Query q = solve(open(5, 5, {0, 0}, {4, 4}));
     const ob::ParamSet &p = q.planner->params();
     for (const char *name : {"any_angle", "plan_for_turns", "connectedness", "inflate", "acceleration", "waive_inflation_at_ends",
-                             "arrival_tolerance"})
+                             "arrival_tolerance", "relative_arrival_tolerance"})
         EXPECT_TRUE(p.hasParam(name)) << name;
     // The search's tuning is a code-level option; the robot's radius and speeds are the scenario's.
     for (const char *name : {"grid_heuristic", "greedy_tie_expansions", "move_speed", "rotation_speed", "robot_radius"})
@@ -96,6 +97,13 @@ TEST(AATSIPP, ParametersAreDeclaredAndRefuseBadValues)
     EXPECT_TRUE(q.planner->params().setParam("arrival_tolerance", "0"));
     EXPECT_EQ(q.planner->getArrivalTolerance(), 0.0);
     EXPECT_THROW(q.planner->setArrivalTolerance(std::nan("")), ompl::Exception);
+    EXPECT_EQ(p.getParam("relative_arrival_tolerance")->getValue(), "0.03");
+    EXPECT_TRUE(q.planner->params().setParam("relative_arrival_tolerance", "0"));
+    EXPECT_EQ(q.planner->getRelativeArrivalTolerance(), 0.0);
+    for (double bad : {std::nan(""), -0.01, 1.5, std::numeric_limits<double>::infinity()})
+        EXPECT_THROW(q.planner->setRelativeArrivalTolerance(bad), ompl::Exception) << bad;
+    EXPECT_EQ(q.planner->getRelativeArrivalTolerance(), 0.0);  // a refused value is not kept
+    EXPECT_EQ(q.planner->getTuning().relativeToleranceAfter, 1000u);
     Scenario fast = open(5, 5, {0, 0}, {4, 0});  // the scenario's speed times the plan
     fast.robot.moveSpeed = 2.0;
     EXPECT_NEAR(solve(fast).plan.cost(), 2.0, 1e-9);

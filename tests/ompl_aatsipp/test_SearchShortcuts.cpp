@@ -21,13 +21,13 @@ namespace
 {
     constexpr double kInf = std::numeric_limits<double>::infinity();
 
-    SearchResult plan(const Scenario &s, SearchOptions o, SafeIntervalTable &table)
+    SearchResult plan(const Scenario &s, SearchOptions o, SafeIntervalTable &table, double startTime = 0.0)
     {
         o.moveSpeed = s.robot.moveSpeed;
         o.rotationSpeed = s.robot.rotationSpeed;
         o.radius = s.robot.radius;
         SippSearch search(s.grid, table, o);
-        return search.run({s.robot.start, 0.0, s.robot.startHeading, s.robot.goal, s.robot.goalHeading}, {});
+        return search.run({s.robot.start, startTime, s.robot.startHeading, s.robot.goal, s.robot.goalHeading}, {});
     }
 
     // Two lists of intervals equal bit for bit; otherwise the first difference.
@@ -562,6 +562,63 @@ TEST(SearchShortcuts, ArrivalToleranceBoundsTheDelayAndEndsTheSearchSooner)
     EXPECT_GT(solved, 80u);
     EXPECT_GT(later, 2u);     // the tolerance is really used: some plans arrive later (5 of 393 here)
     EXPECT_GT(shorter, 40u);  // and searches end sooner (56 here)
+}
+
+TEST(SearchShortcuts, RelativeArrivalToleranceBoundsThePlansDurationAfterItsExpansions)
+{
+    // The relative bound lets a plan take at most that fraction longer than SIPP's optimum (from
+    // the query's start), and only once the search has expanded relativeToleranceAfter states:
+    // the run is a prefix of the exact one, and before that count it is the exact run. The same
+    // rooms and parked obstacle as above; queries start at t = 3 s so the bound is relative to
+    // the start, not to time 0.
+    std::mt19937 rng(11);
+    std::size_t solved = 0, later = 0, shorter = 0, exactBeforeCount = 0;
+    for (int sc = 0; sc < 120; ++sc)
+    {
+        Scenario s = test::randomScenario(rng, 16, 11, 1.0, 0.35, 6);
+        const Point2 g = s.grid.center(s.robot.goal);
+        const double leave = std::uniform_real_distribution<double>(5.0, 30.0)(rng);
+        const double dx = std::uniform_real_distribution<double>(-10.0, 10.0)(rng);
+        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
+                                                              {leave + 10.0, g.x + dx, g.y + 10.0, 0.0}}));
+        SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
+        SearchOptions o;
+        o.anyAngle = sc % 2 == 1;
+        o.connectedness = 3;
+        o.arrivalTolerance = 0.0;
+        const double start = 3.0;
+        const SearchResult exact = plan(s, o, table, start);
+        if (exact.outcome != SearchOutcome::Solved)
+            continue;
+        ++solved;
+        for (double fraction : {0.03, 0.2})
+            for (unsigned int after : {0u, 64u})
+            {
+                o.relativeArrivalTolerance = fraction;
+                o.relativeToleranceAfter = after;
+                const SearchResult r = plan(s, o, table, start);
+                ASSERT_EQ(r.outcome, SearchOutcome::Solved) << "scenario " << sc << ": " << r.message;
+                EXPECT_LE(r.expansions, exact.expansions) << "scenario " << sc << " fraction " << fraction;
+                EXPECT_GE(r.plan.cost(), exact.plan.cost() - 1e-9) << "scenario " << sc;
+                EXPECT_LE(r.plan.cost() - start, (1.0 + fraction) * (exact.plan.cost() - start) + 1e-9)
+                    << "scenario " << sc << " fraction " << fraction;
+                if (exact.expansions <= after)
+                {
+                    // Too short a search for the bound to apply: the exact run, to the expansion.
+                    EXPECT_EQ(r.expansions, exact.expansions) << "scenario " << sc;
+                    EXPECT_NEAR(r.plan.cost(), exact.plan.cost(), 1e-9) << "scenario " << sc;
+                    ++exactBeforeCount;
+                }
+                later += r.plan.cost() > exact.plan.cost() + 1e-9;
+                shorter += r.expansions < exact.expansions;
+            }
+        o.relativeArrivalTolerance = 0.0;
+        o.relativeToleranceAfter = 0;
+    }
+    EXPECT_GT(solved, 40u);
+    EXPECT_GT(later, 2u);    // the bound is really used: some plans arrive later
+    EXPECT_GT(shorter, 10u);  // and searches end sooner
+    EXPECT_GT(exactBeforeCount, 10u);
 }
 
 TEST(SearchShortcuts, GreedyOrderFindsTheArrivalAtTheGoalsFreeTimeSooner)
