@@ -40,14 +40,17 @@ namespace ompl_aatsipp::online
      * @brief The robot's loop: track the plan action by action, read the sensor, update the
      * belief, check the plan against it, replan when it no longer keeps the margin.
      *
-     * At each sensor reading the plan's predicted clearance is checked from now over the
-     * prediction's horizon (and at least to the end of the current action): the distance to each
+     * At each sensor reading the plan's predicted clearance is checked: the distance to each
      * predicted obstacle, less the radii and the tracking margin, must stay at least the
-     * prediction's margin at that lookahead. When it does not, a new plan starts from a state the
-     * robot will really be in: the end of the current action (every tracking-aware action ends at
-     * rest at a cell centre) or, when the robot is waiting, its cell at once. A translation or a
-     * turn is never cut: braking would stop the robot off a cell centre, where the planner cannot
-     * start. When no plan is found the robot waits at its cell and tries again a sensor period
+     * prediction's margin at that lookahead (over the horizon for every obstacle; over the whole
+     * plan, for contact beyond the horizon, for the obstacles whose prediction just changed).
+     * When it does not, a new plan starts from a state the robot will really be in, at rest at a
+     * cell centre: while waiting, its cell at once; during a translation, the first cell centre
+     * on its line it can still brake for (the shorter rest-to-rest move commands the same until
+     * its deceleration); otherwise the end of the current action (every tracking-aware action
+     * ends at rest). The planner cannot start off a cell centre, so a turn or a translation that
+     * passes no cell centre is carried to its end. When no plan is found the robot waits at its
+     * cell and tries again a sensor period
      * later. Every plan is verified against the prediction it was made for.
      */
     class OnlineExecutor

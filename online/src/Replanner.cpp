@@ -209,9 +209,9 @@ namespace ompl_aatsipp::online
         st->as<TimeAugmentedStateSpace::StateType>()->set(p.x, p.y, heading, t0);
         pdef->addStartState(st);
         // With the prediction's margin first; when no plan keeps it, with half of the margin beyond
-        // the tracking margin, then the tracking margin alone (the prediction only to be missed);
-        // the attempts before the last have a tenth of the time limit each (a search that finds
-        // no plan explores everything reachable, the slowest kind).
+        // the tracking margin, then the tracking margin alone (the prediction only to be missed).
+        // Each attempt has the whole time limit: a search that finds no plan explores everything
+        // reachable, and a shorter limit would make the answer depend on the machine's load.
         const double full = out.inflate, track = options_.trackingMargin;
         const double ladder[] = {full, track + 0.5 * (full - track), track};
         ob::PlannerStatus status;
@@ -220,7 +220,7 @@ namespace ompl_aatsipp::online
             const bool last = k == 2 || ladder[k] <= track;
             out.inflate = ladder[k];
             planner.setInflate(ladder[k]);  // the table is rebuilt by solve()
-            status = planner.solve(last ? options_.timeLimit : 0.1 * options_.timeLimit);
+            status = planner.solve(options_.timeLimit);
             if (status == ob::PlannerStatus::EXACT_SOLUTION || last ||
                 (!planner.searchExhausted() && status != ob::PlannerStatus::TIMEOUT))
                 break;
