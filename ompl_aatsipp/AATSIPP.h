@@ -40,6 +40,10 @@ namespace ompl_aatsipp
         /// as the goal is free when there is one; then A*'s order (least g + h), which expands each
         /// state once, for searches that must expand the whole tie. 0 = A*'s order from the start.
         unsigned int greedyTieExpansions = 256;
+        /// At least this many of those expansions per cell of the shortest way from the start to
+        /// the goal (its lower bound): the greedy phase must be long enough to walk to the goal,
+        /// which on a 256x256 map is hundreds of cells. 0 = greedyTieExpansions alone.
+        double greedyTieExpansionsPerCell = 8.0;
         /// Expansions before relative_arrival_tolerance applies: a search this short proves its
         /// plan to within arrival_tolerance alone, since proving it costs little; a longer one,
         /// typically a long wait for the goal in dense traffic, may end at the first plan within

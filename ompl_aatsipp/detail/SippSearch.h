@@ -31,6 +31,9 @@ namespace ompl_aatsipp::detail
         // Expansions during which states of equal queue key are taken nearest the goal first
         // (greedy toward the goal) before A*'s order (earliest g + h first); 0 = A*'s order only.
         unsigned int greedyTieExpansions = 256;
+        // At least this many greedy expansions per cell of the shortest way to the goal (its
+        // lower bound at the start), so that the phase can reach the goal on a long query.
+        double greedyTieExpansionsPerCell = 0.0;
         // Seconds by which the returned plan may arrive later than the earliest arrival the
         // search can still prove possible: it ends once a plan arrives no later than the lowest
         // queue key plus this (an additive bound on the plan's excess over the optimum); 0 = exact.
@@ -49,7 +52,8 @@ namespace ompl_aatsipp::detail
             return anyAngle == o.anyAngle && planForTurns == o.planForTurns && connectedness == o.connectedness &&
                    moveSpeed == o.moveSpeed && rotationSpeed == o.rotationSpeed && radius == o.radius &&
                    acceleration == o.acceleration && gridHeuristic == o.gridHeuristic &&
-                   greedyTieExpansions == o.greedyTieExpansions && arrivalTolerance == o.arrivalTolerance &&
+                   greedyTieExpansions == o.greedyTieExpansions &&
+                   greedyTieExpansionsPerCell == o.greedyTieExpansionsPerCell && arrivalTolerance == o.arrivalTolerance &&
                    relativeArrivalTolerance == o.relativeArrivalTolerance &&
                    relativeToleranceAfter == o.relativeToleranceAfter;
         }
@@ -206,6 +210,7 @@ namespace ompl_aatsipp::detail
         std::vector<QueueItem> open_;  // a binary heap (std::push_heap), re-ordered once by useAStarOrder
         int incumbent_ = -1;           // the terminal node of least cost generated so far, -1 if none
         bool greedy_ = true;
+        std::uint64_t greedyBudget_ = 0;  // expansions of the greedy phase in this query
         /** The latest node of the cell's safe interval, -1 if none (earlier ones via nextInState). */
         int stateHead(std::uint32_t cell, std::uint32_t interval) const
         {

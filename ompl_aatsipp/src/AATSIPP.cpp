@@ -213,6 +213,7 @@ namespace ompl_aatsipp
         options.acceleration = acceleration_;
         options.gridHeuristic = tuning_.gridHeuristic;
         options.greedyTieExpansions = tuning_.greedyTieExpansions;
+        options.greedyTieExpansionsPerCell = tuning_.greedyTieExpansionsPerCell;
         options.relativeToleranceAfter = tuning_.relativeToleranceAfter;
         options.arrivalTolerance = arrivalTolerance_;
         options.relativeArrivalTolerance = relativeArrivalTolerance_;

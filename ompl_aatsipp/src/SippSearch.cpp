@@ -216,6 +216,16 @@ namespace ompl_aatsipp::detail
         if (!std::isfinite(h0))
             return fail(SearchOutcome::NoPath, "no path: blocked cells (or obstacles resting for ever) separate the start cell " +
                                                    cellText(q.start) + " from the goal cell " + cellText(q.goal));
+        {
+            // The greedy phase must at least walk to the goal: on a long query it gets a few
+            // expansions for every cell of the shortest way.
+            double cells = norm(sub(sp, goalPoint_));
+            if (options_.gridHeuristic)
+                cells = std::max(cells, goalDistance_.distance(startCell));
+            cells /= grid_.cellSize();
+            greedyBudget_ = std::max<std::uint64_t>(
+                options_.greedyTieExpansions, static_cast<std::uint64_t>(options_.greedyTieExpansionsPerCell * cells));
+        }
         push(q.startTime, h0, 0);
         if (startCell == goalCell_ && !std::isfinite(si->end))
         {
@@ -235,7 +245,7 @@ namespace ompl_aatsipp::detail
                 return fail(SearchOutcome::Timeout, "termination condition reached after " + std::to_string(expansions) +
                                                         " expansions");
             }
-            if (greedy_ && expansions >= options_.greedyTieExpansions)
+            if (greedy_ && expansions >= greedyBudget_)
                 useAStarOrder();
             std::pop_heap(open_.begin(), open_.end(), std::less<QueueItem>());
             QueueItem top = open_.back();

@@ -517,6 +517,46 @@ TEST(SearchShortcuts, GreedyOrderAmongTiesKeepsSippOptimal)
     EXPECT_GT(orderMattered, 40u);  // the orders really differ on this sample
 }
 
+TEST(SearchShortcuts, GreedyPhaseScaledByTheQuerysLengthKeepsSippOptimal)
+{
+    // The greedy phase may last a number of expansions per cell of the way to the goal: another
+    // order among ties, so SIPP's plans are as early as A*'s whatever the factor, and the factor
+    // really lengthens the phase (the expansion counts differ) on rooms wider than the floor.
+    std::mt19937 rng(7);
+    std::size_t solved = 0, lengthMattered = 0;
+    for (int sc = 0; sc < 60; ++sc)
+    {
+        Scenario s = test::randomScenario(rng, 40, 9, 1.0, 0.35, 8);
+        const Point2 g = s.grid.center(s.robot.goal);
+        const double leave = std::uniform_real_distribution<double>(5.0, 60.0)(rng);
+        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
+                                                              {leave + 10.0, g.x, g.y + 10.0, 0.0}}));
+        SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
+        SearchOptions o;
+        o.anyAngle = false;
+        o.connectedness = 3;
+        o.greedyTieExpansions = 0;
+        o.arrivalTolerance = 0.0;  // exact
+        const SearchResult astar = plan(s, o, table);
+        o.greedyTieExpansions = 4;
+        const SearchResult floorOnly = plan(s, o, table);
+        for (double perCell : {1.0, 8.0, 1e6})
+        {
+            o.greedyTieExpansionsPerCell = perCell;
+            const SearchResult r = plan(s, o, table);
+            ASSERT_EQ(r.outcome, astar.outcome) << "scenario " << sc << " per cell " << perCell << ": " << r.message;
+            if (r.outcome != SearchOutcome::Solved)
+                continue;
+            EXPECT_NEAR(r.plan.cost(), astar.plan.cost(), 1e-9) << "scenario " << sc << " per cell " << perCell;
+            lengthMattered += r.expansions != floorOnly.expansions;
+        }
+        o.greedyTieExpansionsPerCell = 0.0;
+        solved += astar.outcome == SearchOutcome::Solved;
+    }
+    EXPECT_GT(solved, 20u);
+    EXPECT_GT(lengthMattered, 10u);
+}
+
 TEST(SearchShortcuts, ArrivalToleranceBoundsTheDelayAndEndsTheSearchSooner)
 {
     // The search ends once a plan arrives within the tolerance of its least queue key: the plan
