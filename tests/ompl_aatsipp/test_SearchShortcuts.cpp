@@ -30,6 +30,20 @@ namespace
         return search.run({s.robot.start, startTime, s.robot.startHeading, s.robot.goal, s.robot.goalHeading}, {});
     }
 
+    // A random room whose goal an obstacle rests on until a random time up to latestLeave, then
+    // leaves (through walls if need be; sideways by a random offset when `sideways`): keys tie at
+    // the goal's free time.
+    Scenario roomWithParkedGoal(std::mt19937 &rng, int width, int height, int obstacles, double latestLeave, bool sideways)
+    {
+        Scenario s = test::randomScenario(rng, width, height, 1.0, 0.35, obstacles);
+        const Point2 g = s.grid.center(s.robot.goal);
+        const double leave = std::uniform_real_distribution<double>(5.0, latestLeave)(rng);
+        const double dx = sideways ? std::uniform_real_distribution<double>(-10.0, 10.0)(rng) : 0.0;
+        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
+                                                              {leave + 10.0, g.x + dx, g.y + 10.0, 0.0}}));
+        return s;
+    }
+
     // Two lists of intervals equal bit for bit; otherwise the first difference.
     ::testing::AssertionResult sameIntervals(const std::vector<Interval> &a, const std::vector<Interval> &b)
     {
@@ -489,11 +503,7 @@ TEST(SearchShortcuts, GreedyOrderAmongTiesKeepsSippOptimal)
     {
         // A random room, and an obstacle resting on the goal until a random time, then leaving
         // (through walls if need be): keys tie at the goal's free time.
-        Scenario s = test::randomScenario(rng, 16, 11, 1.0, 0.35, 6);
-        const Point2 g = s.grid.center(s.robot.goal);
-        const double leave = std::uniform_real_distribution<double>(5.0, 30.0)(rng);
-        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
-                                                              {leave + 10.0, g.x, g.y + 10.0, 0.0}}));
+        Scenario s = roomWithParkedGoal(rng, 16, 11, 6, 30.0, false);
         SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
         SearchOptions o;
         o.anyAngle = false;
@@ -526,11 +536,7 @@ TEST(SearchShortcuts, GreedyPhaseScaledByTheQuerysLengthKeepsSippOptimal)
     std::size_t solved = 0, lengthMattered = 0;
     for (int sc = 0; sc < 60; ++sc)
     {
-        Scenario s = test::randomScenario(rng, 40, 9, 1.0, 0.35, 8);
-        const Point2 g = s.grid.center(s.robot.goal);
-        const double leave = std::uniform_real_distribution<double>(5.0, 60.0)(rng);
-        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
-                                                              {leave + 10.0, g.x, g.y + 10.0, 0.0}}));
+        Scenario s = roomWithParkedGoal(rng, 40, 9, 8, 60.0, false);
         SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
         SearchOptions o;
         o.anyAngle = false;
@@ -567,12 +573,7 @@ TEST(SearchShortcuts, ArrivalToleranceBoundsTheDelayAndEndsTheSearchSooner)
     std::size_t solved = 0, later = 0, shorter = 0;
     for (int sc = 0; sc < 120; ++sc)
     {
-        Scenario s = test::randomScenario(rng, 16, 11, 1.0, 0.35, 6);
-        const Point2 g = s.grid.center(s.robot.goal);
-        const double leave = std::uniform_real_distribution<double>(5.0, 30.0)(rng);
-        const double dx = std::uniform_real_distribution<double>(-10.0, 10.0)(rng);
-        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
-                                                              {leave + 10.0, g.x + dx, g.y + 10.0, 0.0}}));
+        Scenario s = roomWithParkedGoal(rng, 16, 11, 6, 30.0, true);
         SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
         for (bool anyAngle : {false, true})
         {
@@ -615,12 +616,7 @@ TEST(SearchShortcuts, RelativeArrivalToleranceBoundsThePlansDurationAfterItsExpa
     std::size_t solved = 0, later = 0, shorter = 0, exactBeforeCount = 0;
     for (int sc = 0; sc < 120; ++sc)
     {
-        Scenario s = test::randomScenario(rng, 16, 11, 1.0, 0.35, 6);
-        const Point2 g = s.grid.center(s.robot.goal);
-        const double leave = std::uniform_real_distribution<double>(5.0, 30.0)(rng);
-        const double dx = std::uniform_real_distribution<double>(-10.0, 10.0)(rng);
-        s.obstacles.push_back(test::obstacle("parked", 0.35, {{0.0, g.x, g.y, 0.0}, {leave, g.x, g.y, 0.0},
-                                                              {leave + 10.0, g.x + dx, g.y + 10.0, 0.0}}));
+        Scenario s = roomWithParkedGoal(rng, 16, 11, 6, 30.0, true);
         SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
         SearchOptions o;
         o.anyAngle = sc % 2 == 1;
