@@ -223,8 +223,9 @@ namespace ompl_aatsipp::detail
             if (options_.gridHeuristic)
                 cells = std::max(cells, goalDistance_.distance(startCell));
             cells /= grid_.cellSize();
-            greedyBudget_ = std::max<std::uint64_t>(
-                options_.greedyTieExpansions, static_cast<std::uint64_t>(options_.greedyTieExpansionsPerCell * cells));
+            const double perCell = options_.greedyTieExpansionsPerCell * cells;  // a count; NaN or negative = none
+            greedyBudget_ = std::max<std::uint64_t>(options_.greedyTieExpansions,
+                                                    perCell > 0.0 ? static_cast<std::uint64_t>(std::min(perCell, 1e18)) : 0);
         }
         push(q.startTime, h0, 0);
         if (startCell == goalCell_ && !std::isfinite(si->end))
