@@ -19,6 +19,9 @@ namespace ompl_aatsipp::detail
 {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     constexpr double kMinLength = 1e-12;  // shorter unsafe or safe intervals are touches, not overlaps
+    // A departure this little after its unsafe departures begin is a touch found with rounding
+    // (a robot that follows an obstacle at its own speed): the overlap it allows is a few nm.
+    constexpr double kContactTime = 1e-9;  // s
 
     inline Point2 add(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
     inline Point2 scale(Point2 a, double k) { return {a.x * k, a.y * k}; }
@@ -128,9 +131,10 @@ namespace ompl_aatsipp::detail
     inline double earliestOutside(const std::vector<Interval> &unsafe, double lo, double hi)
     {
         double t = lo;
-        // Unsafe intervals are sorted and disjoint; their ends are safe (touching).
+        // Unsafe intervals are sorted and disjoint; their ends are safe (touching), and so is a
+        // time within kContactTime after a begin, the rounding of a touch.
         auto it = std::upper_bound(unsafe.begin(), unsafe.end(), t, [](double x, const Interval &i) { return x < i.end; });
-        for (; it != unsafe.end() && it->begin < t; ++it)
+        for (; it != unsafe.end() && it->begin < t - kContactTime; ++it)
             t = it->end;
         return t <= hi ? t : kInf;
     }

@@ -496,6 +496,23 @@ namespace ompl_aatsipp::detail
         mergeIntervals(out);
     }
 
+    bool ObstacleIndex::overlapsAt(Point2 p, double t, bool inflated) const
+    {
+        std::vector<std::uint32_t> &near = scratch_;
+        sectionsNear(p, p, near);
+        for (std::uint32_t i : near)
+        {
+            const ObstacleSection &s = sections_[i];
+            if (t < s.t0 || t > s.t1)
+                continue;
+            const double R = inflated ? s.R : s.Rplain;
+            const Point2 w = sub(add(s.a, scale(s.v, t - s.t0)), p);
+            if (dot(w, w) < R * R - 1e-12)
+                return true;
+        }
+        return false;
+    }
+
     std::vector<Interval> ObstacleIndex::unsafeDepartures(Point2 a, Point2 b) const
     {
         if (a.x == b.x && a.y == b.y)

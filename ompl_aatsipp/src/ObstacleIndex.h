@@ -115,6 +115,8 @@ namespace ompl_aatsipp::detail
         std::vector<Interval> unsafeAtRest(Point2 p) const;
         /** The same into `out` (its capacity reused); `inflated` false: with contact distances (Rplain). */
         void unsafeAtRest(Point2 p, std::vector<Interval> &out, bool inflated = true) const;
+        /** Whether an obstacle overlaps a robot resting at p at time t (touching is no overlap). */
+        bool overlapsAt(Point2 p, double t, bool inflated = true) const;
         /** Unsafe departure times (sorted, disjoint, open) from a to b (arbitrary points), over the whole timeline. */
         std::vector<Interval> unsafeDepartures(Point2 a, Point2 b) const;
 

@@ -146,13 +146,19 @@ namespace ompl_aatsipp
         if (m.cellList[idx] == nullptr)
             m.cellList[idx] = &m.cellLists.emplace_back();  // a deque: no list moves
         std::vector<Interval> &safe = *m.cellList[idx];
-        m.index.unsafeAtRest(m.index.grid().center(c), m.restScratch, m.scope == InflationScope::WaitsAndMoves);
+        const Point2 centre = m.index.grid().center(c);
+        const bool inflated = m.scope == InflationScope::WaitsAndMoves;
+        m.index.unsafeAtRest(centre, m.restScratch, inflated);
         safe.reserve(m.restScratch.size() + 1);
         double cur = 0.0;
         for (const Interval &u : m.restScratch)
         {
-            if (u.begin - cur > detail::kMinLength)
-                safe.push_back({cur, u.begin});
+            // An obstacle that touches the cell's robot at time 0 and then closes in leaves the
+            // instant [0, 0]: a robot starting there may still leave at once, ahead of it.
+            const bool touchedAtZero = safe.empty() && cur == 0.0 && u.begin >= 0.0 && u.begin <= detail::kMinLength &&
+                                       !m.index.overlapsAt(centre, 0.0, inflated);
+            if (u.begin - cur > detail::kMinLength || touchedAtZero)
+                safe.push_back({cur, std::max(cur, u.begin)});
             cur = std::max(cur, u.end);
         }
         if (std::isfinite(cur))

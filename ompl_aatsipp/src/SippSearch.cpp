@@ -308,8 +308,9 @@ namespace ompl_aatsipp::detail
         const double D = timing_.moveDuration(norm(sub(b, a)));
         const double heading = moveHeading(fc, to, a, b);
         const double earliest = from.g + turnTime(from.heading, heading);
+        // Times within kTimeEps of an interval's end still meet it: the rounding of a touch.
         const double latest = table_.cellIntervals(fc)[from.interval].end;
-        if (earliest > latest)
+        if (earliest > latest + kTimeEps)
             return;
         const std::vector<Interval> &target = table_.cellIntervals(to);
         const auto toIdx = static_cast<std::uint32_t>(grid_.index(to));
@@ -317,12 +318,12 @@ namespace ompl_aatsipp::detail
         for (std::uint32_t j = 0; j < target.size(); ++j)
         {
             const Interval &J = target[j];
-            if (J.end < earliest + D)
+            if (J.end + kTimeEps < earliest + D)
                 continue;
             if (J.begin > latest + D)
                 break;
             const double lo = std::max(earliest, J.begin - D), hi = std::min(latest, J.end - D);
-            if (lo > hi || !(lo + D <= kMaxTime))
+            if (lo > hi + kTimeEps || !(lo + D <= kMaxTime))
                 continue;
             if (dominated(toIdx, j, heading, lo + D))
                 continue;  // even without waiting it would arrive no earlier than a known state
@@ -351,7 +352,7 @@ namespace ompl_aatsipp::detail
             return;
         ++evaluated_;
         const Interval &J = table_.cellIntervals(tc)[c.interval];
-        const double hi = std::min(table_.cellIntervals(fc)[from.interval].end, J.end - D);
+        const double hi = std::max(c.lo, std::min(table_.cellIntervals(fc)[from.interval].end, J.end - D));
         const double depart = table_.earliestSafeDeparture(fc, tc, c.lo, hi);
         if (!(depart + D <= kMaxTime))
             return;

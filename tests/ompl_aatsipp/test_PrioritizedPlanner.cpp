@@ -276,6 +276,7 @@ TEST(PrioritizedPlanner, ReorderingRescuesABlockedRobot)
     near.id = "near";
     near.robot.start = {0, 1};
     near.robot.goal = {4, 1};
+    near.robot.moveSpeed = 2.0;  // catches "deep", which can then not run ahead of it
     deep.id = "deep";
     deep.robot.start = {1, 1};
     deep.robot.goal = {5, 1};

@@ -119,6 +119,26 @@ TEST(SafeIntervals, ObstacleParkedForeverLeavesOnlyAFiniteInterval)
     EXPECT_TRUE(table.cellIntervals({0, 1}).back().end == std::numeric_limits<double>::infinity());
 }
 
+TEST(SafeIntervals, ObstacleTouchingAtTimeZeroLeavesTheInstantZero)
+{
+    Scenario s = emptyScenario(10, 3);
+    // From x = 0.5 along the middle row at 1 m/s: it touches a robot at (1,1) at t = 0 and closes in.
+    s.obstacles.push_back(mover("0", 0.5, {{0.0, 0.5, 1.5, 0.0}, {9.0, 9.5, 1.5, 0.0}}));
+    SafeIntervalTable table(s, 0.5, 1.0, 0.0);
+    const auto &touched = table.cellIntervals({1, 1});
+    ASSERT_EQ(touched.size(), 2u);
+    EXPECT_EQ(touched[0].begin, 0.0);
+    EXPECT_EQ(touched[0].end, 0.0);
+    EXPECT_NEAR(touched[1].begin, 2.0, 1e-9);
+    // The cell it starts on is overlapped at t = 0: no safe instant there.
+    const auto &overlapped = table.cellIntervals({0, 1});
+    ASSERT_FALSE(overlapped.empty());
+    EXPECT_GT(overlapped[0].begin, 0.0);
+    // With inflate the robot at (1,1) is within the margin at t = 0 already.
+    SafeIntervalTable inflated(s, 0.5, 1.0, 0.2);
+    EXPECT_GT(inflated.cellIntervals({1, 1})[0].begin, 0.0);
+}
+
 TEST(SafeIntervals, EarliestSafeDepartureSkipsUnsafeIntervals)
 {
     const std::vector<Interval> unsafe = {{1.0, 2.0}, {3.0, 5.0}};

@@ -111,6 +111,34 @@ TEST(SippSearch, WaitsInCorridorUntilObstacleHasGone)
     EXPECT_TRUE(waited);
 }
 
+TEST(SippSearch, RunsAheadOfAnObstacleThatTouchesTheStart)
+{
+    // A 1-wide corridor; an obstacle starts one cell behind the robot, touching it, and drives
+    // through the corridor at the robot's own speed. Leaving at once, straight ahead, keeps the
+    // two disks touching all the way (found through the rounding of the touch at every cell).
+    Scenario s = open(12, 3, {1, 1}, {11, 1});
+    for (int c = 0; c < 12; ++c)
+    {
+        s.grid.setBlocked({c, 0}, true);
+        s.grid.setBlocked({c, 2}, true);
+    }
+    DynamicObstacle o;
+    o.id = "0";
+    o.radius = 0.5;
+    o.waypoints = {{0.0, 0.5, 1.5, 0.0}, {10.0, 10.5, 1.5, 0.0}};
+    s.obstacles.push_back(o);
+    SearchOptions opt;
+    opt.connectedness = 2;
+    const SearchResult r = plan(s, opt);
+    ASSERT_EQ(r.outcome, SearchOutcome::Solved) << r.message;
+    EXPECT_NEAR(r.plan.cost(), 10.0, 1e-6);
+    for (const auto &w : r.plan.waypoints)
+        EXPECT_NEAR(w.x, 1.5 + w.t, 1e-6) << "t = " << w.t;  // never waits, never falls behind
+    // An obstacle that overlaps the start at t = 0 leaves no safe start.
+    s.obstacles[0].waypoints = {{0.0, 1.0, 1.5, 0.0}, {9.5, 10.5, 1.5, 0.0}};
+    EXPECT_EQ(plan(s, opt).outcome, SearchOutcome::InvalidStart);
+}
+
 TEST(SippSearch, InvalidStartAndGoalAndNoPath)
 {
     Scenario s = open(5, 5, {0, 0}, {4, 4});
