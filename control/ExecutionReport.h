@@ -66,6 +66,12 @@ namespace ompl_aatsipp::control
         std::optional<CollisionReport> collision;  ///< set when a Workspace was given
         bool success = false;  ///< a Workspace was given and no collision was found
     };
+
+    /**
+     * @brief Sets rmse1, rmse2, the largest position deviations (with their times) and the largest
+     * yaw deviations of `report` from its samples. Without samples all of them are 0.
+     */
+    void summarizeDeviations(ExecutionReport &report);
 }
 
 #endif

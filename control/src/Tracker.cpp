@@ -281,33 +281,7 @@ namespace ompl_aatsipp::control
 
             void summarize()
             {
-                const std::vector<TrajectorySample> &samples = report_.samples;
-                double sum1 = 0.0;
-                double sum2 = 0.0;
-                for (const TrajectorySample &s : samples)
-                {
-                    const double d1 = (s.executed.position.head<2>() - s.planned.head<2>()).norm();
-                    const double d2 = (s.executed.position.head<2>() - s.reference.position.head<2>()).norm();
-                    sum1 += d1 * d1;
-                    sum2 += d2 * d2;
-                    if (d1 > report_.maxDeviation1)
-                    {
-                        report_.maxDeviation1 = d1;
-                        report_.maxDeviation1Time = s.t;
-                    }
-                    if (d2 > report_.maxDeviation2)
-                    {
-                        report_.maxDeviation2 = d2;
-                        report_.maxDeviation2Time = s.t;
-                    }
-                    report_.maxYawDeviation1 =
-                        std::max(report_.maxYawDeviation1, std::abs(s.executed.position.z() - s.planned.z()));
-                    report_.maxYawDeviation2 =
-                        std::max(report_.maxYawDeviation2, std::abs(s.executed.position.z() - s.reference.position.z()));
-                }
-                const double n = static_cast<double>(samples.size());
-                report_.rmse1 = std::sqrt(sum1 / n);
-                report_.rmse2 = std::sqrt(sum2 / n);
+                summarizeDeviations(report_);
 
                 LimitUsage &usage = report_.limits;
                 usage.vMax = tracker_.vMax;

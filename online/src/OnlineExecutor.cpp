@@ -172,34 +172,6 @@ namespace ompl_aatsipp::online
             total.referenceWithinLimits = total.referenceWithinLimits && l.referenceWithinLimits;
             total.executedWithinLimits = total.executedWithinLimits && l.executedWithinLimits;
         }
-
-        void summarizeDeviations(control::ExecutionReport &r)
-        {
-            double s1 = 0.0, s2 = 0.0;
-            r.maxDeviation1 = r.maxDeviation2 = r.maxYawDeviation1 = r.maxYawDeviation2 = 0.0;
-            for (const control::TrajectorySample &s : r.samples)
-            {
-                const double d1 = (s.executed.position.head<2>() - s.planned.head<2>()).norm();
-                const double d2 = (s.executed.position.head<2>() - s.reference.position.head<2>()).norm();
-                s1 += d1 * d1;
-                s2 += d2 * d2;
-                if (d1 > r.maxDeviation1)
-                {
-                    r.maxDeviation1 = d1;
-                    r.maxDeviation1Time = s.t;
-                }
-                if (d2 > r.maxDeviation2)
-                {
-                    r.maxDeviation2 = d2;
-                    r.maxDeviation2Time = s.t;
-                }
-                r.maxYawDeviation1 = std::max(r.maxYawDeviation1, std::abs(s.executed.position.z() - s.planned.z()));
-                r.maxYawDeviation2 = std::max(r.maxYawDeviation2, std::abs(s.executed.position.z() - s.reference.position.z()));
-            }
-            const double n = static_cast<double>(std::max<std::size_t>(r.samples.size(), 1));
-            r.rmse1 = std::sqrt(s1 / n);
-            r.rmse2 = std::sqrt(s2 / n);
-        }
     }
 
     void OnlineOptions::validate() const
@@ -439,7 +411,7 @@ namespace ompl_aatsipp::online
         result.arrival = world.time();
 
         report.samples = world.robotMotion();
-        summarizeDeviations(report);
+        control::summarizeDeviations(report);
         const ScenarioWorkspace truth(world.truth(), robotRadius);
         report.collision = control::checkCollisions(report.samples, truth);
         report.success = report.collision->collisionFree();
