@@ -44,7 +44,16 @@ namespace ompl_aatsipp
         /// the goal (its lower bound): the greedy phase must be long enough to walk to the goal,
         /// which on a 256x256 map is hundreds of cells. 0 = greedyTieExpansions alone.
         double greedyTieExpansionsPerCell = 8.0;
-        /// Expansions before relative_arrival_tolerance applies: a search this short proves its
+        /// The arrival bound as a fraction (0 to 1) of the plan's duration from the start: once
+        /// the search has expanded relativeToleranceAfter states, it ends as soon as it holds a
+        /// plan arriving no later than its least queue key plus this fraction of the time from the
+        /// start to that key, so the plan takes at most 3 % longer than the best plan of the search
+        /// space. The larger of this and AATSIPP's arrival_tolerance applies; both 0 keep SIPP's
+        /// plans exactly optimal. Why: in dense traffic the goal often frees only late, every state
+        /// the robot reaches before then ties with the best arrival, and proving a plan a few
+        /// tenths of a second better means expanding all of them.
+        double relativeArrivalTolerance = 0.03;
+        /// Expansions before relativeArrivalTolerance applies: a search this short proves its
         /// plan to within arrival_tolerance alone, since proving it costs little; a longer one,
         /// typically a long wait for the goal in dense traffic, may end at the first plan within
         /// the relative bound. The bound on the plan holds either way.
@@ -131,8 +140,11 @@ namespace ompl_aatsipp
          */
         void setWaiveInflationAtEnds(bool on) { waiveAtEnds_ = on; }
         bool getWaiveInflationAtEnds() const { return waiveAtEnds_; }
-        /** @brief The search's code-level options (SearchTuning). */
-        void setTuning(const SearchTuning &tuning) { tuning_ = tuning; }
+        /**
+         * @brief The search's code-level options (SearchTuning). Throws ompl::Exception, keeping
+         * the old options, when relativeArrivalTolerance is not a fraction between 0 and 1.
+         */
+        void setTuning(const SearchTuning &tuning);
         const SearchTuning &getTuning() const { return tuning_; }
         /**
          * @brief Seconds (>= 0, default 0.05) by which a plan may arrive later than the earliest
@@ -143,18 +155,9 @@ namespace ompl_aatsipp
          */
         void setArrivalTolerance(double seconds);
         double getArrivalTolerance() const { return arrivalTolerance_; }
-        /**
-         * @brief The same bound as a fraction (0 to 1, default 0.03) of the plan's duration from
-         * the start: once the search has expanded SearchTuning::relativeToleranceAfter states, it
-         * ends as soon as it holds a plan arriving no later than its least queue key plus this
-         * fraction of the time from the start to that key, so the plan takes at most 3 % longer
-         * than the best plan of the search space. The larger of the two bounds applies; both 0
-         * keep SIPP's plans exactly optimal. Why: in dense traffic the goal often frees only
-         * late, every state the robot reaches before then ties with the best arrival, and proving
-         * a plan a few tenths of a second better means expanding all of them.
-         */
+        /** @brief SearchTuning::relativeArrivalTolerance alone (0 to 1, default 0.03); throws ompl::Exception outside. */
         void setRelativeArrivalTolerance(double fraction);
-        double getRelativeArrivalTolerance() const { return relativeArrivalTolerance_; }
+        double getRelativeArrivalTolerance() const { return tuning_.relativeArrivalTolerance; }
         /** @brief Applies a scenario file's suggested settings (any-angle, turns, connectedness, inflate). */
         void applySettings(const PlannerSettings &settings);
 
@@ -195,7 +198,6 @@ namespace ompl_aatsipp
         bool waiveAtEnds_ = true;
         SearchTuning tuning_;
         double arrivalTolerance_ = 0.05;
-        double relativeArrivalTolerance_ = 0.03;
 
         std::shared_ptr<const Scenario> scenario_;
         std::map<std::size_t, DynamicObstacle> replaced_;  // replaceObstacle()'s trajectories, by obstacle

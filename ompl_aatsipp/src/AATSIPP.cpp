@@ -62,8 +62,6 @@ namespace ompl_aatsipp
                            "0,1");
         declareParam<double>("arrival_tolerance", this, &AATSIPP::setArrivalTolerance, &AATSIPP::getArrivalTolerance,
                              "0.:0.01:1.");
-        declareParam<double>("relative_arrival_tolerance", this, &AATSIPP::setRelativeArrivalTolerance,
-                             &AATSIPP::getRelativeArrivalTolerance, "0.:0.01:0.2");
 
         addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
         addPlannerProgressProperty("generated states INTEGER", [this] { return std::to_string(generated_); });
@@ -125,12 +123,20 @@ namespace ompl_aatsipp
         arrivalTolerance_ = seconds;
     }
 
+    void AATSIPP::setTuning(const SearchTuning &tuning)
+    {
+        const double fraction = tuning.relativeArrivalTolerance;
+        if (!std::isfinite(fraction) || fraction < 0.0 || fraction > 1.0)
+            throw ompl::Exception("AATSIPP: SearchTuning::relativeArrivalTolerance must be a fraction between 0 and 1, got " +
+                                  std::to_string(fraction));
+        tuning_ = tuning;
+    }
+
     void AATSIPP::setRelativeArrivalTolerance(double fraction)
     {
-        if (!std::isfinite(fraction) || fraction < 0.0 || fraction > 1.0)
-            throw ompl::Exception("AATSIPP: relative_arrival_tolerance must be a fraction between 0 and 1, got " +
-                                  std::to_string(fraction));
-        relativeArrivalTolerance_ = fraction;
+        SearchTuning tuning = tuning_;
+        tuning.relativeArrivalTolerance = fraction;
+        setTuning(tuning);
     }
 
     void AATSIPP::applySettings(const PlannerSettings &settings)
@@ -216,7 +222,7 @@ namespace ompl_aatsipp
         options.greedyTieExpansionsPerCell = tuning_.greedyTieExpansionsPerCell;
         options.relativeToleranceAfter = tuning_.relativeToleranceAfter;
         options.arrivalTolerance = arrivalTolerance_;
-        options.relativeArrivalTolerance = relativeArrivalTolerance_;
+        options.relativeArrivalTolerance = tuning_.relativeArrivalTolerance;
         if (search_ && searchTable_ == table_.get() && *searchOptions_ == options)
             return;
         search_ = std::make_unique<detail::SippSearch>(scenario_->grid, *table_, options);

@@ -82,10 +82,11 @@ TEST(AATSIPP, ParametersAreDeclaredAndRefuseBadValues)
     const Query q = solve(open(5, 5, {0, 0}, {4, 4}));
     const ob::ParamSet &p = q.planner->params();
     for (const char *name : {"any_angle", "plan_for_turns", "connectedness", "inflate", "acceleration", "waive_inflation_at_ends",
-                             "arrival_tolerance", "relative_arrival_tolerance"})
+                             "arrival_tolerance"})
         EXPECT_TRUE(p.hasParam(name)) << name;
     // The search's tuning is a code-level option; the robot's radius and speeds are the scenario's.
-    for (const char *name : {"grid_heuristic", "greedy_tie_expansions", "move_speed", "rotation_speed", "robot_radius"})
+    for (const char *name : {"grid_heuristic", "greedy_tie_expansions", "relative_arrival_tolerance", "move_speed", "rotation_speed",
+                             "robot_radius"})
         EXPECT_FALSE(p.hasParam(name)) << name;
     EXPECT_EQ(q.planner->getTuning().greedyTieExpansions, 256u);
     EXPECT_TRUE(q.planner->getTuning().gridHeuristic);
@@ -97,11 +98,17 @@ TEST(AATSIPP, ParametersAreDeclaredAndRefuseBadValues)
     EXPECT_TRUE(q.planner->params().setParam("arrival_tolerance", "0"));
     EXPECT_EQ(q.planner->getArrivalTolerance(), 0.0);
     EXPECT_THROW(q.planner->setArrivalTolerance(std::nan("")), ompl::Exception);
-    EXPECT_EQ(p.getParam("relative_arrival_tolerance")->getValue(), "0.03");
-    EXPECT_TRUE(q.planner->params().setParam("relative_arrival_tolerance", "0"));
+    EXPECT_EQ(q.planner->getRelativeArrivalTolerance(), 0.03);
+    EXPECT_EQ(q.planner->getTuning().relativeArrivalTolerance, 0.03);
+    q.planner->setRelativeArrivalTolerance(0.0);
     EXPECT_EQ(q.planner->getRelativeArrivalTolerance(), 0.0);
     for (double bad : {std::nan(""), -0.01, 1.5, std::numeric_limits<double>::infinity()})
+    {
         EXPECT_THROW(q.planner->setRelativeArrivalTolerance(bad), ompl::Exception) << bad;
+        SearchTuning refused = q.planner->getTuning();
+        refused.relativeArrivalTolerance = bad;
+        EXPECT_THROW(q.planner->setTuning(refused), ompl::Exception) << bad;
+    }
     EXPECT_EQ(q.planner->getRelativeArrivalTolerance(), 0.0);  // a refused value is not kept
     EXPECT_EQ(q.planner->getTuning().relativeToleranceAfter, 1000u);
     Scenario fast = open(5, 5, {0, 0}, {4, 0});  // the scenario's speed times the plan
