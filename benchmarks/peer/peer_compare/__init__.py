@@ -1,0 +1,1 @@
+"""`aatsipp plan` against AA-SIPP-m: the parts of benchmarks/peer/compare_aasippm.py."""
