@@ -77,6 +77,9 @@ namespace ompl_aatsipp::online
         bool arrived = false;  ///< the robot reached its goal within the time allowed
         double arrival = 0.0;  ///< s, end of the last action (the time allowed when not arrived)
         std::vector<ReplanRecord> plans;  ///< every planner call, the initial one first
+        /// predicted[k]: the obstacles' predicted trajectories plans[k] was made for, in the
+        /// scenario's order, from the prediction's time on (the planner never looks back)
+        std::vector<std::vector<DynamicObstacle>> predicted;
         LatencyStats latency;             ///< wall time, over the replans (every call after the initial plan)
         LatencyStats cpuLatency;          ///< CPU time, over the same
         std::size_t rechecks = 0;         ///< sensor readings after which the plan was checked against a corrected prediction

@@ -146,6 +146,28 @@ namespace ompl_aatsipp::online
             return std::nullopt;
         }
 
+        /** Each trajectory from time t on: its pose at t, then its waypoints after t. */
+        std::vector<DynamicObstacle> from(const std::vector<DynamicObstacle> &obstacles, double t)
+        {
+            std::vector<DynamicObstacle> out;
+            out.reserve(obstacles.size());
+            for (const DynamicObstacle &o : obstacles)
+            {
+                DynamicObstacle c;
+                c.id = o.id;
+                c.radius = o.radius;
+                if (!o.waypoints.empty())
+                {
+                    c.waypoints.push_back(o.at(t));
+                    for (const TimedPose &w : o.waypoints)
+                        if (w.t > t)
+                            c.waypoints.push_back(w);
+                }
+                out.push_back(std::move(c));
+            }
+            return out;
+        }
+
         void mergeLimits(control::LimitUsage &total, const control::LimitUsage &l, std::size_t segmentOffset)
         {
             if (l.referenceMaxSpeed > total.referenceMaxSpeed)
@@ -258,6 +280,7 @@ namespace ompl_aatsipp::online
             rec.arrival = a.plan ? a.plan->cost() : 0.0;
             rec.margin = a.inflate;
             result.plans.push_back(rec);
+            result.predicted.push_back(from(prediction.obstacles(), prediction.time()));
             if (a.plan)
             {
                 waived = a.waived;

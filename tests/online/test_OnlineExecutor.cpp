@@ -66,6 +66,23 @@ namespace
         return toPlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
     }
 
+    /** The first seed (of 40; 0 for none) whose delay:3 puts the obstacles into the nominal plan's way. */
+    std::uint64_t collidingDelaySeed(const std::shared_ptr<const Scenario> &s, const Plan &nominal)
+    {
+        for (std::uint64_t seed = 1; seed <= 40; ++seed)
+        {
+            WorldOptions wo;
+            wo.disturbance = parseDisturbance("delay:3");
+            wo.seed = seed;
+            const World w(s, wo);
+            const ScenarioWorkspace truth(w.truth());
+            control::TrackerParams tp = loopOptions().tracker;
+            if (!control::Tracker(tp).execute(toPlannedPath(nominal), &truth).success)
+                return seed;
+        }
+        return 0;
+    }
+
     class OnlineExecutorTest : public ::testing::Test
     {
     protected:
@@ -108,19 +125,7 @@ TEST_F(OnlineExecutorTest, WithoutDisturbanceItReproducesTheNominalTrackingAware
 TEST_F(OnlineExecutorTest, ADelayThatMakesTheNominalPlanCollideIsReplannedAround)
 {
     const Plan nominal = nominalPlan(room, 5.0);
-    // The first seed whose delay puts the crossing obstacle into the nominal plan's way.
-    std::uint64_t seed = 0;
-    for (std::uint64_t s = 1; s <= 40 && seed == 0; ++s)
-    {
-        WorldOptions wo;
-        wo.disturbance = parseDisturbance("delay:3");
-        wo.seed = s;
-        const World w(room, wo);
-        const ScenarioWorkspace truth(w.truth());
-        control::TrackerParams tp = loopOptions().tracker;
-        if (!control::Tracker(tp).execute(toPlannedPath(nominal), &truth).success)
-            seed = s;
-    }
+    const std::uint64_t seed = collidingDelaySeed(room, nominal);
     ASSERT_NE(seed, 0u) << "no delay of the first 40 seeds makes the nominal plan collide";
 
     const LoopRun r = runLoop(room, "delay:3", seed);
@@ -141,6 +146,35 @@ TEST_F(OnlineExecutorTest, ADelayThatMakesTheNominalPlanCollideIsReplannedAround
     EXPECT_GT(r.result.latency.max, 0.0);
     EXPECT_LE(r.result.latency.p50, r.result.latency.p99);
     EXPECT_LE(r.result.latency.p99, r.result.latency.max);
+}
+
+TEST_F(OnlineExecutorTest, EveryPlannerCallKeepsThePredictionItWasGiven)
+{
+    const std::uint64_t seed = collidingDelaySeed(room, nominalPlan(room, 5.0));
+    ASSERT_NE(seed, 0u);
+    const LoopRun r = runLoop(room, "delay:3", seed);
+    ASSERT_GE(r.result.replans(), 1u);
+    ASSERT_EQ(r.result.predicted.size(), r.result.plans.size());
+    for (std::size_t k = 0; k < r.result.plans.size(); ++k)
+    {
+        const std::vector<DynamicObstacle> &p = r.result.predicted[k];
+        ASSERT_EQ(p.size(), room->obstacles.size());
+        EXPECT_EQ(p[0].id, room->obstacles[0].id);
+        ASSERT_FALSE(p[0].waypoints.empty());
+        // From the reading the plan was made after on, not from t = 0.
+        EXPECT_LE(p[0].waypoints.front().t, r.result.plans[k].time + 1e-9);
+        EXPECT_GT(p[0].waypoints.front().t, r.result.plans[k].time - 0.1 - 1e-9) << "call " << k;
+    }
+    // A replan's prediction has seen the delay: at its time it puts the obstacle within the
+    // position tolerance of its true place, where the known schedule does not.
+    const double t = r.result.plans[1].time;
+    const TimedPose known = room->obstacles[0].at(t), predicted = r.result.predicted[1][0].at(t);
+    const Point2 truth = r.world->obstaclePosition(0, t);
+    const double knownError = std::hypot(known.x - truth.x, known.y - truth.y);
+    const double predictedError = std::hypot(predicted.x - truth.x, predicted.y - truth.y);
+    const double tolerance = PredictorOptions{}.positionTolerance;
+    EXPECT_GT(knownError, tolerance + 1e-6);
+    EXPECT_LE(predictedError, tolerance + 1e-6);
 }
 
 TEST_F(OnlineExecutorTest, EveryDisturbanceStaysWithinTheLimits)
