@@ -6,6 +6,7 @@
 
 #include "control/ExecutionReport.h"
 #include "ompl_aatsipp/Scenario.h"
+#include "ompl_aatsipp/render/OnlineOverlay.h"
 
 /**
  * @file
@@ -39,6 +40,21 @@ namespace ompl_aatsipp::render
      */
     std::string animationHtml(const Scenario &scenario, const Plan *plan, const control::ExecutionReport *execution,
                               const AnimationOptions &options = {});
+
+    /**
+     * @brief The same page for a closed-loop run: the obstacle disks follow the obstacles' true
+     * trajectories (`online.trueObstacles`), and each obstacle also gets a dashed
+     * `<circle class="obstacle-predicted" id="predicted-<index>">` at the position the
+     * prediction in force at the slider's time puts it (that of the last planner call at or
+     * before it; the first call's before it). Every planner call is marked on the timeline
+     * (`<rect class="replan" id="replan-tick-<k>">`) and on the map at the robot's position
+     * (`<g class="replan" id="replan-<k>">`, with `transform="translate(x y)"`), both with
+     * `data-time` (s), `data-reason` and `data-latency` (ms); the map mark of the call in force
+     * has the class `current`. Throws std::invalid_argument for an option out of range or an
+     * overlay that does not match the scenario (see OnlineOverlay).
+     */
+    std::string animationHtml(const Scenario &scenario, const Plan *plan, const control::ExecutionReport *execution,
+                              const OnlineOverlay &online, const AnimationOptions &options = {});
 }
 
 #endif

@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <regex>
 #include <string>
 
@@ -30,6 +31,30 @@ namespace
         return nlohmann::json::parse(html.substr(begin + open.size(), end - begin - open.size()));
     }
 
+    /** The page's number format for the fixture's times (whole seconds print without a point). */
+    std::string detailNum(double v)
+    {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        return buf;
+    }
+
+    /** Position at time t along a page track [t, x, y, ...] (linear, held before and after). */
+    Point2 trackAt(const nlohmann::json &track, double t)
+    {
+        const std::size_t n = track.size() / 3;
+        auto at = [&](std::size_t k, int field) { return track[3 * k + field].get<double>(); };
+        if (t <= at(0, 0))
+            return {at(0, 1), at(0, 2)};
+        for (std::size_t k = 1; k < n; ++k)
+            if (t <= at(k, 0))
+            {
+                const double dt = at(k, 0) - at(k - 1, 0), u = dt > 0.0 ? (t - at(k - 1, 0)) / dt : 1.0;
+                return {at(k - 1, 1) + u * (at(k, 1) - at(k - 1, 1)), at(k - 1, 2) + u * (at(k, 2) - at(k - 1, 2))};
+            }
+        return {at(n - 1, 1), at(n - 1, 2)};
+    }
+
     void expectWellFormedSvg(const std::string &svg)
     {
         tinyxml2::XMLDocument doc;
@@ -50,6 +75,8 @@ TEST(Animation, HoldsEveryObstacleThePlanTheExecutionAndTheCollisions)
     EXPECT_EQ(count(html, "id=\"robot-executed\""), 1u);
     EXPECT_EQ(count(html, "<input id=\"time\" type=\"range\""), 1u);
     EXPECT_EQ(count(html, "<button id=\"play\""), 1u);
+    EXPECT_EQ(count(html, "class=\"obstacle-predicted"), 0u);  // no closed-loop overlay
+    EXPECT_EQ(count(html, "class=\"replan"), 0u);
 
     const nlohmann::json data = sceneData(html);
     ASSERT_EQ(data["obstacles"].size(), r.scenario->obstacles.size());
@@ -118,6 +145,93 @@ TEST(Animation, RefusesOptionsOutOfRange)
     o = {};
     o.endMargin = -1.0;
     EXPECT_THROW(render::animationHtml(s, nullptr, nullptr, o), std::invalid_argument);
+}
+
+TEST(Animation, OnlineOverlayDrawsTheTrueAndThePredictedObstaclesAndEveryPlannerCall)
+{
+    const test::Recorded &r = test::warehouseDemo();
+    const render::OnlineOverlay overlay = test::delayedOverlay(r);
+    const std::string html = render::animationHtml(*r.scenario, &r.plan, &r.execution, overlay);
+    const std::size_t n = r.scenario->obstacles.size(), calls = overlay.replans.size();
+
+    EXPECT_EQ(count(html, "<circle class=\"obstacle\""), n);
+    EXPECT_EQ(count(html, "<circle class=\"obstacle-predicted\" id=\"predicted-"), n);
+    EXPECT_EQ(count(html, "<g class=\"replan\" id=\"replan-"), calls);       // on the map
+    EXPECT_EQ(count(html, "<rect class=\"replan\" id=\"replan-tick-"), calls);  // on the timeline
+    for (std::size_t k = 0; k < calls; ++k)
+    {
+        const std::string attributes = "data-time=\"" + detailNum(overlay.replans[k].time) + "\" data-reason=\"" +
+                                       overlay.replans[k].reason + "\"";
+        EXPECT_EQ(count(html, attributes), 2u) << attributes;
+    }
+    EXPECT_NE(html.find("id=\"in-force\""), std::string::npos);
+    EXPECT_NE(html.find("obstacle, as predicted at the last planner call"), std::string::npos);
+    EXPECT_NE(html.find("3 planner calls (the initial plan and 2 replans)"), std::string::npos);
+
+    const nlohmann::json data = sceneData(html);
+    // The disks follow the true trajectories (the known ones, 1 s late), through fewer waypoints where they keep a line.
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const nlohmann::json &track = data["obstacles"][i]["track"];
+        EXPECT_LE(track.size(), 3 * overlay.trueObstacles[i].waypoints.size()) << i;
+        for (const TimedPose &w : overlay.trueObstacles[i].waypoints)
+        {
+            const Point2 p = trackAt(track, w.t);
+            EXPECT_NEAR(p.x, w.x, 1e-3) << "obstacle " << i << " at t = " << w.t;
+            EXPECT_NEAR(p.y, test::sceneY(*r.scenario, w.y), 1e-3) << "obstacle " << i << " at t = " << w.t;
+        }
+    }
+    const nlohmann::json &online = data["online"];
+    ASSERT_EQ(online["replans"].size(), calls);
+    ASSERT_EQ(online["predictions"].size(), calls);
+    for (std::size_t k = 0; k < calls; ++k)
+    {
+        EXPECT_EQ(online["replans"][k]["reason"], overlay.replans[k].reason);
+        EXPECT_NEAR(online["replans"][k]["latency"].get<double>(), 1e3 * overlay.replans[k].latency, 1e-9);
+        ASSERT_EQ(online["predictions"][k].size(), n);
+        // Each prediction only while it is in force: from its call (the first from 0) to the next call (the last to the end).
+        const nlohmann::json &track = online["predictions"][k][0];
+        EXPECT_NEAR(track[0].get<double>(), overlay.replans[k].time, 1e-9);
+        EXPECT_NEAR(track[track.size() - 3].get<double>(), k + 1 < calls ? overlay.replans[k + 1].time : data["tEnd"].get<double>(),
+                    1e-4);
+    }
+}
+
+TEST(Animation, OnlineOverlayThinsADenselySampledTrueTrajectory)
+{
+    Scenario s = *test::warehouseDemo().scenario;
+    s.obstacles.resize(1);
+    render::OnlineOverlay overlay;
+    DynamicObstacle dense = s.obstacles[0];
+    dense.waypoints.clear();
+    // 0.02 s samples of a straight run at 1 m/s, then a rest: three corners.
+    const TimedPose a = s.obstacles[0].waypoints.front();
+    for (int k = 0; k <= 100; ++k)
+        dense.waypoints.push_back({0.02 * k, a.x + 0.02 * k, a.y, 0.0});
+    for (int k = 1; k <= 100; ++k)
+        dense.waypoints.push_back({2.0 + 0.02 * k, a.x + 2.0, a.y, 0.0});
+    overlay.trueObstacles = {dense};
+    const nlohmann::json data = sceneData(render::animationHtml(s, nullptr, nullptr, overlay));
+    EXPECT_EQ(data["obstacles"][0]["track"].size(), 3u * 3u);
+    EXPECT_EQ(count(render::animationHtml(s, nullptr, nullptr, overlay), "class=\"replan\""), 0u);
+}
+
+TEST(Animation, RefusesAnOverlayThatDoesNotMatchTheScenario)
+{
+    const test::Recorded &r = test::warehouseDemo();
+    render::OnlineOverlay o = test::delayedOverlay(r);
+    o.trueObstacles.pop_back();
+    EXPECT_THROW(render::animationHtml(*r.scenario, &r.plan, &r.execution, o), std::invalid_argument);
+    o = test::delayedOverlay(r);
+    o.replans[1].predicted.resize(3);
+    EXPECT_THROW(render::animationHtml(*r.scenario, &r.plan, &r.execution, o), std::invalid_argument);
+    o = test::delayedOverlay(r);
+    o.replans[2].time = 1.0;  // before the previous call
+    EXPECT_THROW(render::animationHtml(*r.scenario, &r.plan, &r.execution, o), std::invalid_argument);
+    // A call without a prediction is allowed: no predicted disks while it is in force.
+    o = test::delayedOverlay(r);
+    o.replans[1].predicted.clear();
+    EXPECT_TRUE(sceneData(render::animationHtml(*r.scenario, &r.plan, &r.execution, o))["online"]["predictions"][1].is_null());
 }
 
 TEST(PathFigure, IsWellFormedSvgWithPathsObstaclesAndCollisions)

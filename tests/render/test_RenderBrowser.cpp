@@ -77,11 +77,11 @@ namespace
         double cx = 0.0, cy = 0.0;
     };
 
-    /** Every <circle class="obstacle..."> of a dumped DOM, by index. */
-    std::map<int, Disk> obstacles(const std::string &dom)
+    /** Every <circle class="CLASS..." id="PREFIX<index>"> of a dumped DOM, by index (the obstacles' disks by default). */
+    std::map<int, Disk> obstacles(const std::string &dom, const std::string &cls = "obstacle", const std::string &prefix = "obstacle-")
     {
         std::map<int, Disk> out;
-        const std::regex tag("<circle class=\"(obstacle[^\"]*)\" id=\"obstacle-([0-9]+)\"[^>]*>");
+        const std::regex tag("<circle class=\"(" + cls + "[^\"]*)\" id=\"" + prefix + "([0-9]+)\"[^>]*>");
         const std::regex cx(" cx=\"([-0-9.e]+)\""), cy(" cy=\"([-0-9.e]+)\"");
         for (auto it = std::sregex_iterator(dom.begin(), dom.end(), tag); it != std::sregex_iterator(); ++it)
         {
@@ -114,6 +114,8 @@ namespace
             fs::create_directories(pages());
             const test::Recorded &r = test::warehouseDemo();
             test::writeFile((pages() / "animation.html").string(), render::animationHtml(*r.scenario, &r.plan, &r.execution));
+            test::writeFile((pages() / "online.html").string(),
+                            render::animationHtml(*r.scenario, &r.plan, &r.execution, test::delayedOverlay(r)));
             test::writeFile((pages() / "path.svg").string(), render::pathFigureSvg(*r.scenario, &r.plan, &r.execution));
             render::TrackingFigureOptions window;
             window.from = 8.0;
@@ -130,23 +132,45 @@ namespace
                 GTEST_SKIP() << "Chromium is not installed (Debian's chromium package; scripts/setup.sh installs it)";
         }
 
-        std::string dumpAt(const std::string &fragment, const std::string &extraFlags = "")
+        std::string dumpAt(const std::string &fragment, const std::string &extraFlags = "", const std::string &page = "animation.html")
         {
-            return chromium(*exe_, "--dump-dom " + extraFlags, "file://" + (pages() / "animation.html").string() + "#" + fragment);
+            return chromium(*exe_, "--dump-dom " + extraFlags, "file://" + (pages() / page).string() + "#" + fragment);
         }
 
         std::optional<std::string> exe_;
     };
 
-    void expectObstaclesAt(const std::map<int, Disk> &seen, const Scenario &s, double t, double tolerance = 2e-4)
+    void expectDisksAt(const std::map<int, Disk> &seen, const Scenario &s, const std::vector<DynamicObstacle> &trajectories, double t,
+                       double tolerance = 2e-4)
     {
-        ASSERT_EQ(seen.size(), s.obstacles.size());
+        ASSERT_EQ(seen.size(), trajectories.size());
         for (const auto &[i, disk] : seen)
         {
-            const TimedPose p = s.obstacles[i].at(t);
+            const TimedPose p = trajectories[i].at(t);
             EXPECT_NEAR(disk.cx, p.x, tolerance) << "obstacle " << i << " at t = " << t;
             EXPECT_NEAR(disk.cy, test::sceneY(s, p.y), tolerance) << "obstacle " << i << " at t = " << t;
         }
+    }
+
+    void expectObstaclesAt(const std::map<int, Disk> &seen, const Scenario &s, double t, double tolerance = 2e-4)
+    {
+        expectDisksAt(seen, s, s.obstacles, t, tolerance);
+    }
+
+    struct Mark
+    {
+        std::string classes, reason;
+        double time = 0.0;
+    };
+
+    /** The replan marks of a dumped DOM: <TAG class="replan..." id="PREFIX<k>" data-time=... data-reason=...>, by k. */
+    std::map<int, Mark> marks(const std::string &dom, const std::string &tag, const std::string &prefix)
+    {
+        std::map<int, Mark> out;
+        const std::regex re("<" + tag + " class=\"(replan[^\"]*)\" id=\"" + prefix + "([0-9]+)\" data-time=\"([-0-9.e]+)\" data-reason=\"([a-z_]+)\"");
+        for (auto it = std::sregex_iterator(dom.begin(), dom.end(), re); it != std::sregex_iterator(); ++it)
+            out[std::stoi((*it)[2])] = {(*it)[1], (*it)[4], std::stod((*it)[3])};
+        return out;
     }
 }
 
@@ -205,6 +229,48 @@ TEST_F(RenderBrowser, MarksCollisionsWhileTheyLast)
     EXPECT_EQ(between(calm, "<div id=\"status\">", "</div>"), "");
 }
 
+TEST_F(RenderBrowser, OnlinePageShowsTheTrueAndThePredictedObstaclesAndMarksEveryReplan)
+{
+    const test::Recorded &r = test::warehouseDemo();
+    const Scenario &s = *r.scenario;
+    const render::OnlineOverlay overlay = test::delayedOverlay(r);
+    // After the replan at 6 s, whose prediction (0.5 s late) is still 0.5 s behind the truth (1 s late).
+    const double t = 8.0;
+    const std::string dom = dumpAt("t=8", "", "online.html");
+    EXPECT_NE(dom.find("t = 8.00 s"), std::string::npos);
+
+    const std::map<int, Disk> truth = obstacles(dom), predicted = obstacles(dom, "obstacle-predicted", "predicted-");
+    EXPECT_EQ(predicted.size(), s.obstacles.size());
+    expectDisksAt(truth, s, overlay.trueObstacles, t);
+    expectDisksAt(predicted, s, overlay.replans[1].predicted, t);
+    std::size_t apart = 0;
+    for (const auto &[i, d] : predicted)
+        apart += std::hypot(d.cx - truth.at(i).cx, d.cy - truth.at(i).cy) > 0.1;
+    EXPECT_GT(apart, 20u) << "the fixture's prediction and truth differ for the obstacles on the move";
+    EXPECT_EQ(between(dom, "<div id=\"in-force\">", "</div>"), "prediction of planner call 2 of 3 (conflict_ahead at 6.00 s, 20.0 ms)");
+
+    // Every planner call is marked on the map and on the timeline, with its time and reason; the one in force is current.
+    const std::map<int, Mark> onMap = marks(dom, "g", "replan-"), onTimeline = marks(dom, "rect", "replan-tick-");
+    ASSERT_EQ(onMap.size(), overlay.replans.size());
+    ASSERT_EQ(onTimeline.size(), overlay.replans.size());
+    for (std::size_t k = 0; k < overlay.replans.size(); ++k)
+    {
+        EXPECT_NEAR(onMap.at(k).time, overlay.replans[k].time, 1e-9);
+        EXPECT_NEAR(onTimeline.at(k).time, overlay.replans[k].time, 1e-9);
+        EXPECT_EQ(onMap.at(k).reason, overlay.replans[k].reason);
+        EXPECT_EQ(onTimeline.at(k).reason, overlay.replans[k].reason);
+        EXPECT_EQ(onMap.at(k).classes, k == 1 ? "replan current" : "replan") << k;
+    }
+
+    // Before the first replan the initial plan's prediction, the known schedule, is in force.
+    const std::string early = dumpAt("t=3", "", "online.html");
+    expectDisksAt(obstacles(early, "obstacle-predicted", "predicted-"), s, s.obstacles, 3.0);
+    expectDisksAt(obstacles(early), s, overlay.trueObstacles, 3.0);
+    // After the last one the prediction is the truth.
+    const std::string late = dumpAt("t=20", "", "online.html");
+    expectDisksAt(obstacles(late, "obstacle-predicted", "predicted-"), s, overlay.trueObstacles, 20.0);
+}
+
 TEST_F(RenderBrowser, PlayAdvancesTheClock)
 {
     // Virtual time: up to 5 s of page time pass without waiting for them (a loaded machine may
@@ -225,9 +291,10 @@ TEST_F(RenderBrowser, PlayAdvancesTheClock)
 TEST_F(RenderBrowser, ScreenshotsAreSavedAsArtifacts)
 {
     // The pages beside their pictures, for whoever looks at the artifacts.
-    for (const char *page : {"animation.html", "path.svg", "tracking.svg"})
+    for (const char *page : {"animation.html", "online.html", "path.svg", "tracking.svg"})
         fs::copy_file(pages() / page, kArtifacts / page, fs::copy_options::overwrite_existing);
     const std::map<std::string, std::string> shots = {{"animation.png", "animation.html#t=20"},
+                                                      {"online.png", "online.html#t=8"},
                                                       {"path.png", "path.svg"},
                                                       {"tracking.png", "tracking.svg"}};
     for (const auto &[png, page] : shots)
