@@ -363,8 +363,11 @@ h1 { font-size: 1.3em; margin: 0 0 4px 0; }
                 summary += " &#183; executed RMSE1 " + num(execution->rmse1, 4) + " m, RMSE2 " + num(execution->rmse2, 4) + " m &#183; " +
                            std::to_string(collisions.size()) + (collisions.size() == 1 ? " collision" : " collisions");
             if (online)
-                summary += " &#183; " + std::to_string(online->replans.size()) + " planner calls (the initial plan and " +
-                           std::to_string(online->replans.empty() ? 0 : online->replans.size() - 1) + " replans)";
+            {
+                const std::size_t calls = online->replans.size(), replans = calls > 0 ? calls - 1 : 0;
+                summary += " &#183; " + std::to_string(calls) + (calls == 1 ? " planner call" : " planner calls") +
+                           " (the initial plan and " + std::to_string(replans) + (replans == 1 ? " replan)" : " replans)");
+            }
 
             std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escapeXml(title) +
                                "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
