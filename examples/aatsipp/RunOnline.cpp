@@ -1,5 +1,6 @@
 #include "RunOnline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,11 +13,54 @@
 #include "online/OnlineExecutor.h"
 #include "online/ResultJson.h"
 #include "ompl_aatsipp/io/PlanJson.h"
+#include "ompl_aatsipp/render/Animation.h"
 
 using namespace ompl_aatsipp;
 
 namespace aatsipp_cli
 {
+    namespace
+    {
+        /** The robot's true centre at time t, between the samples of its motion. */
+        Point2 robotAt(const control::ExecutionReport &e, double t)
+        {
+            const auto &s = e.samples;
+            if (s.empty())
+                return {};
+            const auto b = std::lower_bound(s.begin(), s.end(), t, [](const control::TrajectorySample &x, double v) { return x.t < v; });
+            if (b == s.begin() || b == s.end())
+            {
+                const auto &p = (b == s.end() ? s.back() : s.front()).executed.position;
+                return {p.x(), p.y()};
+            }
+            const auto &a = *(b - 1);
+            const double u = b->t > a.t ? (t - a.t) / (b->t - a.t) : 1.0;
+            const Eigen::Vector3d p = a.executed.position + u * (b->executed.position - a.executed.position);
+            return {p.x(), p.y()};
+        }
+
+        /** What the animation page shows of the run: the true obstacles, and each planner call with its prediction. */
+        render::OnlineOverlay overlay(const online::OnlineResult &r, const online::World &world)
+        {
+            render::OnlineOverlay o;
+            o.trueObstacles = world.truth()->obstacles;
+            for (std::size_t k = 0; k < r.plans.size(); ++k)
+            {
+                const online::ReplanRecord &p = r.plans[k];
+                render::ReplanMark m;
+                m.time = p.time;
+                m.robot = robotAt(r.execution, p.time);
+                m.reason = online::reasonName(p.reason);
+                m.latency = p.latency;
+                m.solved = p.solved;
+                if (k < r.predicted.size())
+                    m.predicted = r.predicted[k];
+                o.replans.push_back(std::move(m));
+            }
+            return o;
+        }
+    }
+
     void addOnlineOptions(CLI::App *cmd, OnlineRunOptions &o)
     {
         cmd->add_flag("--online", o.online,
@@ -122,6 +166,10 @@ namespace aatsipp_cli
             writeText(output + "/execution.csv", csv.str());
             online::writeOnlineJson(r, wo.disturbance.str(), json);
             writeText(output + "/execution.json", json.str());
+            render::AnimationOptions ao;
+            ao.title = (known.name.empty() ? std::string("scenario") : known.name) + " (online, " + wo.disturbance.str() + ", seed " +
+                       std::to_string(online.seed) + ")";
+            writeText(output + "/animation.html", render::animationHtml(known, &r.executed, &e, overlay(r, world), ao));
         }
         return r.arrived ? 0 : 1;
     }

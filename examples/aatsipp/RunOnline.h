@@ -31,8 +31,9 @@ namespace aatsipp_cli
 
     /**
      * Runs the closed loop: prints the replanning summary and the execution against the true
-     * motion; writes plan.json (the actions carried out), execution.csv and execution.json (with
-     * its "replanning" object) to `output` when not empty. Returns 0 when the robot arrived, 1
+     * motion; writes plan.json (the actions carried out), execution.csv, execution.json (with
+     * its "replanning" object) and animation.html (the true and the predicted obstacles, every
+     * planner call marked) to `output` when not empty. Returns 0 when the robot arrived, 1
      * when it did not. Planning options that the loop sets itself (--acceleration, --inflate)
      * are refused.
      */

@@ -84,6 +84,12 @@ if(TARGET aatsipp)
       COMMAND ${Python3_EXECUTABLE} -c "import json,sys; j=json.load(open(sys.argv[1])); r=j['replanning']; assert j['summary']['success'] is True, j['summary']; assert r['count'] >= 1 and r['count'] == len(r['plans']) - 1, r['count']; assert sum(r['reasons'].values()) == r['count']; assert r['latency_ms']['p50'] <= r['latency_ms']['p99'] <= r['latency_ms']['max']; assert all(p['verified'] for p in r['plans'] if p['solved']); assert j['collision']['collisions'] == []; print('replanning record ok')" ${online_out}/execution.json)
     set_tests_properties(cli_run_online_writes_the_replanning_record PROPERTIES LABELS cli FIXTURES_REQUIRED online_out
       PASS_REGULAR_EXPRESSION "replanning record ok")
+    # The animation page beside it: the true and the predicted disk of every obstacle, every
+    # planner call marked on the map and on the timeline.
+    add_test(NAME cli_run_online_writes_the_animation_page
+      COMMAND ${Python3_EXECUTABLE} -c "import json,re,sys; j=json.load(open(sys.argv[1])); h=open(sys.argv[2]).read(); n=len(j['replanning']['plans']); o=len(re.findall(r'<circle class=\"obstacle\"', h)); assert o == 128, o; assert len(re.findall(r'<circle class=\"obstacle-predicted\" id=\"predicted-', h)) == o; m=re.findall(r'<g class=\"replan\" id=\"replan-[0-9]+\" data-time=\"[0-9.]+\" data-reason=\"([a-z_]+)\"', h); assert len(m) == n and m[0] == 'initial', m; assert len(re.findall(r'<rect class=\"replan\" id=\"replan-tick-', h)) == n; print('animation page ok,', n, 'planner calls')" ${online_out}/execution.json ${online_out}/animation.html)
+    set_tests_properties(cli_run_online_writes_the_animation_page PROPERTIES LABELS cli FIXTURES_REQUIRED online_out
+      PASS_REGULAR_EXPRESSION "animation page ok, [2-9][0-9]* planner calls")
   endif()
   foreach(bad "wind:2;unknown name 'wind' \\(known: none, executed, delay, speed, noise\\)"
               "delay:nan;value 'nan' is not finite"
