@@ -154,22 +154,23 @@ namespace ompl_aatsipp::io::detail
 
     std::string Attributes::text(const char *name) const { return std::string(trim(require(name).value)); }
 
+    double Attributes::parseNumber(const char *name, const Found &f) const
+    {
+        const auto v = finiteNumber(f.value);
+        if (!v)
+            failValue(name, notANumber(f.value));
+        return *v;
+    }
+
     std::optional<double> Attributes::optionalNumber(const char *name) const
     {
         const Found f = lookup(name);
         if (f.value == nullptr)
             return std::nullopt;
-        const auto v = finiteNumber(f.value);
-        if (!v)
-            failValue(name, notANumber(f.value));
-        return v;
+        return parseNumber(name, f);
     }
 
-    double Attributes::number(const char *name) const
-    {
-        require(name);
-        return *optionalNumber(name);
-    }
+    double Attributes::number(const char *name) const { return parseNumber(name, require(name)); }
 
     double Attributes::number(const char *name, double fallback) const
     {

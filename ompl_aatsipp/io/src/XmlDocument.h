@@ -73,6 +73,7 @@ namespace ompl_aatsipp::io::detail
         };
         Found lookup(const char *name) const;
         Found require(const char *name) const;
+        double parseNumber(const char *name, const Found &f) const;  // finite, or fails naming the attribute
 
         const XmlDocument &doc_;
         const tinyxml2::XMLElement &element_;
