@@ -93,7 +93,7 @@ if(DOXYGEN_FOUND)
   set(DOXYGEN_WARN_AS_ERROR FAIL_ON_WARNINGS)
   set(DOXYGEN_INPUT_FILTER "perl ${PROJECT_SOURCE_DIR}/cmake/DoxygenEscapeTags.pl")
   doxygen_add_docs(ompl_aatsipp_docs
-    "${PROJECT_SOURCE_DIR}/ompl_aatsipp" "${PROJECT_SOURCE_DIR}/control" "${PROJECT_SOURCE_DIR}/plugin"
+    "${PROJECT_SOURCE_DIR}/ompl_aatsipp" "${PROJECT_SOURCE_DIR}/control" "${PROJECT_SOURCE_DIR}/online" "${PROJECT_SOURCE_DIR}/plugin"
     COMMENT "Doxygen: API reference in ${CMAKE_CURRENT_BINARY_DIR}/docs/api/html")
 endif()
 
