@@ -70,6 +70,9 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ompl_aatsippConfig
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ompl_aatsippConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/ompl_aatsippConfigVersion.cmake"
   cmake/ompl_aatsippDependencies.cmake DESTINATION "${OMPL_AATSIPP_CMAKE_DIR}")
+# The licences: BSD-3-Clause for the project, MIT for the bundled AA-SIPP-m instances.
+install(FILES LICENSE README.md CHANGELOG.md DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+install(FILES data/aa-sipp-m/LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}/aa-sipp-m")
 
 # API reference of the public headers: cmake --build <build> --target ompl_aatsipp_docs (not in ALL),
 # HTML in <build>/docs/api/html. Any Doxygen warning fails the target (and the docs_doxygen test).

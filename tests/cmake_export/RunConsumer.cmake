@@ -30,7 +30,8 @@ foreach(file
     ${LIBDIR}/ompl_aatsipp/libompl_aatsipp_planner_plugin.so
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippConfig.cmake
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippConfigVersion.cmake
-    ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippTargets.cmake)
+    ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippTargets.cmake
+    share/doc/ompl_aatsipp/LICENSE share/doc/ompl_aatsipp/aa-sipp-m/LICENSE)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "cmake --install did not install ${file}")
   endif()
