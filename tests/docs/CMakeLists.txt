@@ -10,3 +10,10 @@ else()
   add_test(NAME docs_doxygen COMMAND ${CMAKE_COMMAND} -E echo "SKIP: doxygen is not installed (Debian's doxygen package)")
   set_tests_properties(docs_doxygen PROPERTIES LABELS docs SKIP_REGULAR_EXPRESSION "SKIP:")
 endif()
+
+# CITATION.cff and CHANGELOG.md name the version that project(... VERSION) sets.
+add_test(NAME docs_release_metadata
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckReleaseMetadata.cmake)
+set_tests_properties(docs_release_metadata PROPERTIES LABELS docs
+  PASS_REGULAR_EXPRESSION "CITATION.cff and CHANGELOG.md name version ${PROJECT_VERSION}")
