@@ -87,8 +87,8 @@ if(DOXYGEN_FOUND)
   set(DOXYGEN_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/docs/api")
   set(DOXYGEN_FILE_PATTERNS "*.h")
   set(DOXYGEN_EXCLUDE_PATTERNS "*/detail/*" "*/src/*")
-  set(DOXYGEN_STRIP_FROM_PATH "${PROJECT_SOURCE_DIR}")
-  set(DOXYGEN_STRIP_FROM_INC_PATH "${PROJECT_SOURCE_DIR}")
+  set(DOXYGEN_STRIP_FROM_PATH "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/include")
+  set(DOXYGEN_STRIP_FROM_INC_PATH "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/include")
   set(DOXYGEN_HAVE_DOT NO)
   set(DOXYGEN_QUIET YES)
   set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
@@ -97,6 +97,7 @@ if(DOXYGEN_FOUND)
   set(DOXYGEN_INPUT_FILTER "perl ${PROJECT_SOURCE_DIR}/cmake/DoxygenEscapeTags.pl")
   doxygen_add_docs(ompl_aatsipp_docs
     "${PROJECT_SOURCE_DIR}/ompl_aatsipp" "${PROJECT_SOURCE_DIR}/control" "${PROJECT_SOURCE_DIR}/online" "${PROJECT_SOURCE_DIR}/plugin"
+    "${PROJECT_BINARY_DIR}/include/ompl_aatsipp/Version.h"
     COMMENT "Doxygen: API reference in ${CMAKE_CURRENT_BINARY_DIR}/docs/api/html")
 endif()
 

@@ -1,6 +1,9 @@
 # The planner library: scenario model, time-augmented OMPL space, FCL validity checking,
 # safe intervals, AAt-SIPP. Knows nothing of file formats (see io/).
+# Version.h carries project(... VERSION), the one place the version is written.
+configure_file(Version.h.in ${PROJECT_BINARY_DIR}/include/ompl_aatsipp/Version.h @ONLY)
 add_library(ompl_aatsipp
+  src/Version.cpp
   src/Scenario.cpp
   src/Geometry.cpp
   src/ContinuousCollision.cpp
@@ -28,6 +31,7 @@ add_library(ompl_aatsipp::ompl_aatsipp ALIAS ompl_aatsipp)
 target_compile_features(ompl_aatsipp PUBLIC cxx_std_17)
 target_include_directories(ompl_aatsipp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_aatsipp PUBLIC ompl_aatsipp::control ompl::ompl fcl Eigen3::Eigen Boost::boost PRIVATE yaml-cpp Threads::Threads)
 set_target_properties(ompl_aatsipp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -37,6 +41,7 @@ install(TARGETS ompl_aatsipp EXPORT ompl_aatsippTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ompl_aatsipp
   FILES_MATCHING PATTERN "*.h" PATTERN "src" EXCLUDE PATTERN "io" EXCLUDE)
+install(FILES ${PROJECT_BINARY_DIR}/include/ompl_aatsipp/Version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ompl_aatsipp)
 
 add_subdirectory(io)
 add_subdirectory(render)

@@ -13,7 +13,6 @@ target_compile_features(ompl_aatsipp_plugin_interface INTERFACE cxx_std_17)
 add_library(ompl_aatsipp_planner_plugin MODULE PlannerPlugin.cpp)
 add_library(ompl_aatsipp::planner_plugin ALIAS ompl_aatsipp_planner_plugin)
 target_link_libraries(ompl_aatsipp_planner_plugin PRIVATE ompl_aatsipp::plugin_interface ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io)
-target_compile_definitions(ompl_aatsipp_planner_plugin PRIVATE OMPL_AATSIPP_VERSION="${PROJECT_VERSION}")
 set_target_properties(ompl_aatsipp_planner_plugin PROPERTIES
   EXPORT_NAME planner_plugin
   CXX_VISIBILITY_PRESET hidden

@@ -7,6 +7,7 @@
 #include "ompl_aatsipp/PlannerConfig.h"
 #include "ompl_aatsipp/PlannerRegistry.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/Version.h"
 #include "ompl_aatsipp/io/LoadScenario.h"
 
 #define OMPL_AATSIPP_PLUGIN_EXPORT __attribute__((visibility("default")))
@@ -24,7 +25,7 @@ namespace
     public:
         std::string description() const override
         {
-            return std::string("ompl_aatsipp ") + OMPL_AATSIPP_VERSION + " (OMPL " + plugin::omplVersionString(OMPL_VERSION_VALUE) + ")";
+            return std::string("ompl_aatsipp ") + ompl_aatsipp::version() + " (OMPL " + plugin::omplVersionString(OMPL_VERSION_VALUE) + ")";
         }
 
         std::vector<std::string> plannerNames() const override { return defaultPlannerRegistry().names(); }

@@ -2,18 +2,23 @@
 // only. Each subcommand is in a file of its own (Commands.h); this file parses and dispatches.
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <ompl/config.h>
 #include <ompl/util/Console.h>
 
 #include "Commands.h"
+#include "ompl_aatsipp/Version.h"
 
 int main(int argc, char **argv)
 {
     using namespace aatsipp_cli;
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     CLI::App app{"aatsipp: AAt-SIPP planning and flatness-based path following on grid scenarios"};
+    app.set_version_flag("--version", std::string("aatsipp ") + ompl_aatsipp::version() + " (OMPL " + std::to_string(OMPL_MAJOR_VERSION) +
+                                          "." + std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + ")");
     app.require_subcommand(1);
     const std::vector<Command> commands = {addPlanCommand(app),     addVerifyCommand(app),      addExecuteCommand(app),
                                            addRunCommand(app),      addGenerateCommand(app),    addPrioritizedCommand(app),

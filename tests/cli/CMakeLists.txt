@@ -121,3 +121,11 @@ if(TARGET aatsipp)
   set_tests_properties(cli_run_online_refuses_a_zero_sensor_rate PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "aatsipp: error: --sensor-rate 0.000000: give a positive number of readings per second")
 endif()
+
+# The version: the library's, from project(... VERSION), with the OMPL it was built against.
+if(TARGET aatsipp)
+  string(REPLACE "." "\\." version_re "${PROJECT_VERSION}")
+  add_test(NAME cli_version_prints_the_library_version COMMAND aatsipp --version)
+  set_tests_properties(cli_version_prints_the_library_version PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "^aatsipp ${version_re} \\(OMPL [0-9]+\\.[0-9]+\\.[0-9]+\\)\n$")
+endif()

@@ -24,7 +24,7 @@ run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}" ${config_ar
 foreach(file
     include/ompl_aatsipp/AATSIPP.h include/ompl_aatsipp/PlannerRegistry.h include/ompl_aatsipp/PlannerConfig.h
     include/ompl_aatsipp/io/LoadScenario.h include/ompl_aatsipp/render/Animation.h include/ompl_aatsipp/control/Tracker.h
-    include/ompl_aatsipp/plugin/PlannerPlugin.h
+    include/ompl_aatsipp/plugin/PlannerPlugin.h include/ompl_aatsipp/Version.h
     ${LIBDIR}/libompl_aatsipp.a ${LIBDIR}/libompl_aatsipp_control.a
     ${LIBDIR}/libompl_aatsipp_io.a ${LIBDIR}/libompl_aatsipp_render.a
     ${LIBDIR}/ompl_aatsipp/libompl_aatsipp_planner_plugin.so
@@ -68,7 +68,7 @@ run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}/consumer" -B "${consumer_build}" "-DCMA
 run("${CMAKE_COMMAND}" --build "${consumer_build}")
 run("${consumer_build}/consumer")
 message("${last_output}")
-if(NOT last_output MATCHES "planned arrival [0-9.]+ s.*plugin ompl_aatsipp")
+if(NOT last_output MATCHES "planned arrival [0-9.]+ s.*plugin ompl_aatsipp [0-9.]+ \\(OMPL .*ompl_aatsipp [0-9.]+, compiled against [0-9.]+\n")
   message(FATAL_ERROR "unexpected consumer output")
 endif()
 run("${consumer_build}/first_plan" "${DATA_DIR}/warehouse-demo.json")

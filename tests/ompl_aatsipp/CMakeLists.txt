@@ -16,3 +16,6 @@ add_aatsipp_test(test_determinism SOURCES test_Determinism.cpp LIBS ompl_aatsipp
 add_aatsipp_test(test_search_shortcuts SOURCES test_SearchShortcuts.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_flat_key_map SOURCES test_FlatKeyMap.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_instance_generator SOURCES test_InstanceGenerator.cpp LIBS ompl_aatsipp::ompl_aatsipp ompl_aatsipp::io)
+# OMPL_AATSIPP_PROJECT_VERSION: project()'s version as CMake knows it, beside the generated header.
+add_aatsipp_test(test_version SOURCES test_Version.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+target_compile_definitions(test_version PRIVATE OMPL_AATSIPP_PROJECT_VERSION="${PROJECT_VERSION}")

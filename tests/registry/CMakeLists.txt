@@ -7,8 +7,10 @@ add_aatsipp_test(test_planner_config SOURCES test_PlannerConfig.cpp LIBS ompl_aa
 target_compile_definitions(test_planner_registry PRIVATE OMPL_AATSIPP_EXAMPLES_DIR="${OMPL_AATSIPP_EXAMPLES_DIR}")
 target_compile_definitions(test_planner_config PRIVATE OMPL_AATSIPP_EXAMPLES_DIR="${OMPL_AATSIPP_EXAMPLES_DIR}")
 
-# Knows the plugin through its interface header only, as an application does.
+# Knows the plugin through its interface header only, as an application does (and the generated
+# Version.h, which declares nothing the test links).
 add_aatsipp_test(test_planner_plugin SOURCES test_PlannerPlugin.cpp LIBS ompl_aatsipp::plugin_interface)
+target_include_directories(test_planner_plugin PRIVATE ${PROJECT_BINARY_DIR}/include)
 add_dependencies(test_planner_plugin ompl_aatsipp_planner_plugin)
 target_compile_definitions(test_planner_plugin PRIVATE
   OMPL_AATSIPP_PLUGIN_PATH="$<TARGET_FILE:ompl_aatsipp_planner_plugin>"

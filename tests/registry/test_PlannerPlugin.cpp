@@ -6,6 +6,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include "ompl_aatsipp/Version.h"
 #include "plugin/PlannerPlugin.h"
 
 namespace ob = ompl::base;
@@ -34,7 +35,7 @@ TEST(PlannerPlugin, LoadsAndListsThePlanners)
 {
     const plugin::LoadedPlannerPlugin p(kPlugin);
     EXPECT_EQ(p.omplVersion(), static_cast<unsigned int>(OMPL_VERSION_VALUE));
-    EXPECT_NE(p->description().find("ompl_aatsipp"), std::string::npos);
+    EXPECT_EQ(p->description().rfind(std::string("ompl_aatsipp ") + OMPL_AATSIPP_VERSION_STRING + " (OMPL ", 0), 0u) << p->description();
     EXPECT_NE(p->description().find("OMPL " + plugin::omplVersionString(OMPL_VERSION_VALUE)), std::string::npos);
     EXPECT_EQ(p->plannerNames(), (std::vector<std::string>{"geometric::AA-SIPP", "geometric::AATSIPP", "geometric::SIPP"}));
 }

@@ -1,5 +1,6 @@
 // Plans by name and executes, against the installed headers and libraries only.
 #include <cstdio>
+#include <string>
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
@@ -8,6 +9,7 @@
 #include <ompl_aatsipp/ControlAdapter.h>
 #include <ompl_aatsipp/PlannerRegistry.h>
 #include <ompl_aatsipp/ScenarioSetup.h>
+#include <ompl_aatsipp/Version.h>
 #include <plugin/PlannerPlugin.h>
 
 using namespace ompl_aatsipp;
@@ -51,5 +53,10 @@ int main()
     // The installed plugin, found through the package's imported target.
     const plugin::LoadedPlannerPlugin loaded(PLANNER_PLUGIN);
     std::printf("plugin %s with %zu planners\n", loaded->description().c_str(), loaded->plannerNames().size());
-    return loaded->plannerNames().size() == 3 ? 0 : 13;
+    if (loaded->plannerNames().size() != 3)
+        return 13;
+
+    // The installed header and the installed library name the same version.
+    std::printf("ompl_aatsipp %s, compiled against %s\n", ompl_aatsipp::version(), OMPL_AATSIPP_VERSION_STRING);
+    return std::string(ompl_aatsipp::version()) == OMPL_AATSIPP_VERSION_STRING ? 0 : 14;
 }
