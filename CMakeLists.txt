@@ -74,6 +74,12 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ompl_aatsippConfig.cmake" "${CMAKE_CU
 install(FILES LICENSE README.md CHANGELOG.md DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 install(FILES data/aa-sipp-m/LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}/aa-sipp-m")
 
+# The data the aatsipp tool's demo and the plugin application run on, in share/ompl_aatsipp/.
+set(OMPL_AATSIPP_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/ompl_aatsipp")
+install(FILES data/README.md data/warehouse-70x46.xml data/warehouse-256x256.map data/warehouse-demo.json
+  examples/planner_configs.yaml DESTINATION "${OMPL_AATSIPP_DATA_INSTALL_DIR}")
+install(DIRECTORY data/aa-sipp-m DESTINATION "${OMPL_AATSIPP_DATA_INSTALL_DIR}")
+
 # API reference of the public headers: cmake --build <build> --target ompl_aatsipp_docs (not in ALL),
 # HTML in <build>/docs/api/html. Any Doxygen warning fails the target (and the docs_doxygen test).
 # Completeness is not a warning (a getter beside its documented setter needs no text of its own);
@@ -100,5 +106,7 @@ if(DOXYGEN_FOUND)
     "${PROJECT_BINARY_DIR}/include/ompl_aatsipp/Version.h"
     COMMENT "Doxygen: API reference in ${CMAKE_CURRENT_BINARY_DIR}/docs/api/html")
 endif()
+
+include(ompl_aatsippPackaging)
 
 feature_summary(WHAT ENABLED_FEATURES DISABLED_FEATURES PACKAGES_FOUND)

@@ -11,7 +11,8 @@ jobs=$(nproc)
 
 packages=(build-essential cmake pkg-config libompl-dev libfcl-dev libeigen3-dev libboost-dev
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libgtest-dev libbenchmark-dev
-  libtinyxml2-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev ompl-demos python3 sqlite3 doxygen chromium)
+  libtinyxml2-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev ompl-demos python3 sqlite3 doxygen chromium
+  dpkg-dev file)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

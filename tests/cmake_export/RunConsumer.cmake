@@ -31,7 +31,8 @@ foreach(file
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippConfig.cmake
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippConfigVersion.cmake
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippTargets.cmake
-    share/doc/ompl_aatsipp/LICENSE share/doc/ompl_aatsipp/aa-sipp-m/LICENSE)
+    share/doc/ompl_aatsipp/LICENSE share/doc/ompl_aatsipp/aa-sipp-m/LICENSE
+    share/ompl_aatsipp/warehouse-demo.json share/ompl_aatsipp/warehouse-70x46.xml share/ompl_aatsipp/planner_configs.yaml)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "cmake --install did not install ${file}")
   endif()
@@ -55,7 +56,7 @@ if(WITH_CLI)
   if(NOT EXISTS "${prefix}/bin/aatsipp")
     message(FATAL_ERROR "cmake --install did not install bin/aatsipp")
   endif()
-  run("${prefix}/bin/aatsipp" plan "${DATA_DIR}/warehouse-demo.json")
+  run("${prefix}/bin/aatsipp" plan "${prefix}/share/ompl_aatsipp/warehouse-demo.json")
   if(NOT last_output MATCHES "status:      Exact solution")
     message(FATAL_ERROR "installed aatsipp did not plan:\n${last_output}")
   endif()

@@ -1,0 +1,12 @@
+# The Debian package: built by cpack, installed into /usr with apt-get, used by the consumer
+# project and the installed aatsipp, purged again (RunDebianPackage.sh). It changes the machine,
+# so it runs alone (RUN_SERIAL); it skips (exit 77) when not root or without apt-get. A run
+# killed before its purge leaves a marker in its work directory, and the next run purges first.
+# Needs the aatsipp tool; a sanitized tree's binaries are not what a package ships.
+if(TARGET aatsipp AND NOT OMPL_AATSIPP_SANITIZE)
+  add_test(NAME package_deb_install_consumer_plan
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/RunDebianPackage.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work
+      ${PROJECT_SOURCE_DIR}/tests/cmake_export/consumer ${PROJECT_VERSION})
+  set_tests_properties(package_deb_install_consumer_plan PROPERTIES
+    LABELS package RUN_SERIAL TRUE SKIP_RETURN_CODE 77 TIMEOUT 2400)
+endif()
