@@ -1,4 +1,7 @@
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -331,4 +334,81 @@ TEST(JsonErrorTest, PlanTimesMustNotDecrease)
 {"t": 0, "x": 0, "y": 0, "yaw": 0}, {"t": 3, "x": 1, "y": 0, "yaw": 0}, {"t": 2.5, "x": 2, "y": 0, "yaw": 0}]})";
     EXPECT_EQ(formatErrorOf([&] { planFromJson(text, "p.json"); }),
               "p.json:/waypoints/2/t: time 2.5 is before the previous waypoint's 3");
+}
+
+// Nesting far beyond the bound (the size that overflowed the stack when a value was quoted)
+// is refused at its line before anything is built or printed.
+TEST(JsonErrorTest, DeepNestingIsRefusedWithoutRecursion)
+{
+    const std::size_t levels = 100000;
+    const std::string deep = std::string(levels, '[') + std::string(levels, ']');
+    const std::string text = "{\"format\": \"ompl_aatsipp.scenario\",\n\"version\": 1,\n\"name\": " + deep + "}";
+    EXPECT_EQ(formatErrorOf([&] { scenarioFromJson(text, "s.json"); }), "s.json:3: JSON nested deeper than 100 levels");
+    EXPECT_EQ(formatErrorOf([&] { planFromJson(text, "p.json"); }), "p.json:3: JSON nested deeper than 100 levels");
+    // Brackets inside strings do not count.
+    const std::string quoted = "{\"format\": \"" + std::string(200, '[') + "\"}";
+    EXPECT_EQ(formatErrorOf([&] { planFromJson(quoted, "p.json"); }),
+              "p.json:/format: expected \"ompl_aatsipp.plan\", got \"" + std::string(200, '[') + "\"");
+}
+
+TEST(JsonErrorTest, DuplicateKeysAreRefusedAtTheirPointer)
+{
+    const std::string text = R"({"format": "ompl_aatsipp.plan", "version": 1, "waypoints": [
+        {"t": 0, "x": 0.5, "y": 0.5, "yaw": 0}, {"t": 1, "x": 1.5, "y": 0.5, "yaw": 0, "x": 2.5}]})";
+    EXPECT_EQ(formatErrorOf([&] { planFromJson(text, "p.json"); }), R"(p.json:/waypoints/1/x: duplicate key "x")");
+    EXPECT_EQ(formatErrorOf([&] { planFromJson(R"({"format": 1, "format": 2})", "p.json"); }),
+              R"(p.json:/format: duplicate key "format")");
+    // The same key in two objects is no duplicate.
+    EXPECT_NO_THROW(planFromJson(R"({"format": "ompl_aatsipp.plan", "version": 1, "waypoints": [
+        {"t": 0, "x": 0.5, "y": 0.5, "yaw": 0}, {"t": 1, "x": 1.5, "y": 0.5, "yaw": 0}]})", "p.json"));
+}
+
+// Every reader reads files through one door: directories, devices and files beyond the size
+// cap are refused before reading.
+TEST(FileReadingTest, DirectoriesDevicesAndHugeFilesAreRefusedBeforeReading)
+{
+    TempDir dir;
+    const std::string folder = dir.path("folder.json");
+    std::filesystem::create_directories(folder);
+    EXPECT_EQ(formatErrorOf([&] { readScenarioJson(folder); }), folder + ": is a directory, not a file");
+    EXPECT_EQ(formatErrorOf([&] { readMovingAiMap(folder); }), folder + ": is a directory, not a file");
+    EXPECT_EQ(formatErrorOf([&] { readAASippM(folder); }), folder + ": is a directory, not a file");
+    if (std::filesystem::exists("/dev/zero"))
+    {
+        EXPECT_EQ(formatErrorOf([] { readPlanJson("/dev/zero"); }),
+                  "/dev/zero: is not a regular file (a device, a pipe or a socket)");
+        EXPECT_EQ(formatErrorOf([] { readMovingAiMap("/dev/zero"); }),
+                  "/dev/zero: is not a regular file (a device, a pipe or a socket)");
+    }
+    // A sparse file: its size is what counts, nothing is read.
+    const std::string huge = dir.path("huge.json");
+    std::ofstream(huge).close();
+    std::filesystem::resize_file(huge, (std::uintmax_t{64} << 20) + 1);
+    EXPECT_EQ(formatErrorOf([&] { readPlanJson(huge); }),
+              huge + ": the file has 67108865 bytes, more than the 64 MiB the readers accept");
+}
+
+// A UTF-8 byte-order mark is skipped by every format; a UTF-16 one is refused by every format.
+TEST(FileReadingTest, AByteOrderMarkIsHandledAlikeInEveryFormat)
+{
+    TempDir dir;
+    const std::string bom = "\xEF\xBB\xBF";
+    const std::string map = "type octile\nheight 1\nwidth 2\nmap\n.@\n";
+    EXPECT_EQ(readMovingAiMap(dir.write("bom.map", bom + map)).numCells(), 2u);
+    const std::string xml = "<?xml version=\"1.0\" ?>\n<root><map><grid width=\"2\" height=\"1\"><row>0 1</row></grid></map></root>\n";
+    EXPECT_EQ(readAASippMMap(dir.write("bom.xml", bom + xml)).numCells(), 2u);
+    const std::string plan = R"({"format": "ompl_aatsipp.plan", "version": 1, "waypoints": [{"t": 0, "x": 0.5, "y": 0.5, "yaw": 0}]})";
+    EXPECT_EQ(readPlanJson(dir.write("bom.json", bom + plan)).plan.waypoints.size(), 1u);
+    const std::string utf16 = "\xFF\xFE";
+    for (const std::string name : {"utf16.map", "utf16.xml", "utf16.json"})
+    {
+        const std::string path = dir.write(name, utf16 + std::string("t\0y\0", 4));
+        const std::string expected = path + ": the file starts with a UTF-16 or UTF-32 byte-order mark; save it as UTF-8";
+        if (name == "utf16.map")
+            EXPECT_EQ(formatErrorOf([&] { readMovingAiMap(path); }), expected);
+        else if (name == "utf16.xml")
+            EXPECT_EQ(formatErrorOf([&] { readAASippMMap(path); }), expected);
+        else
+            EXPECT_EQ(formatErrorOf([&] { readPlanJson(path); }), expected);
+    }
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <vector>
 
 #include "Text.h"
 #include "ompl_aatsipp/io/FormatError.h"
@@ -31,6 +33,108 @@ namespace ompl_aatsipp::io::detail
         }
     }
 
+    namespace
+    {
+        /**
+         * Refuses nesting deeper than kMaxJsonDepth before nlohmann builds the value, whose
+         * printing and destruction recurse once per level. Brackets inside strings do not
+         * count; unbalanced ones are left to the parser to report.
+         */
+        void requireShallow(const std::string &text, const std::string &file)
+        {
+            int depth = 0;
+            std::size_t line = 1;
+            bool inString = false, escaped = false;
+            for (const char c : text)
+            {
+                if (c == '\n')
+                    ++line;
+                if (inString)
+                {
+                    if (escaped)
+                        escaped = false;
+                    else if (c == '\\')
+                        escaped = true;
+                    else if (c == '"')
+                        inString = false;
+                }
+                else if (c == '"')
+                    inString = true;
+                else if (c == '[' || c == '{')
+                {
+                    if (++depth > kMaxJsonDepth)
+                        throw FormatError(file, std::to_string(line),
+                                          "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+                }
+                else if (c == ']' || c == '}')
+                    --depth;
+            }
+        }
+
+        /** One open object or array while parsing: the keys seen so far, or the index of the next element. */
+        struct OpenValue
+        {
+            bool object = false;
+            std::set<std::string> keys;
+            std::string key;
+            std::size_t index = 0;
+        };
+
+        std::string pointerOf(const std::vector<OpenValue> &open)
+        {
+            std::string pointer;
+            for (const OpenValue &v : open)
+                pointer += "/" + (v.object ? escapeKey(v.key) : std::to_string(v.index));
+            return pointer;
+        }
+
+        /** Parser callback that refuses a key an object already has (nlohmann would keep the last value). */
+        class DuplicateKeys
+        {
+        public:
+            explicit DuplicateKeys(const std::string &file) : file_(&file) {}
+
+            bool operator()(int, nlohmann::detail::parse_event_t event, Json &parsed)
+            {
+                using Event = nlohmann::detail::parse_event_t;
+                switch (event)
+                {
+                    case Event::object_start:
+                    case Event::array_start:
+                        open_.push_back({event == Event::object_start, {}, {}, 0});
+                        break;
+                    case Event::key:
+                    {
+                        OpenValue &top = open_.back();
+                        top.key = parsed.get<std::string>();
+                        if (!top.keys.insert(top.key).second)
+                            throw FormatError(*file_, pointerOf(open_), "duplicate key \"" + top.key + "\"");
+                        break;
+                    }
+                    case Event::object_end:
+                    case Event::array_end:
+                        open_.pop_back();
+                        elementDone();
+                        break;
+                    case Event::value:
+                        elementDone();
+                        break;
+                }
+                return true;
+            }
+
+        private:
+            void elementDone()
+            {
+                if (!open_.empty() && !open_.back().object)
+                    ++open_.back().index;
+            }
+
+            const std::string *file_;
+            std::vector<OpenValue> open_;
+        };
+    }
+
     double finiteForJson(double v, const std::string &field)
     {
         if (!std::isfinite(v))
@@ -42,7 +146,8 @@ namespace ompl_aatsipp::io::detail
     {
         try
         {
-            return Json::parse(text);
+            requireShallow(text, file);
+            return Json::parse(text, DuplicateKeys(file));
         }
         catch (const Json::parse_error &e)
         {

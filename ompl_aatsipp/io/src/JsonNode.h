@@ -13,7 +13,13 @@ namespace ompl_aatsipp::io::detail
 {
     using Json = nlohmann::ordered_json;
 
-    /** Parses text; malformed JSON is a FormatError at the line of the failure. */
+    /** Deepest nesting of objects and arrays a JSON file may have (tinyxml2's bound for XML elements). */
+    constexpr int kMaxJsonDepth = 100;
+
+    /**
+     * Parses text; malformed JSON is a FormatError at the line of the failure, nesting deeper
+     * than kMaxJsonDepth one at its line, and a key repeated in an object one at its JSON pointer.
+     */
     Json parseJson(const std::string &text, const std::string &file);
 
     /** v, for writing; JSON has no NaN or infinity, so those are a ScenarioError naming the field. */

@@ -15,14 +15,54 @@ namespace ompl_aatsipp::io::detail
 {
     std::string readFile(const std::string &path)
     {
+        // Checked before opening: a directory would read as empty, a device (/dev/zero) or a
+        // pipe without end, and a huge file would be held whole in memory.
+        std::error_code error;
+        const std::filesystem::file_status status = std::filesystem::status(path, error);
+        if (error || !std::filesystem::exists(status))
+            throw FormatError(path, "", "cannot open file");
+        if (std::filesystem::is_directory(status))
+            throw FormatError(path, "", "is a directory, not a file");
+        if (!std::filesystem::is_regular_file(status))
+            throw FormatError(path, "", "is not a regular file (a device, a pipe or a socket)");
+        const std::uintmax_t size = std::filesystem::file_size(path, error);
+        if (!error && size > kMaxFileBytes)
+            throw FormatError(path, "", "the file has " + std::to_string(size) + " bytes, more than the " +
+                                            std::to_string(kMaxFileBytes >> 20) + " MiB the readers accept");
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw FormatError(path, "", "cannot open file");
-        std::ostringstream s;
-        s << in.rdbuf();
+        // Read at most one byte past the cap, in case the file grows while it is read.
+        std::string text(static_cast<std::size_t>(std::min<std::uintmax_t>(error ? 0 : size, kMaxFileBytes)), '\0');
+        in.read(text.data(), static_cast<std::streamsize>(text.size()));
+        text.resize(static_cast<std::size_t>(in.gcount()));
         if (in.bad())
             throw FormatError(path, "", "cannot read file");
-        return s.str();
+        if (in)
+        {
+            char more[4096];
+            while (in.read(more, sizeof more), in.gcount() > 0)
+            {
+                text.append(more, static_cast<std::size_t>(in.gcount()));
+                if (text.size() > kMaxFileBytes)
+                    throw FormatError(path, "", "the file has more than the " + std::to_string(kMaxFileBytes >> 20) +
+                                                    " MiB the readers accept");
+            }
+            if (in.bad())
+                throw FormatError(path, "", "cannot read file");
+        }
+        return withoutByteOrderMark(text, path);
+    }
+
+    std::string withoutByteOrderMark(std::string text, const std::string &path)
+    {
+        // Every format is read as UTF-8: its byte-order mark is skipped, a UTF-16 or UTF-32 one refused.
+        if (text.rfind("\xEF\xBB\xBF", 0) == 0)
+            return text.substr(3);
+        if (text.rfind(std::string("\xFF\xFE", 2), 0) == 0 || text.rfind(std::string("\xFE\xFF", 2), 0) == 0 ||
+            text.rfind(std::string("\x00\x00\xFE\xFF", 4), 0) == 0)
+            throw FormatError(path, "", "the file starts with a UTF-16 or UTF-32 byte-order mark; save it as UTF-8");
+        return text;
     }
 
     void writeFile(const std::string &path, const std::string &text)

@@ -1,6 +1,7 @@
 #ifndef OMPL_AATSIPP_IO_SRC_TEXT_H
 #define OMPL_AATSIPP_IO_SRC_TEXT_H
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,8 +11,17 @@ namespace ompl_aatsipp::io::detail
 {
     constexpr double kPi = 3.14159265358979323846;
 
-    /** Whole file as text; FormatError "cannot open file" when it cannot be read. */
+    /** Largest file the readers accept, bytes. */
+    constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{64} << 20;
+
+    /**
+     * Whole file as text, without a UTF-8 byte-order mark. FormatError when it cannot be read,
+     * is a directory or not a regular file, is larger than kMaxFileBytes, or starts with a
+     * UTF-16 or UTF-32 byte-order mark.
+     */
     std::string readFile(const std::string &path);
+    /** The text without a leading UTF-8 byte-order mark; FormatError naming `path` for a UTF-16 or UTF-32 one. */
+    std::string withoutByteOrderMark(std::string text, const std::string &path);
     /** Replaces the file; FormatError "cannot write file" on failure. */
     void writeFile(const std::string &path, const std::string &text);
 
