@@ -53,6 +53,8 @@ namespace ompl_aatsipp::control
     struct ExecutionReport
     {
         std::vector<TrajectorySample> samples;  ///< the time grid, increasing; segment boundaries are on it
+        double sampleStep = 0.0;     ///< s, longest spacing of the grid: IntegratorParams::sampleStep, or more when capped
+        bool samplesCapped = false;  ///< the plan was too long for IntegratorParams::maxSamples at the asked sampleStep
         std::vector<SegmentSummary> segments;   ///< executed segments (zero-duration ones are skipped), then the settle hold if any
         double rmse1 = 0.0;  ///< m, RMSE of executed vs planned position over the samples
         double rmse2 = 0.0;  ///< m, RMSE of executed vs reference position over the samples

@@ -1,6 +1,8 @@
 #ifndef OMPL_AATSIPP_CONTROL_INTEGRATORPARAMS_H
 #define OMPL_AATSIPP_CONTROL_INTEGRATORPARAMS_H
 
+#include <cstddef>
+
 namespace ompl_aatsipp::control
 {
     /** @brief How the closed loop is integrated (Boost.Odeint). */
@@ -15,7 +17,8 @@ namespace ompl_aatsipp::control
     {
         IntegrationMethod method = IntegrationMethod::RungeKutta4;
         /// s, largest RK4 step (each piece between samples and reference breakpoints is split into equal
-        /// steps no longer than this); the first trial step of DormandPrince5; finite, > 0.
+        /// steps no longer than this); the first trial step of DormandPrince5; finite, > 0, at most
+        /// sampleStep (a longer step would be cut to the sample spacing).
         /// The default changes RMSE by < 1e-6 m when halved (docs/controller.md).
         double step = 0.005;
         double absTolerance = 1e-10;  ///< absolute error tolerance of DormandPrince5 (m, m/s, rad); finite, > 0
@@ -23,6 +26,13 @@ namespace ompl_aatsipp::control
         /// s, spacing of the report's time grid: each segment is split into equal intervals no longer
         /// than this, so segment boundaries are grid points; finite, > 0
         double sampleStep = 0.01;
+        /// most samples the report's grid is given beyond one per segment boundary: a plan longer
+        /// than maxSamples * sampleStep is sampled more coarsely (ExecutionReport::sampleStep says
+        /// how), so memory does not grow with its duration; >= 1
+        std::size_t maxSamples = 100000;
+        /// most RK4 steps one execution integrates; a plan that needs more at this step is
+        /// refused before any work, so time does not grow with its duration without bound; >= 1
+        double maxSteps = 2e7;
         /// s, how long the controller keeps holding the last waypoint after the plan's last time
         /// (0 = the report ends with the plan, as the paper measures); finite, >= 0
         double settleTime = 0.0;

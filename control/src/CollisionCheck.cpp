@@ -19,6 +19,11 @@ namespace ompl_aatsipp::control
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr int kMaxBisections = 64;
+        // Evaluations one sample interval may spend on bisection. Resolving a contact's entry and
+        // exit to depthTolerance takes a few dozen; where the clearance is rounding noise (a robot
+        // at 1e20 m, whose positions are spaced 1e4 m apart) no bound on the depth alone keeps the
+        // bisection tree from growing to 2^64 leaves.
+        constexpr int kMaxRefinements = 1 << 12;
         constexpr int kGoldenIterations = 48;
 
         // Robot centre between two samples: the cubic Hermite curve of their positions and velocities.
@@ -190,6 +195,7 @@ namespace ompl_aatsipp::control
                         feed(channel, a.t, evaluate(channel, a.t, curve.p0, range));
                     const double ca = channel.lastClearance;
                     const Evaluation eb = evaluate(channel, b.t, curve.p1, range);
+                    refinementsLeft_ = kMaxRefinements;
                     refine(channel, curve, reach / curve.h, range, tolerance, a.t, ca, b.t, eb.clearance, 0);
                     feed(channel, b.t, eb);
                     channel.lastSample = k + 1;
@@ -205,7 +211,7 @@ namespace ompl_aatsipp::control
                         double ca, double tb, double cb, int depth)
             {
                 const double h = tb - ta;
-                if (speed * h <= tolerance || depth >= kMaxBisections)
+                if (speed * h <= tolerance || depth >= kMaxBisections || refinementsLeft_ <= 0)
                     return;
                 const bool contactA = ca < -tolerance;
                 const bool contactB = cb < -tolerance;
@@ -214,6 +220,7 @@ namespace ompl_aatsipp::control
                 if (contactA && contactB && 0.5 * (ca + cb + speed * h) < 0.0)
                     return;
                 const double tm = ta + 0.5 * h;
+                --refinementsLeft_;
                 const Evaluation em = evaluate(channel, tm, curve.at(tm), range);
                 refine(channel, curve, speed, range, tolerance, ta, ca, tm, em.clearance, depth + 1);
                 feed(channel, tm, em);
@@ -368,6 +375,7 @@ namespace ompl_aatsipp::control
             const std::vector<TrajectorySample> &samples_;
             const Workspace &workspace_;
             const CollisionCheckParams &params_;
+            int refinementsLeft_ = 0;  // of the sample interval being refined
             double radius_ = 0.0;
             std::vector<double> speedBounds_;  // robot speed bound per sample interval
             std::vector<Channel> channels_;

@@ -29,8 +29,6 @@ namespace ompl_aatsipp::control
         // The executed command carries the feedback on integration-level errors (~1e-9 m times
         // gains ~20), so it is held to the limits with a slack that tolerates that noise.
         constexpr double kExecutedLimitSlack = 1e-6;
-        constexpr double kMaxSamples = 1e8;
-        constexpr double kMaxSteps = 1e10;
 
         // How many equal pieces of at most `step` cover `length`; the tolerance keeps 0.3 / 0.1
         // at 3 pieces instead of 4.
@@ -140,24 +138,29 @@ namespace ompl_aatsipp::control
                 return (1.0 - w) * plannedPose(segment) + w * plannedPose(segment + 1);
             }
 
-            // Refuses, before any work, a grid or a step count that could not be carried out.
-            void reserveSamples() const
+            // The grid's spacing within the sample budget, and a refusal, before any work, of a
+            // step count beyond the step budget: memory and time follow the plan's segments and
+            // the budgets, not the size of its times.
+            void reserveSamples()
             {
-                double count = 1.0;
                 double duration = integrator_.settleTime;
                 for (std::size_t i = 0; i + 1 < plan_.size(); ++i)
                     duration += std::max(0.0, plan_[i + 1].t - plan_[i].t);
-                count += std::ceil(duration / integrator_.sampleStep) + static_cast<double>(plan_.size());
-                if (!(count <= kMaxSamples))
-                    throw std::invalid_argument("IntegratorParams.sampleStep = " +
-                                                detail::formatNumber(integrator_.sampleStep) + " gives about " +
-                                                detail::formatNumber(count) + " samples for this plan; at most " +
-                                                detail::formatNumber(kMaxSamples) + " are allowed");
+                const double budget = static_cast<double>(integrator_.maxSamples);
+                spacing_ = integrator_.sampleStep;
+                if (duration / spacing_ > budget)
+                {
+                    spacing_ = duration / budget;
+                    report_.samplesCapped = true;
+                }
+                report_.sampleStep = spacing_;
                 if (integrator_.method == IntegrationMethod::RungeKutta4 &&
-                    !(duration / std::min(integrator_.step, integrator_.sampleStep) <= kMaxSteps))
-                    throw std::invalid_argument("IntegratorParams.step = " + detail::formatNumber(integrator_.step) +
-                                                " gives more than " + detail::formatNumber(kMaxSteps) +
-                                                " RK4 steps for this plan");
+                    !(duration / std::min(integrator_.step, spacing_) <= integrator_.maxSteps))
+                    throw std::invalid_argument("the plan lasts " + detail::formatNumber(duration) + " s: at IntegratorParams.step = " +
+                                                detail::formatNumber(integrator_.step) + " s that is more than the " +
+                                                detail::formatNumber(integrator_.maxSteps) +
+                                                " RK4 steps of IntegratorParams.maxSteps");
+                const double count = std::min(budget, std::ceil(duration / spacing_)) + static_cast<double>(plan_.size()) + 2.0;
                 report_.samples.reserve(static_cast<std::size_t>(count));
             }
 
@@ -176,7 +179,7 @@ namespace ompl_aatsipp::control
                 const double t0 = reference.startTime();
                 const double tf = reference.endTime();
                 const double duration = tf - t0;
-                const std::size_t intervals = pieces(duration, integrator_.sampleStep);
+                const std::size_t intervals = pieces(duration, spacing_);
                 for (std::size_t k = 0; k < intervals; ++k)
                 {
                     const double ta = t0 + duration * static_cast<double>(k) / static_cast<double>(intervals);
@@ -315,6 +318,7 @@ namespace ompl_aatsipp::control
             const PlannedPath &plan_;
             ExecutionReport &report_;
             std::vector<double> yaw_;  // unwrapped planned yaw per waypoint
+            double spacing_ = 0.0;     // s, the grid's spacing: sampleStep, or more within maxSamples
             State state_{};
             odeint::runge_kutta4<State> rk4_;
             Dopri5 dopri5_;

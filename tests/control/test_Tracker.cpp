@@ -306,3 +306,63 @@ TEST(Tracker, HundredSecondPlanRunsWellUnder50Milliseconds)
     std::cout << "DormandPrince5 (tolerances 1e-10): " << adaptiveMs << " ms; collision check against "
               << workspace.disks.size() << " moving disks: " << checkMs << " ms\n";
 }
+
+// Memory follows the sample budget, not the plan's duration: a wait of 1e4 s is sampled more
+// coarsely and the report says so; a plan beyond the step budget is refused before any work.
+TEST(Tracker, ALongPlanStaysWithinTheSampleAndStepBudgets)
+{
+    const PlannedPath wait = {{0.0, 0.5, 0.5, 0.0}, {1e4, 0.5, 0.5, 0.0}, {1e4 + 2.0, 2.5, 0.5, 0.0}};
+    IntegratorParams budget;
+    budget.maxSamples = 1000;
+    budget.maxSteps = 1e12;
+    budget.step = 0.01;
+    const ExecutionReport report = Tracker(TrackerParams(), budget).execute(wait);
+    EXPECT_TRUE(report.samplesCapped);
+    EXPECT_LE(report.samples.size(), budget.maxSamples + wait.size() + 2);
+    EXPECT_NEAR(report.sampleStep, (1e4 + 2.0) / 1000.0, 1e-9);
+    EXPECT_EQ(report.samples.back().t, 1e4 + 2.0);
+
+    const ExecutionReport uncapped = Tracker().execute(gridPlan(2, 10.0));
+    EXPECT_FALSE(uncapped.samplesCapped);
+    EXPECT_EQ(uncapped.sampleStep, IntegratorParams().sampleStep);
+
+    const PlannedPath tooLong = {{0.0, 0.5, 0.5, 0.0}, {1e6, 0.5, 0.5, 0.0}};
+    try
+    {
+        Tracker().execute(tooLong);
+        ADD_FAILURE() << "a plan beyond the step budget was executed";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "the plan lasts 1000000 s: at IntegratorParams.step = 0.0050000000000000001 s that is more "
+                               "than the 20000000 RK4 steps of IntegratorParams.maxSteps");
+    }
+}
+
+// Where positions are 1e20 m, clearances are rounding noise; the bisection of each sample
+// interval is bounded, so the check ends.
+TEST(Tracker, AWaypointFarAwayEndsTheCollisionCheck)
+{
+    const PlannedPath far = {{0.0, 0.5, 0.5, 0.0}, {1.0, 1e20, 0.5, 0.0}, {2.0, 0.5, 0.5, 0.0}};
+    TestWorkspace workspace;
+    workspace.disks.push_back(MovingDisk{"near", 0.5, {{0.0, 3.0, 3.0}, {2.0, 3.0, 3.0}}});
+    const auto start = std::chrono::steady_clock::now();
+    const ExecutionReport report = Tracker().execute(far, &workspace);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+    EXPECT_TRUE(report.collision.has_value());
+}
+
+TEST(Tracker, AStepLongerThanTheSampleSpacingIsRefused)
+{
+    IntegratorParams p;
+    p.step = 100.0;
+    try
+    {
+        p.validate();
+        ADD_FAILURE() << "step 100 accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "IntegratorParams.step must be at most sampleStep = 0.01 (each step ends by the next sample), got 100");
+    }
+}
