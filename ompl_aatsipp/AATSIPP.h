@@ -97,8 +97,13 @@ namespace ompl_aatsipp
          * 32 expansions). ompl::base::Planner::solve(double) gives the same answers under the same
          * limit, but for limits of 1 s or more it runs a thread that evaluates the limit every
          * millisecond and joins it at the end, which costs a fraction of a millisecond per query.
+         * Any positive limit holds as given: one beyond kLongestTimeLimit (31 years, past what
+         * OMPL's clock arithmetic can add without overflow) or infinity is no limit. Throws
+         * ompl::Exception for zero, a negative limit or NaN.
          */
         ompl::base::PlannerStatus solveWithin(double seconds);
+        /** @brief Longest time limit solveWithin() sets a clock for, s; a longer one is no limit. */
+        static constexpr double kLongestTimeLimit = 1e9;
         void clear() override;
         void setup() override;
         void getPlannerData(ompl::base::PlannerData &data) const override;

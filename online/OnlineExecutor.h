@@ -20,7 +20,7 @@ namespace ompl_aatsipp::online
         /// exactly, so the tracking margin is the rounding's 1 mm
         control::TrackerParams tracker;
         control::IntegratorParams integrator;
-        double planningTimeLimit = 1.0;  ///< s of wall time per planner call; > 0
+        double planningTimeLimit = 1.0;  ///< s of wall time per planner call; > 0, infinity for none
         /// m kept beyond the prediction's margin for the closed loop's own error; < 0: its bound
         /// (control::worstCaseTrackingErrorBound) + 1 mm
         double trackingMargin = -1.0;

@@ -20,7 +20,7 @@ namespace ompl_aatsipp::online
         /// m planned beyond the prediction's largest margin, so that a prediction that moves by
         /// less does not make the plan fall below the margin the monitor holds it to; >= 0
         double hysteresis = 0.05;
-        double timeLimit = 1.0;     ///< s of wall time per planner call; > 0
+        double timeLimit = 1.0;     ///< s of wall time per planner call; > 0, infinity for none
         /// one planner for the whole run: each call replaces only the predicted trajectories that
         /// changed in its safe-interval data (AATSIPP::replaceObstacle); false (default): a new
         /// planner and data for every call, which is faster on the warehouse study, where most

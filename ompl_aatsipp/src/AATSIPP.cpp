@@ -232,6 +232,13 @@ namespace ompl_aatsipp
 
     ob::PlannerStatus AATSIPP::solveWithin(double seconds)
     {
+        if (!(seconds > 0.0))
+            throw ompl::Exception("AATSIPP: the time limit must be a positive number of seconds (inf for none), got " +
+                                  std::to_string(seconds));
+        // ompl::time::seconds() adds the limit to the clock in 64-bit nanoseconds, which
+        // overflows past 292 years: a limit of 1e10 s would read as one already reached.
+        if (seconds > kLongestTimeLimit)
+            return solve(ob::plannerNonTerminatingCondition());
         // Without an evaluation thread: the search polls the condition every 32 expansions.
         return solve(ob::timedPlannerTerminationCondition(seconds));
     }

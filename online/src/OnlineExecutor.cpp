@@ -204,8 +204,7 @@ namespace ompl_aatsipp::online
             if (!ok)
                 throw std::invalid_argument("OnlineOptions." + field + " must be " + what + ", got " + std::to_string(v));
         };
-        require(planningTimeLimit > 0.0 && std::isfinite(planningTimeLimit), "planningTimeLimit", "finite and > 0 s",
-                planningTimeLimit);
+        require(planningTimeLimit > 0.0, "planningTimeLimit", "> 0 s (inf for none)", planningTimeLimit);
         require(std::isfinite(trackingMargin), "trackingMargin", "finite (< 0: the closed loop's bound)", trackingMargin);
         require(replanHysteresis >= 0.0 && std::isfinite(replanHysteresis), "replanHysteresis", "finite and >= 0 m",
                 replanHysteresis);

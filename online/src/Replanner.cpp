@@ -94,8 +94,8 @@ namespace ompl_aatsipp::online
                                         std::to_string(options.trackingMargin));
         if (!(options.hysteresis >= 0.0 && std::isfinite(options.hysteresis)))
             throw std::invalid_argument("ReplannerOptions.hysteresis must be finite and >= 0 m, got " + std::to_string(options.hysteresis));
-        if (!(options.timeLimit > 0.0 && std::isfinite(options.timeLimit)))
-            throw std::invalid_argument("ReplannerOptions.timeLimit must be finite and > 0 s, got " + std::to_string(options.timeLimit));
+        if (!(options.timeLimit > 0.0))
+            throw std::invalid_argument("ReplannerOptions.timeLimit must be > 0 s (inf for none), got " + std::to_string(options.timeLimit));
     }
 
     struct Replanner::Session
@@ -220,7 +220,7 @@ namespace ompl_aatsipp::online
             const bool last = k == 2 || ladder[k] <= track;
             out.inflate = ladder[k];
             planner.setInflate(ladder[k]);  // the table is rebuilt by solve()
-            status = planner.solve(options_.timeLimit);
+            status = planner.solveWithin(options_.timeLimit);
             if (status == ob::PlannerStatus::EXACT_SOLUTION || last ||
                 (!planner.searchExhausted() && status != ob::PlannerStatus::TIMEOUT))
                 break;
