@@ -1,5 +1,6 @@
 #include "Options.h"
 
+#include <cstdlib>
 #include <stdexcept>
 
 #include "ompl_aatsipp/io/LoadScenario.h"
@@ -84,7 +85,28 @@ namespace aatsipp_cli
         cmd->add_option("--relative-arrival-tolerance", p.relativeArrivalTolerance,
                         "fraction of the plan's duration by which it may take longer than the best the search can prove; default "
                         "0.03 (the larger bound applies; both 0 = exact)");
-        cmd->add_option("--time-limit", p.timeLimit, "planning time limit, s")->capture_default_str();
+        cmd->add_option("--time-limit", p.timeLimit, "planning time limit, s (inf for none)")
+            ->capture_default_str()
+            ->check(timeLimitSeconds());
+    }
+
+    CLI::Validator timeLimitSeconds()
+    {
+        return CLI::Validator(
+            [](std::string &text) -> std::string {
+                char *end = nullptr;
+                const double v = std::strtod(text.c_str(), &end);
+                if (text.empty() || end != text.c_str() + text.size() || !(v > 0.0))
+                    return text + " is not a positive number of seconds (inf for no limit)";
+                return "";
+            },
+            "SECONDS > 0");
+    }
+
+    void addPlanTiming(CLI::App *cmd, ompl_aatsipp::VerifierOptions &v)
+    {
+        cmd->add_flag("--instantaneous-turns", v.instantaneousTurns, "accept turns that take no time (AA-SIPP plans)");
+        cmd->add_option("--acceleration", v.acceleration, "the plan's acceleration-aware timing, m/s^2 (0 = uniform)");
     }
 
     ctl::TrackerParams TrackingOptions::trackerParams() const
@@ -107,5 +129,8 @@ namespace aatsipp_cli
         cmd->add_flag("--adaptive", "integrate with adaptive Dormand-Prince instead of RK4")
             ->each([&t](const std::string &) { t.integrator.method = ctl::IntegrationMethod::DormandPrince5; });
         cmd->add_option("--sample-step", t.integrator.sampleStep, "report time grid, s")->capture_default_str();
+        cmd->add_option("--max-samples", t.integrator.maxSamples,
+                        "most samples of the report: a longer plan is sampled more coarsely, and the report says so")
+            ->capture_default_str();
     }
 }

@@ -5,17 +5,26 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "control/IntegratorParams.h"
 #include "control/TrackerParams.h"
 #include "ompl_aatsipp/PlanScenario.h"
+#include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/Scenario.h"
 #include "ompl_aatsipp/io/AASippM.h"
 
 namespace aatsipp_cli
 {
+    /** A file named on the command line: the option that names it and its path (empty: not given). */
+    struct NamedFile
+    {
+        std::string option;
+        std::string path;
+    };
+
     /** The query's files: a scenario file, or the files of a split AA-SIPP-m instance. */
     struct InputOptions
     {
@@ -25,6 +34,12 @@ namespace aatsipp_cli
         bool replayLog = false;
 
         bool isSplit() const { return !split.map.empty() || !split.task.empty(); }
+        /** Every file given, by option. */
+        std::vector<NamedFile> files() const
+        {
+            return {{"scenario", scenario}, {"--map", split.map}, {"--task", split.task}, {"--config", split.config},
+                    {"--obstacles", split.obstacles}};
+        }
     };
 
     /** The positional file (described by `scenarioHelp`) and the split instance's --map, --task, --config, --obstacles. */
@@ -53,6 +68,15 @@ namespace aatsipp_cli
 
     void addPlanning(CLI::App *cmd, PlanningOptions &p);
 
+    /**
+     * The check of every --time-limit: a positive number of seconds, inf for none; zero, a
+     * negative number and NaN are refused with one message.
+     */
+    CLI::Validator timeLimitSeconds();
+
+    /** --instantaneous-turns and --acceleration: the timing a plan file was planned with, for the verifier. */
+    void addPlanTiming(CLI::App *cmd, ompl_aatsipp::VerifierOptions &v);
+
     /** The controller, its integrator, and the paper's v_x on infeasible segments. */
     struct TrackingOptions
     {
@@ -62,6 +86,12 @@ namespace aatsipp_cli
 
         /** The tracker's parameters with --paper-vx applied. */
         ompl_aatsipp::control::TrackerParams trackerParams() const;
+        /** Throws std::invalid_argument for a value out of range (as the Tracker would), before any work. */
+        void validate() const
+        {
+            trackerParams().validate();
+            integrator.validate();
+        }
     };
 
     void addTracking(CLI::App *cmd, TrackingOptions &t);

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ExitCodes.h"
 #include "Steps.h"
 #include "control/ReportWriter.h"
 #include "online/Conditions.h"
@@ -159,8 +160,7 @@ namespace aatsipp_cli
             io::PlanMetadata m;
             m.planner = "AATSIPP (online, " + wo.disturbance.str() + ")";
             m.cost = r.executed.cost();
-            io::writePlanJson(output + "/plan.json", r.executed, m);
-            std::printf("wrote %s/plan.json\n", output.c_str());
+            writeText(output + "/plan.json", io::planToJson(r.executed, m));
             std::ostringstream csv, json;
             control::writeCsv(e, csv);
             writeText(output + "/execution.csv", csv.str());
@@ -171,6 +171,8 @@ namespace aatsipp_cli
                        std::to_string(online.seed) + ")";
             writeText(output + "/animation.html", render::animationHtml(known, &r.executed, &e, overlay(r, world), ao));
         }
-        return r.arrived ? 0 : 1;
+        if (!r.arrived)
+            return kNoPlan;
+        return e.collision->collisions.empty() ? kSuccess : kCollision;
     }
 }

@@ -33,9 +33,9 @@ namespace aatsipp_cli
      * Runs the closed loop: prints the replanning summary and the execution against the true
      * motion; writes plan.json (the actions carried out), execution.csv, execution.json (with
      * its "replanning" object) and animation.html (the true and the predicted obstacles, every
-     * planner call marked) to `output` when not empty. Returns 0 when the robot arrived, 1
-     * when it did not. Planning options that the loop sets itself (--acceleration, --inflate)
-     * are refused.
+     * planner call marked) to `output` when not empty. Returns kSuccess when the robot arrived
+     * without a collision, kNoPlan when it did not arrive, kCollision when it collided. Planning
+     * options that the loop sets itself (--acceleration, --inflate) are refused.
      */
     int runOnline(const std::shared_ptr<const ompl_aatsipp::Scenario> &scenario, const OnlineRunOptions &online,
                   const PlanningOptions &planning, const TrackingOptions &tracking, const std::string &output);

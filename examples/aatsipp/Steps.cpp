@@ -3,15 +3,17 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <regex>
+#include <system_error>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
 
+#include "ExitCodes.h"
 #include "control/ReportWriter.h"
 #include "control/Tracker.h"
 #include "ompl_aatsipp/ControlAdapter.h"
 #include "ompl_aatsipp/io/PlanJson.h"
+#include "ompl_aatsipp/io/WriteFile.h"
 
 namespace ctl = ompl_aatsipp::control;
 namespace io = ompl_aatsipp::io;
@@ -33,15 +35,32 @@ namespace aatsipp_cli
         return o;
     }
 
-    bool verifyStep(const Scenario &scenario, const Plan &plan, const VerifierOptions &options)
+    namespace
     {
-        const VerificationReport v = verifyPlan(scenario, plan, options);
+        void printVerification(const VerificationReport &v)
+        {
         std::printf("verified:    %s (static clearance %.4f m, dynamic clearance %.4f m at t = %.3f s%s%s)\n",
                     v.valid ? "valid" : "INVALID", v.minStaticClearance, v.minDynamicClearance, v.minDynamicClearanceTime,
                     v.minDynamicClearanceObstacle.empty() ? "" : ", obstacle ", v.minDynamicClearanceObstacle.c_str());
         for (const std::string &msg : v.violations)
             std::printf("  violation: %s\n", msg.c_str());
+        }
+    }
+
+    bool verifyStep(const Scenario &scenario, const Plan &plan, const VerifierOptions &options)
+    {
+        const VerificationReport v = verifyPlan(scenario, plan, options);
+        printVerification(v);
         return v.valid;
+    }
+
+    void requireValidPlan(const Scenario &scenario, const Plan &plan, const VerifierOptions &options, const std::string &source)
+    {
+        const VerificationReport v = verifyPlan(scenario, plan, options);
+        printVerification(v);
+        if (!v.valid)
+            throw InvalidPlan(source + ": the verifier rejects the plan (" + std::to_string(v.violations.size()) +
+                          (v.violations.size() == 1 ? " violation" : " violations") + "), first: " + v.violations.front());
     }
 
     ctl::ExecutionReport executeStep(const std::shared_ptr<const Scenario> &scenario, const Plan &plan,
@@ -71,6 +90,9 @@ namespace aatsipp_cli
                             c.kind == ctl::CollisionKind::Dynamic ? "obstacle" : "static", c.obstacleId.c_str(), c.startTime,
                             c.endTime, c.depth, c.deepestTime);
         }
+        if (r.samplesCapped)
+            std::printf("samples:     %zu, every %g s: the plan is longer than --max-samples %zu at --sample-step %g s\n",
+                        r.samples.size(), r.sampleStep, integrator.maxSamples, integrator.sampleStep);
         std::printf("success:     %s\n", r.success ? "yes (collision-free)" : "no");
         return r;
     }
@@ -89,25 +111,67 @@ namespace aatsipp_cli
 
     void writeText(const std::string &path, const std::string &text)
     {
-        const std::string temporary = path + ".tmp";
-        {
-            std::ofstream out(temporary, std::ios::binary);
-            if (!out || !(out << text) || !out.flush())
-            {
-                std::error_code ignored;
-                std::filesystem::remove(temporary, ignored);
-                throw std::runtime_error("cannot write " + path);
-            }
-        }
-        std::error_code error;
-        std::filesystem::rename(temporary, path, error);
-        if (error)
+        io::writeFileAtomically(path, text);
+        std::printf("wrote %s\n", path.c_str());
+    }
+
+    namespace
+    {
+        std::string fileKey(const std::string &path)
         {
             std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw std::runtime_error("cannot write " + path + ": " + error.message());
+            const std::filesystem::path absolute = std::filesystem::absolute(path, ignored);
+            const std::filesystem::path resolved = std::filesystem::weakly_canonical(absolute, ignored);
+            return (resolved.empty() ? absolute : resolved).lexically_normal().string();
         }
-        std::printf("wrote %s\n", path.c_str());
+
+        bool isDevice(const std::string &path)
+        {
+            std::error_code ignored;
+            const std::filesystem::file_status s = std::filesystem::status(path, ignored);
+            return std::filesystem::exists(s) && !std::filesystem::is_regular_file(s) && !std::filesystem::is_directory(s);
+        }
+    }
+
+    void requireDistinctFiles(const std::vector<NamedFile> &inputs, const std::vector<NamedFile> &outputs)
+    {
+        for (std::size_t k = 0; k < outputs.size(); ++k)
+        {
+            const NamedFile &out = outputs[k];
+            if (out.path.empty() || isDevice(out.path))
+                continue;
+            const std::string key = fileKey(out.path);
+            for (const NamedFile &in : inputs)
+                if (!in.path.empty() && fileKey(in.path) == key)
+                    throw std::invalid_argument(out.option + " " + out.path + " is the input " + in.option + " " + in.path +
+                                                ": an output never replaces an input");
+            for (std::size_t m = 0; m < k; ++m)
+                if (!outputs[m].path.empty() && fileKey(outputs[m].path) == key)
+                    throw std::invalid_argument(out.option + " " + out.path + " and " + outputs[m].option + " " +
+                                                outputs[m].path + " are one file: give each output a path of its own");
+        }
+    }
+
+    void removeEarlierOutputs(const std::string &folder, const std::vector<std::string> &names, const std::string &pattern)
+    {
+        namespace fs = std::filesystem;
+        std::error_code error;
+        if (folder.empty() || !fs::is_directory(folder, error))
+            return;
+        std::vector<fs::path> earlier;
+        for (const std::string &name : names)
+            if (fs::is_regular_file(fs::path(folder) / name, error))
+                earlier.push_back(fs::path(folder) / name);
+        if (!pattern.empty())
+        {
+            const std::regex re(pattern);
+            for (const fs::directory_entry &e : fs::directory_iterator(folder, error))
+                if (e.is_regular_file(error) && std::regex_match(e.path().filename().string(), re))
+                    earlier.push_back(e.path());
+        }
+        for (const fs::path &p : earlier)
+            if (!fs::remove(p, error) && error)
+                throw io::WriteError(p.string(), "cannot remove the earlier run's file: " + error.message());
     }
 
     void writePlan(const std::string &path, const PlanOutcome &outcome)

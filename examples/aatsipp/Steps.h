@@ -5,7 +5,9 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "Options.h"
 #include "control/ExecutionReport.h"
 #include "control/IntegratorParams.h"
 #include "control/TrackerParams.h"
@@ -24,7 +26,18 @@ namespace aatsipp_cli
     bool verifyStep(const ompl_aatsipp::Scenario &scenario, const ompl_aatsipp::Plan &plan,
                     const ompl_aatsipp::VerifierOptions &options);
 
-    /** Executes a plan with the controller among the scenario's obstacles; prints the report. */
+    /**
+     * verifyStep(), then throws InvalidPlan with the verifier's first violation when the plan is
+     * rejected: what execute, render and run do before they execute, draw or write a plan.
+     */
+    void requireValidPlan(const ompl_aatsipp::Scenario &scenario, const ompl_aatsipp::Plan &plan,
+                          const ompl_aatsipp::VerifierOptions &options, const std::string &source);
+
+    /**
+     * Executes a plan with the controller among the scenario's obstacles; prints the report. The
+     * plan is expected to have passed requireValidPlan(): the workspace takes space outside the
+     * grid for free, and only the verifier holds the plan to the scenario's start and limits.
+     */
     ompl_aatsipp::control::ExecutionReport executeStep(const std::shared_ptr<const ompl_aatsipp::Scenario> &scenario,
                                                        const ompl_aatsipp::Plan &plan,
                                                        const ompl_aatsipp::control::TrackerParams &tracker,
@@ -33,8 +46,22 @@ namespace aatsipp_cli
     /** What a plan file records of the outcome. */
     ompl_aatsipp::io::PlanMetadata planMetadata(const ompl_aatsipp::PlanOutcome &outcome);
 
-    /** Writes `text` to `path` through a temporary file renamed over it; prints "wrote PATH". Throws when it cannot. */
+    /** io::writeFileAtomically(), then prints "wrote PATH"; io::WriteError naming the file when it cannot. */
     void writeText(const std::string &path, const std::string &text);
+    /**
+     * Throws std::invalid_argument when an output is also an input, or two outputs are one file
+     * (compared after resolving links and "..", so a/../b and b are one); devices such as
+     * /dev/null may be named more than once.
+     */
+    void requireDistinctFiles(const std::vector<NamedFile> &inputs, const std::vector<NamedFile> &outputs);
+
+    /**
+     * Removes from `folder` the files an earlier run of the same subcommand wrote there: those
+     * named `names`, and those whose name matches `pattern` (an ECMAScript regex, empty for none),
+     * so that the folder never mixes two runs. Other files are left alone.
+     */
+    void removeEarlierOutputs(const std::string &folder, const std::vector<std::string> &names, const std::string &pattern = "");
+
     /** The plan file (writeText()). */
     void writePlan(const std::string &path, const ompl_aatsipp::PlanOutcome &outcome);
     /** The execution report as CSV and as JSON, each skipped when its path is empty (writeText()). */

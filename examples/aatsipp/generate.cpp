@@ -6,6 +6,8 @@
 #include <string>
 
 #include "Commands.h"
+#include "Options.h"
+#include "Steps.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
 #include "ompl_aatsipp/io/AASippM.h"
 #include "ompl_aatsipp/io/AASippMPrioritized.h"
@@ -29,6 +31,8 @@ namespace aatsipp_cli
 
             int run()
             {
+                requireDistinctFiles({{"--map", map}}, {{"--output", output + "/task_000.json"}, {"--output", output + "/task_000.xml"}});
+                removeEarlierOutputs(output, {}, "task_[0-9]{3,}\\.(json|xml)");
                 const std::string ext = std::filesystem::path(map).extension().string();
                 const Grid grid = ext == ".map" ? io::readMovingAiMap(map) : io::readAASippMMap(map);
                 options.obstacleOrder = io::prioritizationOrder(order);
@@ -86,9 +90,9 @@ namespace aatsipp_cli
                         "the obstacles depend on it")
             ->capture_default_str()
             ->check(CLI::IsMember(io::prioritizationNames()));
-        cmd->add_option("--time-limit", gen.timeLimit, "s, wall time for planning the obstacles")
+        cmd->add_option("--time-limit", gen.timeLimit, "s, wall time for planning the obstacles (inf for none)")
             ->capture_default_str()
-            ->check(CLI::PositiveNumber);
+            ->check(timeLimitSeconds());
         cmd->add_option("--output", c->output, "folder for task_NNN.json scenarios")->required();
         cmd->add_flag("--xml", c->xml, "also write each task as an AA-SIPP-m all-in-one task_NNN.xml");
         return {cmd, [c] { return c->run(); }};

@@ -10,6 +10,8 @@
 #include <ompl/util/Console.h>
 
 #include "Commands.h"
+#include "ExitCodes.h"
+#include "ompl_aatsipp/io/WriteFile.h"
 #include "ompl_aatsipp/Version.h"
 
 int main(int argc, char **argv)
@@ -23,17 +25,35 @@ int main(int argc, char **argv)
     const std::vector<Command> commands = {addPlanCommand(app),     addVerifyCommand(app),      addExecuteCommand(app),
                                            addRunCommand(app),      addGenerateCommand(app),    addPrioritizedCommand(app),
                                            addRenderCommand(app)};
-    CLI11_PARSE(app, argc, argv);
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        // --help is a ParseError that exits with 0.
+        return app.exit(e) == 0 ? kSuccess : kBadInput;
+    }
     try
     {
         for (const Command &c : commands)
             if (*c.app)
                 return c.run();
     }
+    catch (const InvalidPlan &e)
+    {
+        std::fprintf(stderr, "aatsipp: error: %s\n", e.what());
+        return kInvalidPlan;
+    }
+    catch (const ompl_aatsipp::io::WriteError &e)
+    {
+        std::fprintf(stderr, "aatsipp: error: %s\n", e.what());
+        return kIoError;
+    }
     catch (const std::exception &e)
     {
         std::fprintf(stderr, "aatsipp: error: %s\n", e.what());
-        return 2;
+        return kBadInput;
     }
-    return 0;
+    return kSuccess;
 }

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "Commands.h"
+#include "ExitCodes.h"
 #include "Options.h"
 #include "Steps.h"
 
@@ -20,14 +21,15 @@ namespace aatsipp_cli
 
             int run() const
             {
+                requireDistinctFiles(input.files(), {{"-o", output}});
                 auto scenario = std::make_shared<const Scenario>(loadInput(input));
                 const PlanOutcome o = planStep(scenario, planning.request());
                 if (!o.plan)
-                    return 1;
-                verifyStep(*scenario, *o.plan, verifierOptionsFor(o));
+                    return kNoPlan;
+                requireValidPlan(*scenario, *o.plan, verifierOptionsFor(o), "the planned plan");
                 if (!output.empty())
                     writePlan(output, o);
-                return 0;
+                return kSuccess;
             }
         };
     }

@@ -49,9 +49,6 @@ namespace aatsipp_cli
 
             PrioritizedOptions options(const io::AASippMInstance &inst) const
             {
-                if (timeLimit && (std::isnan(*timeLimit) || *timeLimit == 0.0))
-                    throw std::invalid_argument("--time-limit " + std::to_string(*timeLimit) +
-                                                ": give a positive number of seconds, or a negative one for none");
                 if (startSafeInterval && !(*startSafeInterval >= 0.0 && std::isfinite(*startSafeInterval)))
                     throw std::invalid_argument("--start-safe-interval " + std::to_string(*startSafeInterval) +
                                                 ": give a finite number of seconds >= 0");
@@ -81,6 +78,8 @@ namespace aatsipp_cli
             /** Plans every agent; 0 when all have a plan. */
             int run() const
             {
+                requireDistinctFiles(input.files(), {{"--log", log}});
+                removeEarlierOutputs(outDir, {}, "agent_[0-9]{3,}(\\.plan)?\\.json");
                 const io::AASippMInstance inst = readInstance();
                 const PrioritizedOptions opt = options(inst);
                 const std::vector<RobotTask> tasks = io::robotTasks(inst);
@@ -173,7 +172,8 @@ namespace aatsipp_cli
             ->check(CLI::IsMember(io::reschedulingNames()));
         cmd->add_option("--seed", c->seed, "seed of the random orders")->capture_default_str();
         cmd->add_option("--max-tries", c->maxTries, "orders tried at most")->capture_default_str()->check(CLI::PositiveNumber);
-        cmd->add_option("--time-limit", c->timeLimit, "s for the whole query, negative for none; default: the instance's <timelimit>");
+        cmd->add_option("--time-limit", c->timeLimit, "s for the whole query (inf for none); default: the instance's <timelimit>")
+            ->check(timeLimitSeconds());
         cmd->add_option("--start-safe-interval", c->startSafeInterval,
                         "s: start cells of agents not yet planned are reserved during [0, this]; default: the instance's");
         cmd->add_option("--any-angle", c->settings.anyAngle, "any-angle shortcuts (0 = SIPP); default: the instance's");

@@ -3,8 +3,10 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "Commands.h"
+#include "ExitCodes.h"
 #include "Options.h"
 #include "Steps.h"
 #include "ompl_aatsipp/io/PlanJson.h"
@@ -29,12 +31,32 @@ namespace aatsipp_cli
 
             int run() const
             {
+                std::vector<NamedFile> inputs = input.files();
+                inputs.push_back({"--plan", plan});
+                const std::vector<std::string> names = {"animation.html", "path.svg", "tracking.svg"};
+                std::vector<NamedFile> outputs;
+                for (const std::string &name : names)
+                    outputs.push_back({"--output", output + "/" + name});
+                requireDistinctFiles(inputs, outputs);
+                tracking.validate();
+                removeEarlierOutputs(output, names);
                 auto scenario = std::make_shared<const Scenario>(loadInput(input));
                 std::optional<Plan> p;
                 if (!plan.empty())
+                {
                     p = io::readPlanJson(plan).plan;
+                    VerifierOptions timing;
+                    timing.acceleration = planning.acceleration.value_or(0.0);
+                    timing.instantaneousTurns = planning.planForTurns == false;
+                    requireValidPlan(*scenario, *p, timing, plan);
+                }
                 else
-                    p = planStep(scenario, planning.request()).plan;
+                {
+                    const PlanOutcome o = planStep(scenario, planning.request());
+                    p = o.plan;
+                    if (p)
+                        requireValidPlan(*scenario, *p, verifierOptionsFor(o), "the planned plan");
+                }
                 std::optional<control::ExecutionReport> r;
                 if (p && !noExecute)
                     r = executeStep(scenario, *p, tracking.trackerParams(), tracking.integrator);
@@ -45,7 +67,7 @@ namespace aatsipp_cli
                 writeText(output + "/path.svg", render::pathFigureSvg(*scenario, planned, executed));
                 if (r)
                     writeText(output + "/tracking.svg", render::trackingFigureSvg(*r, trackingFigure));
-                return p ? 0 : 1;
+                return !p ? kNoPlan : r && !r->success ? kCollision : kSuccess;
             }
         };
     }
@@ -58,7 +80,9 @@ namespace aatsipp_cli
         addInput(cmd, c->input);
         addPlanning(cmd, c->planning);
         addTracking(cmd, c->tracking);
-        cmd->add_option("--plan", c->plan, "plan file (.json) to draw; default: plan the scenario");
+        cmd->add_option("--plan", c->plan,
+                        "plan file (.json) to draw, refused unless it passes verify (its timing: --acceleration, --plan-for-turns 0 "
+                        "for instantaneous turns); default: plan the scenario");
         cmd->add_flag("--no-execute", c->noExecute, "draw the plan only, without executing it");
         cmd->add_option("--from", c->trackingFigure.from, "tracking figure: start of the time window, s");
         cmd->add_option("--to", c->trackingFigure.to, "tracking figure: end of the time window, s");

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "ExitCodes.h"
 #include "Options.h"
 #include "RunOnline.h"
 #include "Steps.h"
@@ -94,7 +95,7 @@ namespace aatsipp_cli
                 if (!o.plan)
                     return result;
                 result.arrival = o.plan->cost();
-                verifyStep(*scenario, *o.plan, verifierOptionsFor(o));
+                requireValidPlan(*scenario, *o.plan, verifierOptionsFor(o), std::string("the ") + shortName(pairing) + " plan");
                 result.report = executeStep(scenario, *o.plan, tracker, tracking.integrator);
                 if (!folder.empty())
                 {
@@ -105,17 +106,34 @@ namespace aatsipp_cli
                 return result;
             }
 
+            /** Refuses an output folder whose files would replace an input, and removes an earlier run's files from it. */
+            void prepareOutput() const
+            {
+                if (output.empty())
+                    return;
+                const std::vector<std::string> names = {"plan.json", "execution.csv", "execution.json"};
+                std::vector<NamedFile> outputs;
+                for (const std::string &folder : {output, output + "/paper"})
+                    for (const std::string &name : names)
+                        outputs.push_back({"--output", folder + "/" + name});
+                requireDistinctFiles(input.files(), outputs);
+                removeEarlierOutputs(output, names);
+                removeEarlierOutputs(output + "/paper", names);
+            }
+
             int run() const
             {
                 check();
                 online.check(*cmd);
+                tracking.validate();
+                prepareOutput();
                 auto scenario = std::make_shared<const Scenario>(loadInput(input));
                 std::printf("scenario:    %s, %dx%d grid, %zu dynamic obstacles\n", scenario->name.c_str(), scenario->grid.width(),
                             scenario->grid.height(), scenario->obstacles.size());
                 if (online.online)
                     return runOnline(scenario, online, planning, tracking, output);
                 if (!compare)
-                    return runPairing(scenario, paper ? Pairing::Paper : Pairing::TrackingAware, output).arrival ? 0 : 1;
+                    return exitCode({runPairing(scenario, paper ? Pairing::Paper : Pairing::TrackingAware, output)});
 
                 std::vector<PairingResult> results;
                 for (const Pairing p : {Pairing::TrackingAware, Pairing::Paper})
@@ -125,8 +143,17 @@ namespace aatsipp_cli
                     results.push_back(runPairing(scenario, p, folder));
                 }
                 printComparison(results);
-                return std::all_of(results.begin(), results.end(), [](const PairingResult &r) { return r.arrival.has_value(); }) ? 0
-                                                                                                                                  : 1;
+                return exitCode(results);
+            }
+
+            // kNoPlan when a pairing found no plan, else kCollision when an execution collided.
+            static int exitCode(const std::vector<PairingResult> &results)
+            {
+                if (!std::all_of(results.begin(), results.end(), [](const PairingResult &r) { return r.arrival.has_value(); }))
+                    return kNoPlan;
+                if (!std::all_of(results.begin(), results.end(), [](const PairingResult &r) { return r.report->success; }))
+                    return kCollision;
+                return kSuccess;
             }
 
             // One line per pairing: arrival, contacts with obstacles, and the largest speed and

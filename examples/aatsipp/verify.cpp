@@ -3,6 +3,7 @@
 #include <string>
 
 #include "Commands.h"
+#include "ExitCodes.h"
 #include "Options.h"
 #include "Steps.h"
 #include "ompl_aatsipp/io/PlanJson.h"
@@ -22,7 +23,7 @@ namespace aatsipp_cli
             int run() const
             {
                 const Scenario scenario = loadInput(input);
-                return verifyStep(scenario, io::readPlanJson(plan).plan, verifier) ? 0 : 1;
+                return verifyStep(scenario, io::readPlanJson(plan).plan, verifier) ? kSuccess : kInvalidPlan;
             }
         };
     }
@@ -34,8 +35,7 @@ namespace aatsipp_cli
         addInput(cmd, c->input);
         cmd->add_option("--plan", c->plan, "plan file (.json)")->required();
         cmd->add_option("--inflate", c->verifier.inflate, "clearance to demand beyond contact, m");
-        cmd->add_flag("--instantaneous-turns", c->verifier.instantaneousTurns, "accept turns that take no time (AA-SIPP plans)");
-        cmd->add_option("--acceleration", c->verifier.acceleration, "the plan's acceleration-aware timing, m/s^2 (0 = uniform)");
+        addPlanTiming(cmd, c->verifier);
         return {cmd, [c] { return c->run(); }};
     }
 }

@@ -3,6 +3,7 @@
 add_library(ompl_aatsipp_io
   src/FormatError.cpp
   src/Text.cpp
+  src/WriteFile.cpp
   src/XmlDocument.cpp
   src/AASippMMap.cpp
   src/AASippMSections.cpp

@@ -16,7 +16,7 @@ if(TARGET aatsipp)
     COMMAND aatsipp prioritized --map ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/map_example.xml
       --task ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/task_example.xml --config ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/config_example.xml
       --obstacles ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/obstacles_example.xml --order longest_first --rescheduling rules
-      --time-limit -1 --concurrent-robots 2 --robots-ahead 3)
+      --time-limit inf --concurrent-robots 2 --robots-ahead 3)
   set_tests_properties(cli_prioritized_split_instance_and_overrides PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "7 of 7 agents planned")
   # A scenario file is not a multi-agent instance: refused by name.
@@ -24,10 +24,29 @@ if(TARGET aatsipp)
     COMMAND aatsipp prioritized ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json)
   set_tests_properties(cli_prioritized_refuses_a_scenario_file PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "aatsipp: error: prioritized planning reads AA-SIPP-m instances \\(.xml\\), got [^\n]*warehouse-demo.json")
-  add_test(NAME cli_prioritized_refuses_a_zero_time_limit
-    COMMAND aatsipp prioritized ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/all_in_one_example.xml --time-limit 0)
-  set_tests_properties(cli_prioritized_refuses_a_zero_time_limit PROPERTIES LABELS cli
-    PASS_REGULAR_EXPRESSION "aatsipp: error: --time-limit 0.000000: give a positive number of seconds, or a negative one for none")
+  # Every --time-limit: any positive number of seconds up to inf holds as given (1e10 s is
+  # past what OMPL's clock arithmetic adds without overflow); zero, negative and NaN are
+  # refused by every subcommand with the same message.
+  foreach(limit 1e10 1e18 inf)
+    string(MAKE_C_IDENTIFIER "${limit}" name)
+    add_test(NAME cli_plan_solves_under_time_limit_${name}
+      COMMAND aatsipp plan ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --time-limit ${limit})
+    set_tests_properties(cli_plan_solves_under_time_limit_${name} PROPERTIES LABELS cli
+      PASS_REGULAR_EXPRESSION "status: +Exact solution")
+  endforeach()
+  foreach(limit 0 -1 nan)
+    string(MAKE_C_IDENTIFIER "${limit}" name)
+    foreach(command "plan;${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json"
+                    "run;${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json"
+                    "render;${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json;--output;${CMAKE_CURRENT_BINARY_DIR}/refused"
+                    "prioritized;${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/all_in_one_example.xml"
+                    "generate;--map;${OMPL_AATSIPP_DATA_DIR}/warehouse-70x46.xml;--output;${CMAKE_CURRENT_BINARY_DIR}/refused")
+      list(GET command 0 sub)
+      add_test(NAME cli_${sub}_refuses_time_limit_${name} COMMAND aatsipp ${command} --time-limit ${limit})
+      set_tests_properties(cli_${sub}_refuses_time_limit_${name} PROPERTIES LABELS cli
+        PASS_REGULAR_EXPRESSION "--time-limit: ${limit} is not a positive number of seconds \\(inf for no limit\\)")
+    endforeach()
+  endforeach()
   # An agent that does not fit at its start: named with its file, before anything is planned.
   add_test(NAME cli_prioritized_names_an_agent_that_does_not_fit
     COMMAND aatsipp prioritized ${PROJECT_SOURCE_DIR}/tests/bad_inputs/aasippm/agent_too_big.xml)
@@ -128,4 +147,66 @@ if(TARGET aatsipp)
   add_test(NAME cli_version_prints_the_library_version COMMAND aatsipp --version)
   set_tests_properties(cli_version_prints_the_library_version PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "^aatsipp ${version_re} \\(OMPL [0-9]+\\.[0-9]+\\.[0-9]+\\)\n$")
+endif()
+
+# Exit codes (docs/command-line.md) with the message that explains them: a wrapper prints the
+# code after the command's own output.
+if(TARGET aatsipp)
+  function(aatsipp_exit_test name code pattern)
+    add_test(NAME ${name} COMMAND sh -c "\"$0\" \"$@\"; echo \"exit code $?\"" $<TARGET_FILE:aatsipp> ${ARGN})
+    set_tests_properties(${name} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "${pattern}.*exit code ${code}\n")
+  endfunction()
+  set(demo ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json)
+  set(plans ${CMAKE_CURRENT_SOURCE_DIR}/plans)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/exit_codes)
+  file(MAKE_DIRECTORY ${out})
+
+  # execute and render check the plan against the scenario first: a rejected plan is refused
+  # with the verifier's message and code 4, never executed or drawn.
+  foreach(plan outside_the_grid starts_at_minus_5_s far_waypoint)
+    aatsipp_exit_test(cli_execute_refuses_plan_${plan} 4
+      "aatsipp: error: [^\n]*${plan}.plan.json: the verifier rejects the plan \\([0-9]+ violations?\\), first: "
+      execute ${demo} --plan ${plans}/${plan}.plan.json)
+    aatsipp_exit_test(cli_render_refuses_plan_${plan} 4 "the verifier rejects the plan"
+      render ${demo} --plan ${plans}/${plan}.plan.json --output ${out}/render_${plan})
+  endforeach()
+  aatsipp_exit_test(cli_verify_rejects_with_code_4 4 "verified: +INVALID" verify ${demo} --plan ${plans}/outside_the_grid.plan.json)
+
+  # A valid plan executed and its report written; then the write errors: /dev/full, a folder
+  # that does not exist, one path for two outputs, an output that is the input.
+  add_test(NAME cli_exit_codes_plan_the_demo COMMAND aatsipp plan ${demo} -o ${out}/demo.plan.json)
+  set_tests_properties(cli_exit_codes_plan_the_demo PROPERTIES LABELS cli FIXTURES_SETUP demo_plan)
+  # The demo planned as the paper plans it grazes the obstacles when executed: a collision is code 3.
+  aatsipp_exit_test(cli_execute_collision_exits_3 3 "verified: +valid.*success: +no.*wrote [^\n]*demo.csv"
+    execute ${demo} --plan ${out}/demo.plan.json --csv ${out}/demo.csv)
+  aatsipp_exit_test(cli_execute_reports_a_full_disk 5 "aatsipp: error: /dev/full: cannot write file: No space left on device"
+    execute ${demo} --plan ${out}/demo.plan.json --csv /dev/full)
+  aatsipp_exit_test(cli_execute_reports_an_unwritable_folder 5
+    "aatsipp: error: [^\n]*no-such-folder/r.json: cannot write file: cannot create a temporary file in [^\n]*no-such-folder: No such file or directory"
+    execute ${demo} --plan ${out}/demo.plan.json --json ${out}/no-such-folder/r.json)
+  aatsipp_exit_test(cli_execute_refuses_one_path_for_csv_and_json 2
+    "aatsipp: error: --json [^\n]*same.out and --csv [^\n]*same.out are one file: give each output a path of its own"
+    execute ${demo} --plan ${out}/demo.plan.json --csv ${out}/same.out --json ${out}/same.out)
+  file(COPY ${demo} DESTINATION ${out}/input)
+  aatsipp_exit_test(cli_plan_refuses_to_overwrite_its_input 2
+    "aatsipp: error: -o [^\n]*warehouse-demo.json is the input scenario [^\n]*warehouse-demo.json: an output never replaces an input"
+    plan ${out}/input/warehouse-demo.json -o ${out}/input/../input/warehouse-demo.json)
+  aatsipp_exit_test(cli_plan_reports_a_full_disk 5 "/dev/full: cannot write file: No space left on device" plan ${demo} -o /dev/full)
+  foreach(t cli_execute_collision_exits_3 cli_execute_reports_a_full_disk cli_execute_reports_an_unwritable_folder
+            cli_execute_refuses_one_path_for_csv_and_json)
+    set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED demo_plan)
+  endforeach()
+
+  # run follows execute: a collision is code 3.
+  aatsipp_exit_test(cli_run_collision_exits_3 3 "success: +no" run ${demo} --paper)
+  # --step beyond the sample spacing is refused, not cut to it.
+  aatsipp_exit_test(cli_execute_refuses_step_100 2
+    "aatsipp: error: IntegratorParams.step must be at most sampleStep = 0.01 \\(each step ends by the next sample\\), got 100"
+    run ${demo} --step 100)
+  # A run folder holds one run: an earlier run's report is removed before the new run starts,
+  # also when the new run then fails; files the run does not write stay.
+  add_test(NAME cli_run_folder_holds_one_run
+    COMMAND sh -c "mkdir -p \"$1\" && echo stale > \"$1/execution.csv\" && echo mine > \"$1/notes.txt\" && \"$0\" run \"$2\" --output \"$1\"; test ! -e \"$1/execution.csv\" && test -e \"$1/notes.txt\" && echo folder clean"
+      $<TARGET_FILE:aatsipp> ${out}/run_folder ${out}/no-such-scenario.json)
+  set_tests_properties(cli_run_folder_holds_one_run PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "folder clean")
 endif()

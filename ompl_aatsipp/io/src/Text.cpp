@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "ompl_aatsipp/io/FormatError.h"
+#include "ompl_aatsipp/io/WriteFile.h"
 
 namespace ompl_aatsipp::io::detail
 {
@@ -65,14 +66,7 @@ namespace ompl_aatsipp::io::detail
         return text;
     }
 
-    void writeFile(const std::string &path, const std::string &text)
-    {
-        std::ofstream out(path, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out)
-            throw FormatError(path, "", "cannot write file");
-    }
+    void writeFile(const std::string &path, const std::string &text) { writeFileAtomically(path, text); }
 
     std::string_view trim(std::string_view s)
     {

@@ -22,7 +22,7 @@ namespace ompl_aatsipp::io::detail
     std::string readFile(const std::string &path);
     /** The text without a leading UTF-8 byte-order mark; FormatError naming `path` for a UTF-16 or UTF-32 one. */
     std::string withoutByteOrderMark(std::string text, const std::string &path);
-    /** Replaces the file; FormatError "cannot write file" on failure. */
+    /** writeFileAtomically(). */
     void writeFile(const std::string &path, const std::string &text);
 
     std::string_view trim(std::string_view s);
