@@ -17,8 +17,8 @@ namespace ompl_aatsipp::control
     {
         IntegrationMethod method = IntegrationMethod::RungeKutta4;
         /// s, largest RK4 step (each piece between samples and reference breakpoints is split into equal
-        /// steps no longer than this); the first trial step of DormandPrince5; finite, > 0, at most
-        /// sampleStep (a longer step would be cut to the sample spacing).
+        /// steps no longer than this, so a step beyond sampleStep acts as sampleStep); the first
+        /// trial step of DormandPrince5; finite, > 0.
         /// The default changes RMSE by < 1e-6 m when halved (docs/controller.md).
         double step = 0.005;
         double absTolerance = 1e-10;  ///< absolute error tolerance of DormandPrince5 (m, m/s, rad); finite, > 0

@@ -147,7 +147,7 @@ namespace ompl_aatsipp
         /**
          * @brief Throws ScenarioError naming the first inconsistent field: sizes, speeds and radii
          * positive and finite, start/goal inside the grid and free, the robot fitting its cells,
-         * obstacle trajectories starting at t = 0 with non-decreasing finite times, starting free of walls and apart, non-empty ids unique.
+         * obstacle trajectories starting at t = 0 with non-decreasing finite times, starting free of walls.
          */
         void validate() const;
     };

@@ -12,9 +12,6 @@ namespace ompl_aatsipp::control
         detail::requireAbove("IntegratorParams.absTolerance", absTolerance, 0.0);
         detail::requireAtLeast("IntegratorParams.relTolerance", relTolerance, 0.0);
         detail::requireAbove("IntegratorParams.sampleStep", sampleStep, 0.0);
-        if (method == IntegrationMethod::RungeKutta4 && step > sampleStep)
-            detail::fail("IntegratorParams.step", "at most sampleStep = " + detail::formatNumber(sampleStep) +
-                                                      " (each step ends by the next sample)", step);
         if (maxSamples < 1)
             detail::fail("IntegratorParams.maxSamples", ">= 1", static_cast<double>(maxSamples));
         detail::requireAtLeast("IntegratorParams.maxSteps", maxSteps, 1.0);

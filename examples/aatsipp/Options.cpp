@@ -1,6 +1,7 @@
 #include "Options.h"
 
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 #include "ompl_aatsipp/io/LoadScenario.h"
@@ -115,6 +116,19 @@ namespace aatsipp_cli
         if (paperVx)
             p.infeasiblePolicy = ctl::InfeasibleSegmentPolicy::PaperMaxVelocity;
         return p;
+    }
+
+    void TrackingOptions::validate() const
+    {
+        trackerParams().validate();
+        integrator.validate();
+        if (integrator.method == ctl::IntegrationMethod::RungeKutta4 && integrator.step > integrator.sampleStep)
+        {
+            std::ostringstream message;
+            message << "--step " << integrator.step << " is longer than --sample-step " << integrator.sampleStep
+                    << ": each RK4 step ends by the next sample; give --step <= --sample-step";
+            throw std::invalid_argument(message.str());
+        }
     }
 
     void addTracking(CLI::App *cmd, TrackingOptions &t)

@@ -86,12 +86,11 @@ namespace aatsipp_cli
 
         /** The tracker's parameters with --paper-vx applied. */
         ompl_aatsipp::control::TrackerParams trackerParams() const;
-        /** Throws std::invalid_argument for a value out of range (as the Tracker would), before any work. */
-        void validate() const
-        {
-            trackerParams().validate();
-            integrator.validate();
-        }
+        /**
+         * Throws std::invalid_argument for a value out of range (as the Tracker would), and for a
+         * --step longer than --sample-step (the Tracker would cut it to the sample spacing), before any work.
+         */
+        void validate() const;
     };
 
     void addTracking(CLI::App *cmd, TrackingOptions &t);

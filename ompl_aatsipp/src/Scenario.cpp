@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
-#include <unordered_map>
 
 #include "ompl_aatsipp/detail/Geometry.h"
 
@@ -74,21 +73,6 @@ namespace ompl_aatsipp
         std::string nameOf(const std::vector<DynamicObstacle> &obstacles, std::size_t i)
         {
             return "obstacle " + (obstacles[i].id.empty() ? std::to_string(i) : "'" + obstacles[i].id + "'");
-        }
-
-        // An id names one obstacle in messages, reports and plans; an empty id is named by its index.
-        void requireUniqueIds(const std::vector<DynamicObstacle> &obstacles)
-        {
-            std::unordered_map<std::string, std::size_t> first;
-            for (std::size_t i = 0; i < obstacles.size(); ++i)
-            {
-                if (obstacles[i].id.empty())
-                    continue;
-                const auto [it, inserted] = first.emplace(obstacles[i].id, i);
-                if (!inserted)
-                    throw ScenarioError("obstacles " + std::to_string(it->second) + " and " + std::to_string(i) +
-                                        " have the same id '" + obstacles[i].id + "'");
-            }
         }
 
         // Two bodies cannot share space: obstacles must be apart (touching is fine) at t = 0.
@@ -278,7 +262,6 @@ namespace ompl_aatsipp
                 throw ScenarioError(name + " starts inside a blocked cell or the grid border at (" + str(w0.x) + ", " +
                                     str(w0.y) + ") m");
         }
-        requireUniqueIds(obstacles);
         requireApartAtStart(obstacles);
     }
 

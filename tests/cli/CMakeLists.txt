@@ -201,7 +201,7 @@ if(TARGET aatsipp)
   aatsipp_exit_test(cli_run_collision_exits_3 3 "success: +no" run ${demo} --paper)
   # --step beyond the sample spacing is refused, not cut to it.
   aatsipp_exit_test(cli_execute_refuses_step_100 2
-    "aatsipp: error: IntegratorParams.step must be at most sampleStep = 0.01 \\(each step ends by the next sample\\), got 100"
+    "aatsipp: error: --step 100[^\n]* is longer than --sample-step 0.01[^\n]*: each RK4 step ends by the next sample; give --step <= --sample-step"
     run ${demo} --step 100)
   # A run folder holds one run: an earlier run's report is removed before the new run starts,
   # also when the new run then fails; files the run does not write stay.

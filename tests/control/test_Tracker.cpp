@@ -351,18 +351,3 @@ TEST(Tracker, AWaypointFarAwayEndsTheCollisionCheck)
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
     EXPECT_TRUE(report.collision.has_value());
 }
-
-TEST(Tracker, AStepLongerThanTheSampleSpacingIsRefused)
-{
-    IntegratorParams p;
-    p.step = 100.0;
-    try
-    {
-        p.validate();
-        ADD_FAILURE() << "step 100 accepted";
-    }
-    catch (const std::invalid_argument &e)
-    {
-        EXPECT_STREQ(e.what(), "IntegratorParams.step must be at most sampleStep = 0.01 (each step ends by the next sample), got 100");
-    }
-}

@@ -1,5 +1,8 @@
 #include "ompl_aatsipp/io/LoadScenario.h"
 
+#include <string>
+#include <unordered_map>
+
 #include "AASippMParts.h"
 #include "Text.h"
 #include "XmlDocument.h"
@@ -46,9 +49,28 @@ namespace ompl_aatsipp::io
         }
     }
 
+    namespace
+    {
+        // An id names one obstacle in messages, reports and plans; an empty id is named by its index.
+        void requireUniqueObstacleIds(const Scenario &s, const std::string &path)
+        {
+            std::unordered_map<std::string, std::size_t> first;
+            for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+            {
+                if (s.obstacles[i].id.empty())
+                    continue;
+                const auto [it, inserted] = first.emplace(s.obstacles[i].id, i);
+                if (!inserted)
+                    throw FormatError(path, "", "obstacles " + std::to_string(it->second) + " and " + std::to_string(i) +
+                                                    " have the same id '" + s.obstacles[i].id + "'");
+            }
+        }
+    }
+
     Scenario loadScenario(const std::string &path, const LoadOptions &options)
     {
         Scenario s = read(path, options);
+        requireUniqueObstacleIds(s, path);
         try
         {
             s.validate();
