@@ -29,6 +29,7 @@ namespace ompl_aatsipp::control
         // The executed command carries the feedback on integration-level errors (~1e-9 m times
         // gains ~20), so it is held to the limits with a slack that tolerates that noise.
         constexpr double kExecutedLimitSlack = 1e-6;
+        constexpr double kMaxSamples = 1e8;
 
         // How many equal pieces of at most `step` cover `length`; the tolerance keeps 0.3 / 0.1
         // at 3 pieces instead of 4.
@@ -146,6 +147,13 @@ namespace ompl_aatsipp::control
                 double duration = integrator_.settleTime;
                 for (std::size_t i = 0; i + 1 < plan_.size(); ++i)
                     duration += std::max(0.0, plan_[i + 1].t - plan_[i].t);
+                // A grid asked for beyond kMaxSamples is a parameter error, not a long plan.
+                const double asked = std::ceil(duration / integrator_.sampleStep) + static_cast<double>(plan_.size()) + 1.0;
+                if (!(asked <= kMaxSamples))
+                    throw std::invalid_argument("IntegratorParams.sampleStep = " +
+                                                detail::formatNumber(integrator_.sampleStep) + " gives about " +
+                                                detail::formatNumber(asked) + " samples for this plan; at most " +
+                                                detail::formatNumber(kMaxSamples) + " are allowed");
                 const double budget = static_cast<double>(integrator_.maxSamples);
                 spacing_ = integrator_.sampleStep;
                 if (duration / spacing_ > budget)

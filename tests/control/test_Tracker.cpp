@@ -326,7 +326,7 @@ TEST(Tracker, ALongPlanStaysWithinTheSampleAndStepBudgets)
     EXPECT_FALSE(uncapped.samplesCapped);
     EXPECT_EQ(uncapped.sampleStep, IntegratorParams().sampleStep);
 
-    const PlannedPath tooLong = {{0.0, 0.5, 0.5, 0.0}, {1e6, 0.5, 0.5, 0.0}};
+    const PlannedPath tooLong = {{0.0, 0.5, 0.5, 0.0}, {2e5, 0.5, 0.5, 0.0}};
     try
     {
         Tracker().execute(tooLong);
@@ -334,7 +334,7 @@ TEST(Tracker, ALongPlanStaysWithinTheSampleAndStepBudgets)
     }
     catch (const std::invalid_argument &e)
     {
-        EXPECT_STREQ(e.what(), "the plan lasts 1000000 s: at IntegratorParams.step = 0.0050000000000000001 s that is more "
+        EXPECT_STREQ(e.what(), "the plan lasts 200000 s: at IntegratorParams.step = 0.0050000000000000001 s that is more "
                                "than the 20000000 RK4 steps of IntegratorParams.maxSteps");
     }
 }
