@@ -111,7 +111,8 @@ namespace aatsipp_cli
             {
                 if (output.empty())
                     return;
-                const std::vector<std::string> names = {"plan.json", "execution.csv", "execution.json"};
+                // animation.html: written by --online only, removed by every run so that the folder holds one
+                const std::vector<std::string> names = {"plan.json", "execution.csv", "execution.json", "animation.html"};
                 std::vector<NamedFile> outputs;
                 for (const std::string &folder : {output, output + "/paper"})
                     for (const std::string &name : names)
@@ -204,7 +205,7 @@ namespace aatsipp_cli
         addInput(cmd, c->input);
         addPlanning(cmd, c->planning);
         addTracking(cmd, c->tracking);
-        cmd->add_option("--output", c->output, "folder for plan.json, execution.csv, execution.json (--compare: the paper's in paper/)");
+        cmd->add_option("--output", c->output, "folder for plan.json, execution.csv, execution.json (--online: also animation.html; --compare: the paper's in paper/)");
         cmd->add_flag("--paper", c->paper,
                       "the paper's pairing: instantaneous timing and the paper's control law (default: tracking-aware timing, "
                       "inflate = the closed loop's error bound + 1 mm, feed-forward)");
