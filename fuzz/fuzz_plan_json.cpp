@@ -6,34 +6,16 @@
 #include <cstdlib>
 #include <string>
 
+#include "FuzzRoom.h"
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/io/FormatError.h"
 #include "ompl_aatsipp/io/PlanJson.h"
 
 using namespace ompl_aatsipp;
 
-namespace
-{
-    Scenario room()
-    {
-        Scenario s;
-        s.grid = Grid(6, 4);
-        s.grid.setBlocked({2, 1}, true);
-        s.robot.radius = 0.4;
-        s.robot.start = {0, 3};
-        s.robot.goal = {5, 3};
-        DynamicObstacle o;
-        o.id = "walker";
-        o.radius = 0.3;
-        o.waypoints = {{0.0, 5.5, 0.5, 0.0}, {4.0, 0.5, 0.5, 0.0}, {6.0, 0.5, 2.5, 0.0}};
-        s.obstacles.push_back(o);
-        return s;
-    }
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, std::size_t size)
 {
-    static const Scenario scenario = room();
+    static const Scenario scenario = fuzz::room();
     const std::string text(reinterpret_cast<const char *>(data), size);
     io::PlanRecord r;
     try
