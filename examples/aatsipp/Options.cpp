@@ -46,6 +46,7 @@ namespace aatsipp_cli
         if (in.isSplit())
         {
             ompl_aatsipp::Scenario s = io::scenarioForAgent(io::readAASippM(in.split), in.agent, in.replayLog);
+            io::requireUniqueObstacleIds(s, in.split.obstacles.empty() ? in.split.task : in.split.obstacles);
             s.validate();
             return s;
         }

@@ -24,6 +24,13 @@ namespace ompl_aatsipp::io
      * a failed Scenario::validate() is reported as a FormatError naming the file.
      */
     Scenario loadScenario(const std::string &path, const LoadOptions &options = {});
+
+    /**
+     * @brief Throws FormatError naming `source` when two obstacles share a non-empty id (an id
+     * names one obstacle in messages, reports and plans). loadScenario() checks it; a scenario
+     * put together from a split AA-SIPP-m instance needs the same check.
+     */
+    void requireUniqueObstacleIds(const Scenario &scenario, const std::string &source);
 }
 
 #endif

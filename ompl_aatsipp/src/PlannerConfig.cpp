@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "ompl_aatsipp/detail/ReadableFile.h"
+
 namespace ompl_aatsipp
 {
     namespace
@@ -105,6 +107,8 @@ namespace ompl_aatsipp
 
     std::vector<PlannerConfig> readPlannerConfigs(const std::string &path)
     {
+        if (const auto problem = detail::unreadableInputFile(path))
+            throw PlannerConfigError(path, 0, *problem == "cannot open file" ? "cannot open the file" : *problem);
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw PlannerConfigError(path, 0, "cannot open the file");

@@ -210,3 +210,11 @@ if(TARGET aatsipp)
       $<TARGET_FILE:aatsipp> ${out}/run_folder ${out}/no-such-scenario.json)
   set_tests_properties(cli_run_folder_holds_one_run PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "folder clean")
 endif()
+
+# A split AA-SIPP-m instance is held to loadScenario's rules: two obstacles with one id are refused.
+if(TARGET aatsipp)
+  aatsipp_exit_test(cli_split_instance_refuses_repeated_obstacle_ids 2
+    "aatsipp: error: [^\n]*duplicate_ids_obstacles.xml: obstacles 0 and 1 have the same id '0'"
+    plan --map ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/map_example.xml --task ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/task_example.xml
+    --obstacles ${CMAKE_CURRENT_SOURCE_DIR}/split/duplicate_ids_obstacles.xml)
+endif()

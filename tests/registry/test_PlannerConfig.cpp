@@ -114,6 +114,11 @@ TEST(PlannerConfig, ErrorsNameFileLineConfigAndKey)
 
     e = errorOf([] { readPlannerConfigs("/nonexistent/planner_configs.yaml"); });
     EXPECT_STREQ(e.what(), "/nonexistent/planner_configs.yaml: cannot open the file");
+    // Refused before reading, as every reader refuses them: a directory, a device without end.
+    e = errorOf([] { readPlannerConfigs("/tmp"); });
+    EXPECT_STREQ(e.what(), "/tmp: is a directory, not a file");
+    e = errorOf([] { readPlannerConfigs("/dev/zero"); });
+    EXPECT_STREQ(e.what(), "/dev/zero: is not a regular file (a device, a pipe or a socket)");
 
     e = errorOf([] { findPlannerConfig(parsePlannerConfigs("planner_configs:\n  A:\n    type: t\n  B:\n    type: t\n", "x"), "C"); });
     EXPECT_STREQ(e.what(), "no planner config 'C' (there are: A, B)");

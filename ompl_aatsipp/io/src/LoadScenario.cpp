@@ -49,21 +49,18 @@ namespace ompl_aatsipp::io
         }
     }
 
-    namespace
+    void requireUniqueObstacleIds(const Scenario &s, const std::string &source)
     {
-        // An id names one obstacle in messages, reports and plans; an empty id is named by its index.
-        void requireUniqueObstacleIds(const Scenario &s, const std::string &path)
+        // An empty id is named by its index.
+        std::unordered_map<std::string, std::size_t> first;
+        for (std::size_t i = 0; i < s.obstacles.size(); ++i)
         {
-            std::unordered_map<std::string, std::size_t> first;
-            for (std::size_t i = 0; i < s.obstacles.size(); ++i)
-            {
-                if (s.obstacles[i].id.empty())
-                    continue;
-                const auto [it, inserted] = first.emplace(s.obstacles[i].id, i);
-                if (!inserted)
-                    throw FormatError(path, "", "obstacles " + std::to_string(it->second) + " and " + std::to_string(i) +
-                                                    " have the same id '" + s.obstacles[i].id + "'");
-            }
+            if (s.obstacles[i].id.empty())
+                continue;
+            const auto [it, inserted] = first.emplace(s.obstacles[i].id, i);
+            if (!inserted)
+                throw FormatError(source, "", "obstacles " + std::to_string(it->second) + " and " + std::to_string(i) +
+                                                  " have the same id '" + s.obstacles[i].id + "'");
         }
     }
 

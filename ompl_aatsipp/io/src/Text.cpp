@@ -9,27 +9,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "ompl_aatsipp/detail/ReadableFile.h"
 #include "ompl_aatsipp/io/FormatError.h"
 #include "ompl_aatsipp/io/WriteFile.h"
 
 namespace ompl_aatsipp::io::detail
 {
+    static_assert(kMaxFileBytes == ompl_aatsipp::detail::kMaxInputFileBytes, "one size cap for every reader");
+
     std::string readFile(const std::string &path)
     {
-        // Checked before opening: a directory would read as empty, a device (/dev/zero) or a
-        // pipe without end, and a huge file would be held whole in memory.
+        if (const auto problem = ompl_aatsipp::detail::unreadableInputFile(path))
+            throw FormatError(path, "", *problem);
         std::error_code error;
-        const std::filesystem::file_status status = std::filesystem::status(path, error);
-        if (error || !std::filesystem::exists(status))
-            throw FormatError(path, "", "cannot open file");
-        if (std::filesystem::is_directory(status))
-            throw FormatError(path, "", "is a directory, not a file");
-        if (!std::filesystem::is_regular_file(status))
-            throw FormatError(path, "", "is not a regular file (a device, a pipe or a socket)");
         const std::uintmax_t size = std::filesystem::file_size(path, error);
-        if (!error && size > kMaxFileBytes)
-            throw FormatError(path, "", "the file has " + std::to_string(size) + " bytes, more than the " +
-                                            std::to_string(kMaxFileBytes >> 20) + " MiB the readers accept");
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw FormatError(path, "", "cannot open file");
