@@ -144,7 +144,9 @@ namespace aatsipp_cli
                     results.push_back(runPairing(scenario, p, folder));
                 }
                 printComparison(results);
-                return exitCode(results);
+                // The paper's pairing is shown for reference: its collisions are the table's, the
+                // exit code is the default pairing's.
+                return exitCode({results.front()});
             }
 
             // kNoPlan when a pairing found no plan, else kCollision when an execution collided.

@@ -199,6 +199,8 @@ if(TARGET aatsipp)
 
   # run follows execute: a collision is code 3.
   aatsipp_exit_test(cli_run_collision_exits_3 3 "success: +no" run ${demo} --paper)
+  # --compare answers for the default pairing: the paper's collisions on the demo are in the table only.
+  aatsipp_exit_test(cli_run_compare_exits_with_the_default_pairing 0 "paper +[0-9.]+ s +[1-9]" run ${demo} --compare)
   # --step beyond the sample spacing is refused, not cut to it.
   aatsipp_exit_test(cli_execute_refuses_step_100 2
     "aatsipp: error: --step 100[^\n]* is longer than --sample-step 0.01[^\n]*: each RK4 step ends by the next sample; give --step <= --sample-step"
