@@ -30,6 +30,17 @@ namespace
         return search.run({s.robot.start, startTime, s.robot.startHeading, s.robot.goal, s.robot.goalHeading}, {});
     }
 
+    // The exact search in A*'s order on grid moves: no greedy phase among ties, no tolerance.
+    SearchOptions exactGridAStar()
+    {
+        SearchOptions o;
+        o.anyAngle = false;
+        o.connectedness = 3;
+        o.greedyTieExpansions = 0;
+        o.arrivalTolerance = 0.0;
+        return o;
+    }
+
     // A random room whose goal an obstacle rests on until a random time up to latestLeave, then
     // leaves (through walls if need be; sideways by a random offset when `sideways`): keys tie at
     // the goal's free time.
@@ -470,12 +481,8 @@ TEST(SearchShortcuts, HeuristicAndGoalFreeTimeKeepSippOptimal)
     {
         const Scenario s = test::randomScenario(rng, 12, 9, 1.0, 0.35, 6);
         SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
-        SearchOptions o;
-        o.anyAngle = false;
-        o.connectedness = 3;
+        SearchOptions o = exactGridAStar();
         o.gridHeuristic = false;
-        o.greedyTieExpansions = 0;
-        o.arrivalTolerance = 0.0;  // exact
         const SearchResult plain = plan(s, o, table);
         o.gridHeuristic = true;
         o.greedyTieExpansions = SearchOptions{}.greedyTieExpansions;  // the planner's defaults
@@ -505,11 +512,7 @@ TEST(SearchShortcuts, GreedyOrderAmongTiesKeepsSippOptimal)
         // (through walls if need be): keys tie at the goal's free time.
         Scenario s = roomWithParkedGoal(rng, 16, 11, 6, 30.0, false);
         SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
-        SearchOptions o;
-        o.anyAngle = false;
-        o.connectedness = 3;
-        o.greedyTieExpansions = 0;
-        o.arrivalTolerance = 0.0;  // exact
+        SearchOptions o = exactGridAStar();
         const SearchResult astar = plan(s, o, table);
         for (unsigned int budget : {1u, 16u, 256u, 1u << 30})
         {
@@ -538,11 +541,7 @@ TEST(SearchShortcuts, GreedyPhaseScaledByTheQuerysLengthKeepsSippOptimal)
     {
         Scenario s = roomWithParkedGoal(rng, 40, 9, 8, 60.0, false);
         SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
-        SearchOptions o;
-        o.anyAngle = false;
-        o.connectedness = 3;
-        o.greedyTieExpansions = 0;
-        o.arrivalTolerance = 0.0;  // exact
+        SearchOptions o = exactGridAStar();
         const SearchResult astar = plan(s, o, table);
         o.greedyTieExpansions = 4;
         const SearchResult floorOnly = plan(s, o, table);
