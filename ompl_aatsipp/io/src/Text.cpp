@@ -19,15 +19,14 @@ namespace ompl_aatsipp::io::detail
 
     std::string readFile(const std::string &path)
     {
-        if (const auto problem = ompl_aatsipp::detail::unreadableInputFile(path))
+        std::uintmax_t size = 0;
+        if (const auto problem = ompl_aatsipp::detail::unreadableInputFile(path, &size))
             throw FormatError(path, "", *problem);
-        std::error_code error;
-        const std::uintmax_t size = std::filesystem::file_size(path, error);
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw FormatError(path, "", "cannot open file");
         // Read at most one byte past the cap, in case the file grows while it is read.
-        std::string text(static_cast<std::size_t>(std::min<std::uintmax_t>(error ? 0 : size, kMaxFileBytes)), '\0');
+        std::string text(static_cast<std::size_t>(std::min<std::uintmax_t>(size, kMaxFileBytes)), '\0');
         in.read(text.data(), static_cast<std::streamsize>(text.size()));
         text.resize(static_cast<std::size_t>(in.gcount()));
         if (in.bad())
