@@ -21,4 +21,4 @@ if [ ! -x "$cache/AA-SIPP-m" ]; then
   cmake --build "$cache" -j "$(nproc)"
 fi
 OMPL_AATSIPP_PEER_AASIPPM=$cache/AA-SIPP-m \
-  ctest --test-dir "$build" -R '^peer_comparison$' --no-tests=error --output-on-failure
+  ctest --test-dir "$build" -R '^(peer_comparison|paper_peer_plans)$' --no-tests=error --output-on-failure

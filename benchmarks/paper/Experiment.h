@@ -124,6 +124,8 @@ namespace ompl_aatsipp::paper
         std::size_t tasks = 0;
         std::vector<PlanResult> plans, movesOnlyPlans, awarePlans;
         std::vector<Execution> runs, movesOnlyRuns, awareRuns;
+        std::vector<PlanResult> peerPlans;  // AA-SIPP-m's plans, indexed as plans; empty without --peer-aasippm
+        std::vector<Execution> peerRuns;    // indexed as runs
         std::vector<AwarePairing> aware;
         std::vector<ctl::TrackingAwarePlanning> awareSettings;
         std::vector<Condition> conditions;

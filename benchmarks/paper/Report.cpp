@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "Experiment.h"
+#include "ompl_aatsipp/io/WriteFile.h"
 
 namespace ompl_aatsipp::paper
 {
@@ -75,6 +76,17 @@ namespace ompl_aatsipp::paper
             for (std::size_t i = 0; i < T && inflates[d] != 0.0; ++i)
                 for (std::size_t a = 0; a < A; ++a)
                     writeRun(runsCsv, i, inflates[d], aMaxes[a], movesOnlyPlans[d * T + i], movesOnlyRuns[(d * T + i) * A + a], false);
+        if (!r.peerPlans.empty())
+        {
+            std::ostringstream peerCsv;
+            peerCsv << "task,inflate,a_max,solved,verified,cost,planning_ms,dynamic_free,static_free,rmse1,rmse2,min_dynamic_clearance,"
+                       "reference_within_limits,reference_max_speed,reference_max_acceleration,inflate_waits\n";
+            for (std::size_t d = 0; d < I; ++d)
+                for (std::size_t i = 0; i < T; ++i)
+                    for (std::size_t a = 0; a < A; ++a)
+                        writeRun(peerCsv, i, inflates[d], aMaxes[a], r.peerPlans[d * T + i], r.peerRuns[(d * T + i) * A + a], false);
+            io::writeFileAtomically(outDir + "/aa-sipp-m-runs.csv", peerCsv.str());
+        }
 
         const double paperSuccess[3] = {57, 69, 73}, paperRmse1[3] = {0.06980, 0.04705, 0.03077}, paperRmse2[3] = {0.02156, 0.01997, 0.01878};
         const auto paperIdx = [&](double a) { return a == 5.0 ? 0 : a == 8.0 ? 1 : a == 15.0 ? 2 : -1; };
@@ -115,7 +127,9 @@ namespace ompl_aatsipp::paper
         const double paperT2[3][4] = {{72, 82, 86, 84}, {82, 86, 87, 85}, {86, 86, 87, 85}};
         const double paperCost[4] = {100.3, 100.96, 101.45, 103.7};
         // Success rate and cost at each inflate of one set of plans, with the paper's in brackets.
-        const auto table2 = [&](const std::vector<PlanResult> &planned, const std::vector<Execution> &executed) {
+        // Costs are normalised by base's plans at the first inflate (0).
+        const auto table2 = [&](const std::vector<PlanResult> &planned, const std::vector<Execution> &executed,
+                                const std::vector<PlanResult> &base) {
             out << "| a_max |";
             for (std::size_t d = 0; d < I; ++d)
                 out << " inflate " << inflates[d] << " success | cost |";
@@ -137,8 +151,8 @@ namespace ompl_aatsipp::paper
                             continue;
                         ++n;
                         ok += executed[(d * T + i) * A + a].dynamicFree;
-                        if (plans[i].solved)
-                            rel.push_back(100.0 * p.plan.cost() / plans[i].plan.cost());
+                        if (base[i].solved)
+                            rel.push_back(100.0 * p.plan.cost() / base[i].plan.cost());
                     }
                     const int p = paperIdx(aMaxes[a]);
                     const int q = inflates[d] == 0.05 ? 0 : inflates[d] == 0.1 ? 1 : inflates[d] == 0.2 ? 2 : inflates[d] == 0.5 ? 3 : -1;
@@ -164,10 +178,16 @@ namespace ompl_aatsipp::paper
         };
         out << "\nTable 2: success rate and mean planned cost normalised by the uninflated plan's cost (tasks solved at both), "
                "paper's values in brackets.\n\n";
-        table2(plans, runs);
+        table2(plans, runs, plans);
         out << "\nTable 2 with AA-SIPP-m's inflation (inflate_waits = 0: the margin in move checks only, the waits keep "
                "contact as their only limit), same measures.\n\n";
-        table2(movesOnlyPlans, movesOnlyRuns);
+        table2(movesOnlyPlans, movesOnlyRuns, plans);
+        if (!r.peerPlans.empty())
+        {
+            out << "\nTable 2 for AA-SIPP-m's own plans of the same tasks (its inflatecollisionintervals = inflate, in move "
+                   "checks only), executed by the same controller; costs normalised by its own uninflated plans.\n\n";
+            table2(r.peerPlans, r.peerRuns, r.peerPlans);
+        }
         out << "\nCollision causes without inflation (all a_max together):\n\n| cause | collisions |\n|---|---|\n";
         for (const auto &[cause, n] : causes)
             out << "| " << cause << " | " << n << " |\n";

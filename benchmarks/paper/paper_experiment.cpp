@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 #include <mutex>
 #include <thread>
 
@@ -12,6 +14,7 @@
 #include <ompl/util/Console.h>
 
 #include "Experiment.h"
+#include "PeerPlans.h"
 #include "control/Tracker.h"
 #include "control/TrackingErrorBound.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
@@ -33,6 +36,7 @@ int main(int argc, char **argv)
     unsigned connectedness = 2;
     double timeLimit = 5.0;
     bool progress = true;
+    std::string peer;
     ctl::TrackerParams tracker;  // l1 = -4, l2 = -5, v_max = 1 by default, as in the paper
     app.add_option("--map", mapPath, "AA-SIPP-m map file")->capture_default_str();
     app.add_option("--seed", gen.seed, "instance seed")->capture_default_str();
@@ -49,6 +53,9 @@ int main(int argc, char **argv)
     app.add_option("--l2", tracker.lambda2, "pole 2")->capture_default_str();
     app.add_flag("--feed-forward", tracker.feedForward, "add the reference acceleration to the control law");
     app.add_flag("!--no-progress", progress, "no progress bar");
+    app.add_option("--peer-aasippm", peer,
+                   "AA-SIPP-m executable: Table 2 also for its own plans of the same tasks (files in OUTPUT/aa-sipp-m/)")
+        ->check(CLI::ExistingFile);
     CLI11_PARSE(app, argc, argv);
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -96,6 +103,46 @@ int main(int argc, char **argv)
             movesOnlyRuns[job * A + a] = execute(scenarios[i], movesOnlyPlans[job], tp);
         }
     }, &barMovesOnly);
+
+    // Table 2 for AA-SIPP-m's own plans of the same tasks, executed by the same controller.
+    std::vector<PlanResult> peerPlans;
+    std::vector<Execution> peerRuns;
+    if (!peer.empty())
+    {
+        peerPlans.resize(I * T);
+        peerRuns.resize(I * T * A);
+        std::vector<std::string> errors(I * T);
+        for (std::size_t d = 0; d < I; ++d)
+            std::filesystem::create_directories(outDir + "/aa-sipp-m/inflate_" + std::to_string(d));
+        render::ProgressBar barPeer(I * T, "AA-SIPP-m's plans", barMode);
+        parallelFor(I * T, threads, [&](std::size_t job) {
+            const std::size_t d = job / T, i = job % T;
+            char name[32];
+            std::snprintf(name, sizeof name, "/task_%03zu.xml", i);
+            try
+            {
+                peerPlans[job] = planWithAASippM(peer, *scenarios[i], connectedness, inflates[d],
+                                                 outDir + "/aa-sipp-m/inflate_" + std::to_string(d) + name);
+            }
+            catch (const std::exception &e)
+            {
+                errors[job] = e.what();
+                return;
+            }
+            for (std::size_t a = 0; a < A; ++a)
+            {
+                ctl::TrackerParams tp = tracker;
+                tp.aMax = aMaxes[a];
+                peerRuns[job * A + a] = execute(scenarios[i], peerPlans[job], tp);
+            }
+        }, &barPeer);
+        for (const std::string &e : errors)
+            if (!e.empty())
+            {
+                std::fprintf(stderr, "error: %s\n", e.c_str());
+                return 1;
+            }
+    }
 
     // Tracking-aware pairing: the planner times every action as the controller will command it
     // (acceleration = a_max), and keeps the closed loop's own error bound as inflation.
@@ -211,6 +258,8 @@ int main(int argc, char **argv)
     results.runs = std::move(runs);
     results.movesOnlyPlans = std::move(movesOnlyPlans);
     results.movesOnlyRuns = std::move(movesOnlyRuns);
+    results.peerPlans = std::move(peerPlans);
+    results.peerRuns = std::move(peerRuns);
     results.awarePlans = std::move(awarePlans);
     results.awareRuns = std::move(awareRuns);
     results.aware = aware;

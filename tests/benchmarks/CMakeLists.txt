@@ -37,3 +37,14 @@ if(OMPL_AATSIPP_BUILD_BENCHMARKS AND OMPL_AATSIPP_BUILD_EXAMPLES)
       --work-dir ${CMAKE_CURRENT_BINARY_DIR}/peer_comparison)
   set_tests_properties(peer_comparison PROPERTIES TIMEOUT 900 LABELS benchmarks)
 endif()
+
+# The paper runner's Table 2 for AA-SIPP-m's own plans on 3 tasks among 6 obstacles, with the
+# peer's executable in OMPL_AATSIPP_PEER_AASIPPM (scripts/ci-peer.sh); without it, the refusal of a
+# missing executable only, then skipped.
+if(OMPL_AATSIPP_BUILD_BENCHMARKS)
+  add_test(NAME paper_peer_plans
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_peer_plans.py
+      --runner $<TARGET_FILE:ompl_aatsipp_paper_experiment>
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/paper_peer_plans)
+  set_tests_properties(paper_peer_plans PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS benchmarks)
+endif()

@@ -765,3 +765,35 @@ TEST(AASippMErrorTest, LoggedPathWithoutPathfound)
     EXPECT_EQ(formatErrorOf([&] { readAASippMLog(path, grid); }),
               path + ":4: logged agent 0 path: missing required attribute 'pathfound'");
 }
+
+TEST(AASippMReaderTest, LoggedAgentWithAnyGoalHeadingWrittenAsWhatever)
+{
+    // AA-SIPP-m restates an agent with any goal heading as goal.heading="whatever" in its log.
+    TempDir dir;
+    const Grid grid = readAASippMMap(dir.write("map.xml", kSmallMap));
+    const std::string path = dir.write("log.xml", R"(<root>
+<log>
+<agent id="0" start.x="0" start.y="0" goal.x="3" goal.y="0" goal.heading="whatever">
+<path pathfound="true" duration="3">
+<section id="0" start.x="0" start.y="0" goal.x="3" goal.y="0" duration="3"/>
+</path>
+</agent>
+</log>
+</root>
+)");
+    const std::vector<LoggedPath> log = readAASippMLog(path, grid);
+    ASSERT_EQ(log.size(), 1u);
+    EXPECT_FALSE(log[0].agent.goalHeading.has_value());
+    ASSERT_EQ(log[0].trajectory.waypoints.size(), 2u);
+    EXPECT_DOUBLE_EQ(log[0].trajectory.waypoints.back().t, 3.0);
+    // Any other word is still refused.
+    const std::string bad = dir.write("bad.xml", R"(<root>
+<log>
+<agent id="0" start.x="0" start.y="0" goal.x="3" goal.y="0" goal.heading="any">
+<path pathfound="false" duration="0"/>
+</agent>
+</log>
+</root>
+)");
+    EXPECT_EQ(formatErrorOf([&] { readAASippMLog(bad, grid); }), bad + ":3: agent 0: attribute 'goal.heading' = 'any' is not a number");
+}

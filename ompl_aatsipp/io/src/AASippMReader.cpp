@@ -53,7 +53,9 @@ namespace ompl_aatsipp::io
             agent.moveSpeed = positive("movespeed", kDefaultMoveSpeed) * grid.cellSize();
             agent.rotationSpeed = positive("rotationspeed", kDefaultRotationSpeed) * detail::kPi;
             agent.startHeading = detail::degreesToRadians(a.number("start.heading", kDefaultStartHeading));
-            const double goalHeading = a.number("goal.heading", kAnyHeading);
+            // AA-SIPP-m writes "whatever" (its word for any heading, as -1) when it restates an agent in its log.
+            const double goalHeading =
+                a.optionalText("goal.heading") == std::optional<std::string>("whatever") ? kAnyHeading : a.number("goal.heading", kAnyHeading);
             if (goalHeading != kAnyHeading)
                 agent.goalHeading = detail::degreesToRadians(goalHeading);
             return agent;
