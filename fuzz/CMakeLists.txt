@@ -1,7 +1,7 @@
 # libFuzzer targets: one per input reader, one for the planner and one for the executor (docs/hardening.md). Included
 # only with clang and OMPL_AATSIPP_BUILD_FUZZERS=ON, which also instruments every library of the
 # build for coverage and turns on ASan and UBSan (top-level CMakeLists.txt).
-set(OMPL_AATSIPP_FUZZ_TARGETS aasippm_xml movingai_map scenario_json plan_json planner executor)
+set(OMPL_AATSIPP_FUZZ_TARGETS aasippm_xml movingai_map ros_map_pgm scenario_json plan_json planner executor)
 foreach(name IN LISTS OMPL_AATSIPP_FUZZ_TARGETS)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE ompl_aatsipp::io ompl_aatsipp::ompl_aatsipp ompl_aatsipp::control)

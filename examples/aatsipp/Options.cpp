@@ -14,7 +14,7 @@ namespace aatsipp_cli
     void addInstanceFiles(CLI::App *cmd, InputOptions &in, const std::string &scenarioHelp)
     {
         cmd->add_option("scenario", in.scenario, scenarioHelp);
-        cmd->add_option("--map", in.split.map, "AA-SIPP-m map file (split instance)");
+        cmd->add_option("--map", in.split.map, "AA-SIPP-m map file, or a ROS map_server .yaml (split instance)");
         cmd->add_option("--task", in.split.task, "AA-SIPP-m task file (split instance)");
         cmd->add_option("--config", in.split.config, "AA-SIPP-m config file (split instance)");
         cmd->add_option("--obstacles", in.split.obstacles, "AA-SIPP-m dynamic obstacles file (split instance)");

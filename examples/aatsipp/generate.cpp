@@ -12,7 +12,7 @@
 #include "ompl_aatsipp/io/AASippM.h"
 #include "ompl_aatsipp/io/AASippMPrioritized.h"
 #include "ompl_aatsipp/io/AASippMWriter.h"
-#include "ompl_aatsipp/io/MovingAi.h"
+#include "ompl_aatsipp/io/MapFile.h"
 #include "ompl_aatsipp/io/ScenarioJson.h"
 #include "ompl_aatsipp/render/ProgressBar.h"
 
@@ -33,8 +33,7 @@ namespace aatsipp_cli
             {
                 requireDistinctFiles({{"--map", map}}, {{"--output", output + "/task_000.json"}, {"--output", output + "/task_000.xml"}});
                 removeEarlierOutputs(output, {}, "task_[0-9]{3,}\\.(json|xml)");
-                const std::string ext = std::filesystem::path(map).extension().string();
-                const Grid grid = ext == ".map" ? io::readMovingAiMap(map) : io::readAASippMMap(map);
+                const Grid grid = io::readMapFile(map);
                 options.obstacleOrder = io::prioritizationOrder(order);
                 render::ProgressBar bar(options.numObstacles, "obstacles planned");
                 options.progress = [&bar](std::size_t done, std::size_t) { bar.set(done); };
@@ -71,7 +70,7 @@ namespace aatsipp_cli
         InstanceSetOptions &gen = c->options;
         CLI::App *cmd =
             app.add_subcommand("generate", "the paper's experiment set-up: obstacles planned by prioritized AAt-SIPP, random tasks");
-        cmd->add_option("--map", c->map, "grid: AA-SIPP-m map .xml or MovingAI .map")->required();
+        cmd->add_option("--map", c->map, "grid: AA-SIPP-m map .xml, MovingAI .map or ROS map_server .yaml (1 m cells)")->required();
         cmd->add_option("--seed", gen.seed, "random seed")->capture_default_str();
         cmd->add_option("--obstacles", gen.numObstacles, "number of dynamic obstacles")->capture_default_str();
         cmd->add_option("--tasks", gen.numTasks, "number of robot tasks")->capture_default_str();

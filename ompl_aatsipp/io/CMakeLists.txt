@@ -1,4 +1,4 @@
-# File formats for the scenario model: AA-SIPP-m XML, MovingAI maps, JSON scenarios and plans.
+# File formats for the scenario model: AA-SIPP-m XML, MovingAI maps, ROS map_server maps, JSON scenarios and plans.
 # The planner library never sees a file; everything about formats lives here.
 add_library(ompl_aatsipp_io
   src/FormatError.cpp
@@ -11,6 +11,9 @@ add_library(ompl_aatsipp_io
   src/AASippMWriter.cpp
   src/AASippMPrioritized.cpp
   src/MovingAi.cpp
+  src/Pgm.cpp
+  src/RosMap.cpp
+  src/MapFile.cpp
   src/JsonNode.cpp
   src/ScenarioJson.cpp
   src/PlanJson.cpp
@@ -20,7 +23,7 @@ add_library(ompl_aatsipp::io ALIAS ompl_aatsipp_io)
 target_compile_features(ompl_aatsipp_io PUBLIC cxx_std_17)
 target_link_libraries(ompl_aatsipp_io
   PUBLIC ompl_aatsipp::ompl_aatsipp
-  PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+  PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json yaml-cpp)
 set_target_properties(ompl_aatsipp_io PROPERTIES
   EXPORT_NAME io
   VERSION ${PROJECT_VERSION}

@@ -26,6 +26,7 @@
 #include "ompl_aatsipp/io/LoadScenario.h"
 #include "ompl_aatsipp/io/MovingAi.h"
 #include "ompl_aatsipp/io/PlanJson.h"
+#include "ompl_aatsipp/io/RosMap.h"
 #include "ompl_aatsipp/io/ScenarioJson.h"
 
 namespace ob = ompl::base;
@@ -121,6 +122,7 @@ namespace
         const std::string path = kDir + "/" + c.file;
         const std::map<std::string, std::function<void()>> readers = {
             {"movingai", [&] { io::readMovingAiMap(path); }},
+            {"rosmap", [&] { io::readRosMap(path); }},
             {"aasippm", [&] { io::readAASippM(path); }},
             {"aasippm-map", [&] { io::readAASippMMap(path); }},
             {"scenario", [&] { io::readScenarioJson(path); }},
@@ -187,9 +189,12 @@ TEST(BadInputCatalogue, HasFortyDistinctCasesAndEveryFileIsListed)
         EXPECT_TRUE(messages.insert(c.message).second) << "two cases share the message " << c.message;
     }
     EXPECT_GE(cases.size(), 40u);
-    for (const char *dir : {"movingai", "aasippm", "scenario", "plan", "planner"})
+    for (const char *dir : {"movingai", "rosmap", "aasippm", "scenario", "plan", "planner"})
         for (const auto &entry : std::filesystem::directory_iterator(kDir + "/" + dir))
         {
+            // A ROS map's case is its YAML file; the images beside it are what the YAML names.
+            if (std::string(dir) == "rosmap" && entry.path().extension() != ".yaml")
+                continue;
             const std::string rel = std::string(dir) + "/" + entry.path().filename().string();
             EXPECT_EQ(files.count(rel), 1u) << rel << " is not in catalogue.tsv";
         }

@@ -3,3 +3,4 @@ add_aatsipp_test(test_io_movingai SOURCES test_MovingAi.cpp LIBS ompl_aatsipp::i
 add_aatsipp_test(test_io_json SOURCES test_Json.cpp LIBS ompl_aatsipp::io)
 add_aatsipp_test(test_io_load_scenario SOURCES test_LoadScenario.cpp LIBS ompl_aatsipp::io)
 add_aatsipp_test(test_io_aasippm_prioritized SOURCES test_AASippMPrioritized.cpp LIBS ompl_aatsipp::io)
+add_aatsipp_test(test_io_ros_map SOURCES test_RosMap.cpp LIBS ompl_aatsipp::io ompl_aatsipp::ompl_aatsipp)

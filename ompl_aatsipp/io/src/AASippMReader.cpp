@@ -7,6 +7,7 @@
 #include "ompl_aatsipp/io/AASippM.h"
 #include "ompl_aatsipp/io/AASippMPrioritized.h"
 #include "ompl_aatsipp/io/FormatError.h"
+#include "ompl_aatsipp/io/RosMap.h"
 
 namespace ompl_aatsipp::io
 {
@@ -261,7 +262,9 @@ namespace ompl_aatsipp::io
                                 "' and task '" + files.task + "'");
         AASippMInstance inst;
         inst.name = detail::stemOf(files.task);
-        inst.grid = readAASippMMap(files.map);
+        // The map of a split instance may also be a ROS map_server map; its grid has 1 m cells.
+        const std::string mapExt = detail::extensionOf(files.map);
+        inst.grid = mapExt == ".yaml" || mapExt == ".yml" ? readRosMap(files.map).grid : readAASippMMap(files.map);
         {
             const detail::XmlDocument doc(files.task);
             inst.agents = readAgents(doc, requireIn(doc, "agents"), inst.grid);

@@ -45,6 +45,9 @@ namespace ompl_aatsipp::io
             if (ext == ".map")
                 throw FormatError(path, "", "a MovingAI map holds no robot or task; reference it from a JSON scenario's "
                                             "\"grid\": {\"map\": ...}");
+            if (ext == ".yaml" || ext == ".yml")
+                throw FormatError(path, "", "a ROS map_server map holds no robot or task; reference it from a JSON "
+                                            "scenario's \"grid\": {\"map\": ...} or give it as --map with --task");
             throw FormatError(path, "", "unknown scenario file extension '" + ext + "', expected .json or .xml");
         }
     }

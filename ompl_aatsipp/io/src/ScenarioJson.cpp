@@ -7,6 +7,7 @@
 #include "JsonNode.h"
 #include "Text.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/MapFile.h"
 #include "ompl_aatsipp/io/FormatError.h"
 #include "ompl_aatsipp/io/MovingAi.h"
 
@@ -54,14 +55,6 @@ namespace ompl_aatsipp::io
             return grid;
         }
 
-        Grid withCellSize(const Grid &g, double cellSize)
-        {
-            Grid out(g.width(), g.height(), cellSize);
-            for (std::size_t i = 0; i < g.numCells(); ++i)
-                out.setBlocked(g.cellOf(i), g.isBlocked(g.cellOf(i)));
-            return out;
-        }
-
         Grid readGrid(const JsonNode &n, const std::string &sourceName)
         {
             n.allowOnly({"cellSize", "rows", "map"});
@@ -76,17 +69,13 @@ namespace ompl_aatsipp::io
             if (rows)
                 return gridFromRows(*rows, cellSize);
 
-            // A referenced map keeps its own cell size unless "cellSize" overrides it.
+            // A referenced AA-SIPP-m map keeps its own cell size unless "cellSize" overrides it.
             const std::string path = detail::siblingPath(sourceName, map->string());
             const std::string ext = detail::extensionOf(path);
-            if (ext == ".map")
-                return readMovingAiMap(path, cellSize);
-            if (ext == ".xml")
-            {
-                const Grid g = readAASippMMap(path);
-                return cellSizeNode ? withCellSize(g, cellSize) : g;
-            }
-            map->fail("map file \"" + map->string() + "\" is neither a MovingAI .map nor an AA-SIPP-m .xml");
+            if (ext != ".map" && ext != ".xml" && ext != ".yaml" && ext != ".yml")
+                map->fail("map file \"" + map->string() + "\" is neither a MovingAI .map, an AA-SIPP-m .xml nor a ROS "
+                          "map_server .yaml");
+            return readMapFile(path, cellSizeNode ? std::optional<double>(cellSize) : std::nullopt);
         }
 
         RobotSpec readRobot(const JsonNode &n)

@@ -1,0 +1,2 @@
+image: [ok.pgm
+resolution: 0.05
