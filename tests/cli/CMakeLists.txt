@@ -47,6 +47,22 @@ if(TARGET aatsipp)
         PASS_REGULAR_EXPRESSION "--time-limit: ${limit} is not a positive number of seconds \\(inf for no limit\\)")
     endforeach()
   endforeach()
+  # A ROS map_server map as the split instance's --map: the warehouse at 0.5 m per pixel plans
+  # agent 0 as the AA-SIPP-m map does; a rotated map is refused with its file, line and key.
+  set(rosmap ${PROJECT_SOURCE_DIR}/tests/io/rosmap/warehouse.yaml)
+  add_test(NAME cli_plan_takes_a_ros_map
+    COMMAND aatsipp plan --map ${rosmap} --task ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/task_example.xml)
+  set_tests_properties(cli_plan_takes_a_ros_map PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "cost: +96.166522 s \\(arrival time\\), 4 waypoints.*verified: +valid")
+  add_test(NAME cli_plan_refuses_a_rotated_ros_map
+    COMMAND aatsipp plan --map ${PROJECT_SOURCE_DIR}/tests/bad_inputs/rosmap/rotated_origin.yaml
+      --task ${OMPL_AATSIPP_DATA_DIR}/aa-sipp-m/task_example.xml)
+  set_tests_properties(cli_plan_refuses_a_rotated_ros_map PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "aatsipp: error: [^\n]*rotated_origin.yaml:3: 'origin.yaw' = '1.5708': a rotated map is not supported")
+  add_test(NAME cli_generate_takes_a_ros_map
+    COMMAND aatsipp generate --map ${rosmap} --obstacles 4 --tasks 2 --output ${CMAKE_CURRENT_BINARY_DIR}/rosmap-generated)
+  set_tests_properties(cli_generate_takes_a_ros_map PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "4 obstacles planned in [0-9.]+ s .*2 tasks written to")
   # An agent that does not fit at its start: named with its file, before anything is planned.
   add_test(NAME cli_prioritized_names_an_agent_that_does_not_fit
     COMMAND aatsipp prioritized ${PROJECT_SOURCE_DIR}/tests/bad_inputs/aasippm/agent_too_big.xml)

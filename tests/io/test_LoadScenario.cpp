@@ -48,7 +48,11 @@ TEST(LoadScenarioErrorTest, MapAloneAndUnknownExtension)
     EXPECT_EQ(formatErrorOf([&] { loadScenario(map); }),
               map + ": a MovingAI map holds no robot or task; reference it from a JSON scenario's \"grid\": {\"map\": ...}");
     const std::string yaml = dir.write("s.yaml", "");
-    EXPECT_EQ(formatErrorOf([&] { loadScenario(yaml); }), yaml + ": unknown scenario file extension '.yaml', expected .json or .xml");
+    EXPECT_EQ(formatErrorOf([&] { loadScenario(yaml); }),
+              yaml + ": a ROS map_server map holds no robot or task; reference it from a JSON scenario's \"grid\": "
+                     "{\"map\": ...} or give it as --map with --task");
+    const std::string text = dir.write("s.txt", "");
+    EXPECT_EQ(formatErrorOf([&] { loadScenario(text); }), text + ": unknown scenario file extension '.txt', expected .json or .xml");
 }
 
 TEST(LoadScenarioErrorTest, ValidationAndAgentIndexFailuresNameTheFile)

@@ -256,6 +256,19 @@ TEST(RosMapTest, WarehouseRoundTripGivesTheSameGridAndTheSamePlan)
     EXPECT_EQ(a.expansions, b.expansions);
 }
 
+// tests/io/rosmap/warehouse.yaml: the warehouse drawn at 0.5 m per pixel, as a user's saved map
+// would be; the command-line tests plan on it.
+TEST(RosMapTest, TheBundledHalfMetreWarehouseIsTheWarehouse)
+{
+    const RosMap map = readRosMap(std::string(OMPL_AATSIPP_ROS_MAP_DIR) + "/warehouse.yaml");
+    EXPECT_EQ(map.pixelsPerCell, 2);
+    EXPECT_EQ(map.imageWidth, 140);
+    EXPECT_EQ(map.imageHeight, 92);
+    EXPECT_EQ(map.yaml.origin.x, -35.0);
+    EXPECT_EQ(map.yaml.origin.y, -23.0);
+    EXPECT_EQ(rowsOf(map.grid), rowsOf(readAASippMMap(std::string(OMPL_AATSIPP_DATA_DIR) + "/warehouse-70x46.xml")));
+}
+
 TEST(RosMapTest, TheWriterWritesMapSaversLayout)
 {
     TempDir dir;

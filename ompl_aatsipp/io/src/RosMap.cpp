@@ -35,7 +35,7 @@ namespace ompl_aatsipp::io
         class YamlFields
         {
         public:
-            YamlFields(const std::string &path) : path_(path)
+            explicit YamlFields(const std::string &path) : path_(path)
             {
                 try
                 {
