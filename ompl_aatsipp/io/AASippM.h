@@ -80,7 +80,7 @@ namespace ompl_aatsipp::io
     /** @brief The files of a split instance; empty paths are absent files (map and task are required). */
     struct AASippMFiles
     {
-        std::string map;        ///< holds <map>
+        std::string map;        ///< holds <map>, or is a ROS map_server .yaml/.yml (readRosMap(), 1 m cells)
         std::string task;       ///< holds <agents>
         std::string config;     ///< holds <algorithm> (and <options>, ignored)
         std::string obstacles;  ///< holds <dynamicobstacles>

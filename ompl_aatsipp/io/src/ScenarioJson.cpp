@@ -6,10 +6,8 @@
 
 #include "JsonNode.h"
 #include "Text.h"
-#include "ompl_aatsipp/io/AASippM.h"
-#include "ompl_aatsipp/io/MapFile.h"
 #include "ompl_aatsipp/io/FormatError.h"
-#include "ompl_aatsipp/io/MovingAi.h"
+#include "ompl_aatsipp/io/MapFile.h"
 
 namespace ompl_aatsipp::io
 {
