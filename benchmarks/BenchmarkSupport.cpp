@@ -8,6 +8,7 @@
 #include <ompl/util/Exception.h>
 
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/MapFile.h"
 
 namespace ompl_aatsipp::bench
 {
@@ -74,7 +75,7 @@ namespace ompl_aatsipp::bench
         options.seed = seed;
         options.numObstacles = numObstacles;
         options.numTasks = numTasks;
-        return generateInstances(io::readAASippMMap(mapPath), options);
+        return generateInstances(io::readMapFile(mapPath), options);
     }
 
     VerificationReport verifyAsPromised(const Scenario &scenario, const Plan &plan, double inflate, bool planForTurns,

@@ -248,7 +248,7 @@ int main(int argc, char **argv)
 {
     Options opt;
     CLI::App app{"OMPL Benchmark of AAt-SIPP, AA-SIPP, SIPP and stock OMPL planners on the warehouse instances"};
-    app.add_option("--map", opt.map, "AA-SIPP-m map file")->capture_default_str();
+    app.add_option("--map", opt.map, "map: AA-SIPP-m .xml, MovingAI .map or ROS map_server .yaml")->capture_default_str();
     app.add_option("--seed", opt.seed, "instance seed")->capture_default_str();
     app.add_option("--obstacles", opt.obstacles, "number of dynamic obstacles")->capture_default_str();
     app.add_option("--tasks", opt.tasks, "number of tasks generated and benchmarked")->capture_default_str();

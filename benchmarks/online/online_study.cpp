@@ -23,6 +23,7 @@
 #include "online/OnlineExecutor.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/MapFile.h"
 
 using namespace ompl_aatsipp;
 using namespace ompl_aatsipp::online;
@@ -83,7 +84,7 @@ int main(int argc, char **argv)
     PredictorOptions predictorDefaults;
     double hysteresis = OnlineOptions{}.replanHysteresis;
     bool incremental = false;
-    app.add_option("--map", map, "grid: AA-SIPP-m map .xml")->capture_default_str();
+    app.add_option("--map", map, "map: AA-SIPP-m .xml, MovingAI .map or ROS map_server .yaml")->capture_default_str();
     app.add_option("--obstacles", gen.numObstacles, "dynamic obstacles")->capture_default_str();
     app.add_option("--tasks", gen.numTasks, "robot tasks")->capture_default_str();
     app.add_option("--set-seed", gen.seed, "seed of the set (aatsipp generate --seed)")->capture_default_str();
@@ -104,7 +105,7 @@ int main(int argc, char **argv)
         for (const std::string &d : disturbances)
             parseDisturbance(d);
         const auto t0 = std::chrono::steady_clock::now();
-        const InstanceSet set = generateInstances(io::readAASippMMap(map), gen);
+        const InstanceSet set = generateInstances(io::readMapFile(map), gen);
         const std::size_t T = set.tasks.size(), A = aMaxes.size(), D = disturbances.size();
         std::vector<std::shared_ptr<const Scenario>> scenarios(T);
         for (std::size_t i = 0; i < T; ++i)

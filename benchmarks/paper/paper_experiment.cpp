@@ -19,6 +19,7 @@
 #include "control/TrackingErrorBound.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
 #include "ompl_aatsipp/io/AASippM.h"
+#include "ompl_aatsipp/io/MapFile.h"
 #include "ompl_aatsipp/render/ProgressBar.h"
 
 namespace ctl = ompl_aatsipp::control;
@@ -38,7 +39,7 @@ int main(int argc, char **argv)
     bool progress = true;
     std::string peer;
     ctl::TrackerParams tracker;  // l1 = -4, l2 = -5, v_max = 1 by default, as in the paper
-    app.add_option("--map", mapPath, "AA-SIPP-m map file")->capture_default_str();
+    app.add_option("--map", mapPath, "map: AA-SIPP-m .xml, MovingAI .map or ROS map_server .yaml")->capture_default_str();
     app.add_option("--seed", gen.seed, "instance seed")->capture_default_str();
     app.add_option("--obstacles", gen.numObstacles, "dynamic obstacles")->capture_default_str();
     app.add_option("--tasks", gen.numTasks, "robot tasks")->capture_default_str();
@@ -59,7 +60,7 @@ int main(int argc, char **argv)
     CLI11_PARSE(app, argc, argv);
 
     const auto t0 = std::chrono::steady_clock::now();
-    const InstanceSet set = generateInstances(io::readAASippMMap(mapPath), gen);
+    const InstanceSet set = generateInstances(io::readMapFile(mapPath), gen);
     std::fprintf(stderr, "%zu obstacles planned in %.3f s, %zu tasks\n", set.obstacles.size(), set.obstaclePlanningTime,
                  set.tasks.size());
     std::vector<std::shared_ptr<const Scenario>> scenarios;
