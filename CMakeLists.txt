@@ -74,11 +74,15 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ompl_aatsippConfig.cmake" "${CMAKE_CU
 install(FILES LICENSE README.md CHANGELOG.md DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 install(FILES data/aa-sipp-m/LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}/aa-sipp-m")
 
-# The data the aatsipp tool's demo and the plugin application run on, in share/ompl_aatsipp/.
+# What a user runs, in share/ompl_aatsipp/: all of data/ (the maps, the demo scenario, the
+# AA-SIPP-m instances), the planner configurations, and the numbered examples' sources with a
+# CMakeLists.txt that builds them against the installed package and this data.
 set(OMPL_AATSIPP_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/ompl_aatsipp")
-install(FILES data/README.md data/warehouse-70x46.xml data/warehouse-256x256.map data/warehouse-demo.json
-  examples/planner_configs.yaml DESTINATION "${OMPL_AATSIPP_DATA_INSTALL_DIR}")
-install(DIRECTORY data/aa-sipp-m DESTINATION "${OMPL_AATSIPP_DATA_INSTALL_DIR}")
+install(DIRECTORY data/ DESTINATION "${OMPL_AATSIPP_DATA_INSTALL_DIR}")
+install(FILES examples/planner_configs.yaml DESTINATION "${OMPL_AATSIPP_DATA_INSTALL_DIR}")
+install(FILES examples/01_plan.cpp examples/02_plan_with_turns.cpp examples/03_track.cpp examples/04_plugin_app.cpp
+  examples/planner_configs.yaml DESTINATION "${OMPL_AATSIPP_DATA_INSTALL_DIR}/examples")
+install(FILES examples/installed/CMakeLists.txt DESTINATION "${OMPL_AATSIPP_DATA_INSTALL_DIR}/examples")
 
 # API reference of the public headers: cmake --build <build> --target ompl_aatsipp_docs (not in ALL),
 # HTML in <build>/docs/api/html. Any Doxygen warning fails the target (and the docs_doxygen test).

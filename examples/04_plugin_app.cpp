@@ -17,7 +17,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
-#include "plugin/PlannerPlugin.h"
+#include "ompl_aatsipp/plugin/PlannerPlugin.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -4,9 +4,13 @@
 add_library(ompl_aatsipp_plugin_interface INTERFACE)
 add_library(ompl_aatsipp::plugin_interface ALIAS ompl_aatsipp_plugin_interface)
 set_target_properties(ompl_aatsipp_plugin_interface PROPERTIES EXPORT_NAME plugin_interface)
+# Included as <ompl_aatsipp/plugin/PlannerPlugin.h>, installed and in the build tree alike (the
+# build tree gets a copy at that path); in this project's own sources also as "plugin/PlannerPlugin.h".
+configure_file(PlannerPlugin.h ${PROJECT_BINARY_DIR}/include/ompl_aatsipp/plugin/PlannerPlugin.h COPYONLY)
 target_include_directories(ompl_aatsipp_plugin_interface INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ompl_aatsipp>)
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_aatsipp_plugin_interface INTERFACE ompl::ompl ${CMAKE_DL_LIBS})
 target_compile_features(ompl_aatsipp_plugin_interface INTERFACE cxx_std_17)
 

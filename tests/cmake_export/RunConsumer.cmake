@@ -32,9 +32,23 @@ foreach(file
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippConfigVersion.cmake
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippTargets.cmake
     share/doc/ompl_aatsipp/LICENSE share/doc/ompl_aatsipp/aa-sipp-m/LICENSE
-    share/ompl_aatsipp/warehouse-demo.json share/ompl_aatsipp/warehouse-70x46.xml share/ompl_aatsipp/planner_configs.yaml)
+    share/ompl_aatsipp/planner_configs.yaml share/ompl_aatsipp/examples/CMakeLists.txt
+    share/ompl_aatsipp/examples/planner_configs.yaml share/ompl_aatsipp/examples/01_plan.cpp
+    share/ompl_aatsipp/examples/02_plan_with_turns.cpp share/ompl_aatsipp/examples/03_track.cpp
+    share/ompl_aatsipp/examples/04_plugin_app.cpp)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "cmake --install did not install ${file}")
+  endif()
+endforeach()
+# Every file of data/, at the same place under share/ompl_aatsipp/.
+file(GLOB_RECURSE data_files RELATIVE "${DATA_DIR}" "${DATA_DIR}/*")
+list(LENGTH data_files data_count)
+if(data_count LESS 10)
+  message(FATAL_ERROR "DATA_DIR=${DATA_DIR} holds ${data_count} files, expected the project's data/")
+endif()
+foreach(file ${data_files})
+  if(NOT EXISTS "${prefix}/share/ompl_aatsipp/${file}")
+    message(FATAL_ERROR "cmake --install did not install data/${file} as share/ompl_aatsipp/${file}")
   endif()
 endforeach()
 file(GLOB_RECURSE private_headers "${prefix}/include/*/src/*.h")
@@ -76,4 +90,37 @@ run("${consumer_build}/first_plan" "${DATA_DIR}/warehouse-demo.json")
 if(NOT last_output MATCHES "^t   0.00 s   x  22.50 m   y   8.50 m   yaw  0.000 rad\n.*s   x  57.50 m   y   9.50 m   yaw [-0-9.]+ rad\n$")
   message(FATAL_ERROR "unexpected output of the user guide's first plan:\n${last_output}")
 endif()
-file(REMOVE_RECURSE "${prefix}" "${consumer_build}")
+
+# The installed examples, built as a project of their own and run on the installed data alone.
+set(examples_build "${WORK_DIR}/examples-build")
+set(share "${prefix}/share/ompl_aatsipp")
+file(REMOVE_RECURSE "${examples_build}")
+run("${CMAKE_COMMAND}" -S "${share}/examples" -B "${examples_build}" "-DCMAKE_PREFIX_PATH=${prefix}"
+  -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}" "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}"
+  "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}")
+file(READ "${examples_build}/CMakeCache.txt" examples_cache)
+string(FIND "${examples_cache}" "OMPL_AATSIPP_DATA_DIR:PATH=${share}\n" data_dir_entry)
+if(data_dir_entry EQUAL -1)
+  message(FATAL_ERROR "the installed examples do not default to the installed data ${share}")
+endif()
+run("${CMAKE_COMMAND}" --build "${examples_build}")
+run("${examples_build}/example_03_track")
+message("installed example_03_track: ${last_output}")
+if(NOT last_output MATCHES "^planned arrival [0-9.]+ s, RMSE1 [0-9.]+ m, RMSE2 [0-9.]+ m, (collision-free|collided)\n$")
+  message(FATAL_ERROR "unexpected output of the installed example_03_track on the installed data:\n${last_output}")
+endif()
+# The same plan and execution as the build tree's example on the source tree's data.
+if(EXISTS "${BUILD_DIR}/examples/example_03_track")
+  set(installed_output "${last_output}")
+  run("${BUILD_DIR}/examples/example_03_track")
+  if(NOT installed_output STREQUAL last_output)
+    message(FATAL_ERROR "the installed example_03_track printed\n${installed_output}the build tree's\n${last_output}")
+  endif()
+endif()
+run("${examples_build}/example_04_plugin_app" "${prefix}/${LIBDIR}/ompl_aatsipp/libompl_aatsipp_planner_plugin.so"
+  "${share}/planner_configs.yaml" AATSIPPkConfigInflated "${share}/warehouse-demo.json")
+message("installed example_04_plugin_app: ${last_output}")
+if(NOT last_output MATCHES "config:   AATSIPPkConfigInflated \\(type geometric::AATSIPP\\)\nstatus:   Exact solution\n")
+  message(FATAL_ERROR "unexpected output of the installed example_04_plugin_app on the installed data:\n${last_output}")
+endif()
+file(REMOVE_RECURSE "${prefix}" "${consumer_build}" "${examples_build}")

@@ -10,7 +10,7 @@
 #include <ompl_aatsipp/PlannerRegistry.h>
 #include <ompl_aatsipp/ScenarioSetup.h>
 #include <ompl_aatsipp/Version.h>
-#include <plugin/PlannerPlugin.h>
+#include <ompl_aatsipp/plugin/PlannerPlugin.h>
 
 using namespace ompl_aatsipp;
 
