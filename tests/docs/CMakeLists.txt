@@ -17,3 +17,10 @@ add_test(NAME docs_release_metadata
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckReleaseMetadata.cmake)
 set_tests_properties(docs_release_metadata PROPERTIES LABELS docs
   PASS_REGULAR_EXPRESSION "CITATION.cff and CHANGELOG.md name version ${PROJECT_VERSION}")
+
+# The docs name OMPL's library by the SONAME of the one the build links (Debian 12: libompl.so.16).
+find_library(OMPL_AATSIPP_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS})
+add_test(NAME docs_ompl_soname
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOMPL_LIBRARY=${OMPL_AATSIPP_OMPL_LIBRARY}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckOmplSoname.cmake)
+set_tests_properties(docs_ompl_soname PROPERTIES LABELS docs PASS_REGULAR_EXPRESSION "the docs name libompl\\.so\\.[0-9]+ [1-9]")
