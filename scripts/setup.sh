@@ -11,7 +11,7 @@ jobs=$(nproc)
 
 packages=(build-essential cmake pkg-config libompl-dev libfcl-dev libeigen3-dev libboost-dev
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libgtest-dev libbenchmark-dev
-  libtinyxml2-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev ompl-demos python3 sqlite3 doxygen chromium
+  libtinyxml2-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev ompl-demos python3 python3-matplotlib sqlite3 doxygen chromium
   dpkg-dev file)
 missing=()
 for p in "${packages[@]}"; do

@@ -12,7 +12,39 @@ if(OMPL_AATSIPP_BUILD_BENCHMARKS)
       --benchmark $<TARGET_FILE:ompl_aatsipp_benchmark>
       --statistics ${OMPL_BENCHMARK_STATISTICS}
       --work-dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_pipeline)
-  set_tests_properties(benchmark_statistics_pipeline PROPERTIES TIMEOUT 120 LABELS benchmarks)
+  set_tests_properties(benchmark_statistics_pipeline PROPERTIES TIMEOUT 120 LABELS benchmarks
+    FIXTURES_SETUP benchmark_db)
+
+  # OMPL's own plots of those logs: ompl_benchmark_statistics -p writes the PDF (needs python3-matplotlib).
+  add_test(NAME benchmark_statistics_plots
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchmark_plots.py
+      --statistics ${OMPL_BENCHMARK_STATISTICS}
+      --logs-dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_pipeline/logs
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_plots)
+  set_tests_properties(benchmark_statistics_plots PROPERTIES TIMEOUT 120 LABELS benchmarks
+    FIXTURES_REQUIRED benchmark_db)
+
+  # Planner Arena (Debian's ompl-plannerarena) serving that database through scripts/plannerarena.sh,
+  # read back from headless Chromium. Installs R on its first run (hence the timeout), then takes
+  # about a minute; skips (77) only when R cannot be installed.
+  find_program(OMPL_AATSIPP_CHROMIUM NAMES chromium chromium-browser)
+  if(NOT OMPL_AATSIPP_CHROMIUM)
+    set(OMPL_AATSIPP_CHROMIUM chromium)  # the test fails naming it (Debian package chromium, scripts/setup.sh)
+  endif()
+  add_test(NAME plannerarena_serves_benchmark_db
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_plannerarena.py
+      --script ${PROJECT_SOURCE_DIR}/scripts/plannerarena.sh
+      --db ${CMAKE_CURRENT_BINARY_DIR}/benchmark_pipeline/benchmark.db
+      --chromium ${OMPL_AATSIPP_CHROMIUM}
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plannerarena
+      --screenshot ${CMAKE_CURRENT_BINARY_DIR}/plannerarena/plannerarena.png)
+  add_test(NAME plannerarena_script_refuses_bad_input
+    COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/plannerarena.sh
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plannerarena_refusals -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPlannerArenaRefusals.cmake)
+  set_tests_properties(plannerarena_script_refuses_bad_input PROPERTIES TIMEOUT 60 LABELS "benchmarks;plannerarena"
+    PASS_REGULAR_EXPRESSION "plannerarena.sh refuses bad input")
+  set_tests_properties(plannerarena_serves_benchmark_db PROPERTIES TIMEOUT 720 LABELS "benchmarks;plannerarena"
+    FIXTURES_REQUIRED benchmark_db SKIP_RETURN_CODE 77)
 endif()
 
 # The per-query table on 3 tasks among 16 obstacles, with the one-planner mode: its tables, plans

@@ -4,8 +4,8 @@
 Runs the benchmark program on a small set (2 tasks, 16 obstacles, 1 run), turns the logs into a
 database with OMPL's own script, and checks what Planner Arena will read: the planner names, one
 row per task and planner, and the columns the benchmark adds (expansions, verified, arrival time).
-The PDF of plots is made too when the script's Python has matplotlib; its absence is reported,
-not failed.
+OMPL's plots of these logs are benchmark_statistics_plots (test_benchmark_plots.py), Planner
+Arena on this database is plannerarena_serves_benchmark_db (test_plannerarena.py).
 """
 import argparse
 import shutil
@@ -36,12 +36,6 @@ def check(condition, message):
 def run(cmd, **kwargs):
     print("$ " + " ".join(str(c) for c in cmd), flush=True)
     return subprocess.run([str(c) for c in cmd], text=True, capture_output=True, **kwargs)
-
-
-def interpreter_of(script):
-    """The interpreter named by a script's #! line (ompl_benchmark_statistics uses /usr/bin/python3)."""
-    first = Path(script).read_text(errors="replace").splitlines()[0]
-    return first[2:].strip().split() if first.startswith("#!") else [sys.executable]
 
 
 def main():
@@ -124,15 +118,6 @@ def main():
     status_names = {v: d for (v, d) in cur.execute("SELECT value, description FROM enums WHERE name = 'status'")}
     check(status_names.get(6) == "Exact solution", "status enum stored")
     con.close()
-
-    # Plots: needs matplotlib in the Python that runs ompl_benchmark_statistics.
-    have_mpl = run(interpreter_of(statistics) + ["-c", "import matplotlib"]).returncode == 0
-    if have_mpl:
-        r = run([statistics, "-d", db, "-p"])
-        pdf = db.with_suffix(".pdf")
-        check(r.returncode == 0 and pdf.exists() and pdf.stat().st_size > 0, "plots written to %s" % pdf)
-    else:
-        print("note: plots skipped, matplotlib is missing (apt-get install python3-matplotlib)")
 
     print("%d failed" % len(failures) if failures else "all checks passed")
     return 1 if failures else 0

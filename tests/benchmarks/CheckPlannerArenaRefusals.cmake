@@ -1,0 +1,23 @@
+# cmake -DSCRIPT=scripts/plannerarena.sh -DWORK_DIR=... -P CheckPlannerArenaRefusals.cmake
+# scripts/plannerarena.sh refuses bad input with exit code 2 and a message naming it, before it
+# installs or starts anything.
+file(MAKE_DIRECTORY "${WORK_DIR}")
+file(WRITE "${WORK_DIR}/not-a-database.db" "task_000.log is a log, not a database\n")
+function(expect_refusal expected_message)
+  execute_process(COMMAND bash "${SCRIPT}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REPLACE ";" " " args "${ARGN}")
+  if(NOT rc EQUAL 2)
+    message(FATAL_ERROR "plannerarena.sh ${args}: exit code ${rc}, expected 2\n${out}${err}")
+  endif()
+  if(NOT err MATCHES "${expected_message}")
+    message(FATAL_ERROR "plannerarena.sh ${args}: stderr does not match '${expected_message}':\n${err}")
+  endif()
+  message("refused: plannerarena.sh ${args}: ${err}")
+endfunction()
+expect_refusal("usage: .*plannerarena.sh \\[--port N\\]")
+expect_refusal("no-such.db: cannot read the database" "${WORK_DIR}/no-such.db")
+expect_refusal("not-a-database.db: not an SQLite database" "${WORK_DIR}/not-a-database.db")
+expect_refusal("--port 0: not a port number" --port 0 "${WORK_DIR}/not-a-database.db")
+expect_refusal("--port http: not a port number" --port http "${WORK_DIR}/not-a-database.db")
+expect_refusal("unknown option --bogus" --bogus)
+message("plannerarena.sh refuses bad input")
