@@ -78,6 +78,13 @@ out=$(/usr/bin/aatsipp --version)
 echo "$out"
 [[ "$out" == "aatsipp $version "* ]] || { echo "ERROR: expected 'aatsipp $version ...'" >&2; exit 1; }
 
+step "installed data and examples"
+for f in /usr/share/ompl_aatsipp/aa-sipp-m/all_in_one_example.xml /usr/share/ompl_aatsipp/planner_configs.yaml \
+    /usr/share/ompl_aatsipp/examples/CMakeLists.txt /usr/share/ompl_aatsipp/examples/04_plugin_app.cpp; do
+  [ -f "$f" ] || { echo "ERROR: the package does not install $f" >&2; exit 1; }
+  echo "$f"
+done
+
 step "installed aatsipp plan on the installed data"
 out=$(timeout 120 /usr/bin/aatsipp plan /usr/share/ompl_aatsipp/warehouse-demo.json -o "$work/plan.json")
 echo "$out"
