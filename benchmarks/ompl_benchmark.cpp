@@ -40,21 +40,6 @@ using namespace ompl_aatsipp;
 
 namespace
 {
-    /** Cost of a motion = the time it takes, so a path's cost is its arrival time (paths start at t = 0). */
-    class ArrivalTimeObjective : public ob::OptimizationObjective
-    {
-    public:
-        explicit ArrivalTimeObjective(const ob::SpaceInformationPtr &si) : ob::OptimizationObjective(si)
-        {
-            description_ = "arrival time";
-        }
-        ob::Cost stateCost(const ob::State *) const override { return identityCost(); }
-        ob::Cost motionCost(const ob::State *s1, const ob::State *s2) const override
-        {
-            return ob::Cost(TimeAugmentedStateSpace::getStateTime(s2) - TimeAugmentedStateSpace::getStateTime(s1));
-        }
-    };
-
     struct Options
     {
         std::string map = bench::defaultMapPath();
@@ -71,7 +56,6 @@ namespace
         std::vector<std::string> planners = {"AATSIPP", "AA-SIPP", "SIPP", "AATSIPP inflate 0.2", "RRTConnect", "RRT",
                                              "RRT relaxed"};
         bool progress = false;
-        bool timedTurnsOnly = false;  // check AA-SIPP's paths with timed turns too
         bool simplify = false;        // let Benchmark simplify solutions (to show why it is off)
         bool showViolations = false;  // print the verifier's first violation for every solved path it rejects
     };
@@ -147,18 +131,14 @@ namespace
     void runTask(const Options &opt, const InstanceSet &set, std::size_t task, std::map<std::string, Tally> &tally)
     {
         auto scenario = std::make_shared<const Scenario>(set.scenario(task));
-        // Contact-only checker (inflate 0): "correct solution" asks whether the robot touches anything.
-        const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
+        // Contact-only checker (inflate 0) for the stock planners; every AAt-SIPP-family path is
+        // judged by its own planner's model (AATSIPP::getPlanSpaceInformation()).
+        const og::SimpleSetupPtr setup = createSimpleSetup(scenario);
+        og::SimpleSetup &ss = *setup;
+        const ob::SpaceInformationPtr si = ss.getSpaceInformation();
         si->getStateSpace()->as<TimeAugmentedStateSpace>()->setTimeBounds(0.0, opt.timeHorizon);
         si->setup();
         auto *validator = dynamic_cast<TimeAugmentedMotionValidator *>(si->getMotionValidator().get());
-
-        og::SimpleSetup ss(si);
-        ss.getProblemDefinition() = createProblemDefinition(si);
-        ss.setOptimizationObjective(std::make_shared<ArrivalTimeObjective>(si));
-        // SimpleSetup made its simplifier for its own, goal-less problem definition; give it ours.
-        ss.getPathSimplifier() =
-            std::make_shared<og::PathSimplifier>(si, ss.getGoal(), ss.getProblemDefinition()->getOptimizationObjective());
         auto *goal = ss.getProblemDefinition()->getGoal()->as<ob::GoalRegion>();
         const double goalThreshold = goal->getThreshold();
 
@@ -190,11 +170,10 @@ namespace
             }
         }
 
-        // Every run checks with the motion model its planner plans for: AA-SIPP's turns take no time.
+        // The stock configurations' relaxations, during their own runs only.
         b.setPreRunEvent([&](const ob::PlannerPtr &planner) {
             const auto *sipp = dynamic_cast<const AATSIPP *>(planner.get());
             const StockConfig cfg = sipp ? StockConfig{} : stock.at(planner.get());
-            validator->setInstantaneousTurns(!opt.timedTurnsOnly && sipp != nullptr && !sipp->getPlanForTurns());
             validator->setAllowCombinedMotion(cfg.combinedMotion);
             goal->setThreshold(cfg.relaxedGoal ? opt.relaxedGoalRadius : goalThreshold);
         });
@@ -264,8 +243,6 @@ int main(int argc, char **argv)
     app.add_flag("--simplify", opt.simplify,
                  "let OMPL Benchmark simplify each solution (off by default; 'verified' then checks the simplified path)");
     app.add_flag("--show-violations", opt.showViolations, "print why the verifier rejects a solved path");
-    app.add_flag("--timed-turns-only", opt.timedTurnsOnly,
-                 "check every path with timed turns (AA-SIPP's zero-time turns then fail 'correct solution')");
     CLI11_PARSE(app, argc, argv);
 
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

@@ -79,7 +79,13 @@ namespace ompl_aatsipp
      * checker plan for the same robot and the same clearance.
      *
      * solve() answers EXACT_SOLUTION with a PathGeometric of (x, y, yaw, t) waypoints, one at
-     * every wait/turn/translate boundary; INVALID_START / INVALID_GOAL when the start or goal is
+     * every wait/turn/translate boundary. The path's SpaceInformation (getPlanSpaceInformation())
+     * shares the planner's state space and judges by the model the path was planned with: its
+     * FclValidityChecker holds the planner's inflate, inflate_waits and waived obstacles, its
+     * TimeAugmentedMotionValidator lets turns take no time exactly when plan_for_turns is off. So
+     * PathGeometric::check() (OMPL Benchmark's "correct solution") and OMPL's PathSimplifier, which
+     * both use the path's SpaceInformation, hold every configuration to its own promise with no
+     * user code, whatever the shared SpaceInformation says; INVALID_START / INVALID_GOAL when the start or goal is
      * not a free cell centre (or the start is in collision at its time); TIMEOUT when the
      * termination condition fired; ABORT when the search space is exhausted, i.e. no path
      * exists (searchExhausted() then returns true).
@@ -176,6 +182,14 @@ namespace ompl_aatsipp
          */
         void replaceObstacle(std::size_t i, const DynamicObstacle &obstacle);
 
+        /**
+         * @brief The SpaceInformation of the last solution path: the planner's state space, an
+         * FclValidityChecker with the planner's inflation, inflate_waits, waived obstacles and
+         * replaced trajectories, and a TimeAugmentedMotionValidator with instantaneous turns when
+         * plan_for_turns is off. Null before the first solution.
+         */
+        const ompl::base::SpaceInformationPtr &getPlanSpaceInformation() const { return planSi_; }
+
         /** @brief Counters of the last solve(). */
         unsigned long long getExpansions() const { return expansions_; }
         unsigned long long getGeneratedStates() const { return generated_; }
@@ -193,6 +207,8 @@ namespace ompl_aatsipp
         /** (Re)creates the search when its options or the table changed. */
         void ensureSearch();
         void freeDataStates();
+        /** planSi_ for the model of the solve() in progress, rebuilt only when that model changed. */
+        void ensurePlanSpaceInformation();
 
         bool anyAngle_ = true;
         bool planForTurns_ = true;
@@ -206,6 +222,7 @@ namespace ompl_aatsipp
 
         std::shared_ptr<const Scenario> scenario_;
         std::map<std::size_t, DynamicObstacle> replaced_;  // replaceObstacle()'s trajectories, by obstacle
+        std::size_t replacements_ = 0;  // replaceObstacle() calls, so planSi_ follows every new trajectory
         /** Obstacle i as the planner sees it: replaced, or the scenario's. */
         const DynamicObstacle &obstacle(std::size_t i) const;
         std::unique_ptr<SafeIntervalTable> table_;
@@ -222,6 +239,9 @@ namespace ompl_aatsipp
         unsigned long long evaluatedMoves_ = 0;
         bool exhausted_ = false;
         std::vector<std::size_t> waived_;
+        ompl::base::SpaceInformationPtr planSi_;
+        struct PlanModel;
+        std::unique_ptr<PlanModel> planModel_;  // what planSi_ was built for
         double solutionCost_ = std::numeric_limits<double>::infinity();
     };
 }

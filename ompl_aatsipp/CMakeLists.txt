@@ -7,6 +7,7 @@ add_library(ompl_aatsipp
   src/Scenario.cpp
   src/Geometry.cpp
   src/ContinuousCollision.cpp
+  src/ParamParsing.cpp
   src/TimeAugmentedStateSpace.cpp
   src/FclValidityChecker.cpp
   src/TimeAugmentedMotionValidator.cpp

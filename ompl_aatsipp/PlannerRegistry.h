@@ -46,8 +46,12 @@ namespace ompl_aatsipp
      * every refused value is reported (and logged with OMPL_WARN) instead of the first failure
      * ending the call or, with ignoreUnknown, nothing being said at all.
      *
-     * Booleans accept YAML's spellings (true/false, yes/no, on/off, any case) besides 1/0, since
-     * OMPL itself reads every string other than "0" and "false" as true. Keys in `ignored` are
+     * The values mean what they mean to `params().setParams()`: this project's planners read
+     * every string with ParamParsing.h (YAML's boolean spellings, whole numbers only), so a
+     * configuration gives the same planner here, through the plugin and through setParams(),
+     * and a value that does not parse is refused (in `rejected`) rather than read as a default.
+     * For other planners' OMPL boolean parameters, which would read "no" as true, the YAML
+     * spellings are translated to 1/0 first and anything else is refused. Keys in `ignored` are
      * skipped silently.
      */
     ParamReport applyPlannerParams(ompl::base::Planner &planner, const std::map<std::string, std::string> &params,

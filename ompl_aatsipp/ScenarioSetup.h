@@ -8,6 +8,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
 
 #include "ompl_aatsipp/Scenario.h"
 
@@ -46,6 +47,16 @@ namespace ompl_aatsipp
      * keeping its safe-interval work, serve many queries. Throws ompl::Exception for a blocked cell.
      */
     ompl::base::ProblemDefinitionPtr createProblemDefinition(const ompl::base::SpaceInformationPtr &si, const RobotSpec &robot);
+
+    /**
+     * @brief A ready og::SimpleSetup for a scenario: createSpaceInformation(scenario, inflate), the
+     * start and goal of createProblemDefinition() set through setStartState() and setGoal() (so
+     * that SimpleSetup's PathSimplifier knows the goal), an ArrivalTimeObjective, and no planner
+     * (setPlanner() one, e.g. from the PlannerRegistry). SimpleSetup::solve() and
+     * simplifySolution() then work as in any OMPL program; docs/user-guide.md says what
+     * simplification does to a time-augmented path. Throws like createSpaceInformation().
+     */
+    ompl::geometric::SimpleSetupPtr createSimpleSetup(std::shared_ptr<const Scenario> scenario, double inflate = 0.0);
 
     /** @brief The scenario owned by si's FclValidityChecker; throws ompl::Exception when si has none. */
     std::shared_ptr<const Scenario> scenarioOf(const ompl::base::SpaceInformation &si);

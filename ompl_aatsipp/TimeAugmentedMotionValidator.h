@@ -21,7 +21,8 @@ namespace ompl_aatsipp
      * the direction of travel at both ends of a translation (1e-6 rad). Collisions are checked
      * exactly rather than by sampling: the swept disk against the blocked cells, and for every
      * dynamic obstacle the closed-form minimum centre distance on each span where both move
-     * linearly. The scenario and the inflate come from the SpaceInformation's FclValidityChecker.
+     * linearly. The scenario and the clearance (inflate, waived obstacles, whether the inflation
+     * applies at rest) come from the SpaceInformation's FclValidityChecker.
      */
     class TimeAugmentedMotionValidator : public ompl::base::MotionValidator
     {

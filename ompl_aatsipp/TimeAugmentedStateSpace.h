@@ -11,11 +11,14 @@ namespace ompl_aatsipp
     /**
      * @brief (x, y, yaw, t): a compound of SE2 and time, the role OMPL 1.6's SpaceTimeStateSpace plays.
      *
-     * Time is unbounded by default (setTimeBounds() bounds it). As in OMPL 1.6, distance() is
-     * infinite when the spatial distance cannot be covered at speed vMax within |t_b - t_a|, so
-     * nearest-neighbour queries never pair states that no motion can join. It stays symmetric,
-     * as OMPL's nearest-neighbour structures expect; the direction of time is enforced by
-     * TimeAugmentedMotionValidator, which refuses motions backwards in time.
+     * Time is unbounded by default (setTimeBounds() bounds it). distance() never exceeds
+     * getMaximumExtent(), and it is the maximum extent, the farthest two states can be, when the
+     * spatial distance cannot be covered at speed vMax within |t_b - t_a|: nearest-neighbour
+     * queries pair such states last, and the space passes OMPL's sanityChecks() (which
+     * SpaceInformation::printProperties() and so ompl::tools::Benchmark run) where OMPL 1.6's
+     * infinite distance does not. It stays symmetric, as OMPL's nearest-neighbour structures
+     * expect; the direction of time and the speed limits are enforced by
+     * TimeAugmentedMotionValidator, which refuses motions backwards in time or too fast.
      */
     class TimeAugmentedStateSpace : public ompl::base::CompoundStateSpace
     {
@@ -65,8 +68,9 @@ namespace ompl_aatsipp
         double timeToCoverDistance(const ompl::base::State *a, const ompl::base::State *b) const;
 
         /**
-         * @brief (1 - timeWeight) * SE2 distance + timeWeight * |t_b - t_a|; +infinity when the
-         * (x, y) distance exceeds vMax * |t_b - t_a| (relative tolerance 1e-9 plus 1e-9 m).
+         * @brief (1 - timeWeight) * SE2 distance + timeWeight * |t_b - t_a|, at most
+         * getMaximumExtent(); getMaximumExtent() when the (x, y) distance exceeds vMax * |t_b - t_a|
+         * (relative tolerance 1e-9 plus 1e-9 m), i.e. when no motion can join the states.
          */
         double distance(const ompl::base::State *a, const ompl::base::State *b) const override;
         bool isMetricSpace() const override { return false; }

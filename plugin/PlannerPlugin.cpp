@@ -45,11 +45,7 @@ namespace
 
         og::SimpleSetupPtr loadProblem(const std::string &path) const override
         {
-            auto scenario = std::make_shared<const Scenario>(io::loadScenario(path));
-            const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
-            auto setup = std::make_shared<og::SimpleSetup>(si);
-            setup->getProblemDefinition() = createProblemDefinition(si);
-            return setup;
+            return createSimpleSetup(std::make_shared<const Scenario>(io::loadScenario(path)));
         }
     };
 }

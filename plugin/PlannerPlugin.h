@@ -55,11 +55,17 @@ namespace ompl_aatsipp::plugin
         virtual std::vector<std::string> plannerNames() const = 0;
         /** @brief A new planner of `type` on `si`; throws for an unknown type. */
         virtual ompl::base::PlannerPtr allocatePlanner(const std::string &type, const ompl::base::SpaceInformationPtr &si) const = 0;
-        /** @brief The named configurations of a file (MoveIt's planner_configs layout), in file order. */
+        /**
+         * @brief The named configurations of a file (MoveIt's planner_configs layout), in file
+         * order, their values as written: the planners read them (`any_angle: no` is false, a
+         * value that does not parse makes setParams() throw), so they mean the same here as
+         * through the planner registry.
+         */
         virtual std::vector<NamedPlannerConfig> readPlannerConfigs(const std::string &path) const = 0;
         /**
          * @brief A SimpleSetup for a problem file the plugin understands, with its space
-         * information, start and goal set and no planner yet.
+         * information, start, goal and optimization objective set and no planner yet; solve() and
+         * simplifySolution() work on it as on any SimpleSetup.
          */
         virtual ompl::geometric::SimpleSetupPtr loadProblem(const std::string &path) const = 0;
     };

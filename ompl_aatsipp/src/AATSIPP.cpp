@@ -10,7 +10,9 @@
 #include <ompl/util/Exception.h>
 
 #include "ompl_aatsipp/FclValidityChecker.h"
+#include "ompl_aatsipp/ParamParsing.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/TimeAugmentedMotionValidator.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
 #include "ompl_aatsipp/detail/SippSearch.h"
 
@@ -26,20 +28,26 @@ namespace ompl_aatsipp
         // Beyond this the geometry's cell arithmetic leaves the range of int (see detail::forEachCellNear).
         constexpr double kMaxMetres = 1e6;
 
-        // An unsigned parameter declared as a signed integer: a string "-5" is refused with its
-        // own value, not wrapped to 2^32 - 5 by the string conversion. `what` says what is valid.
+        // An unsigned parameter read as a signed integer: a string "-5" is refused with its own
+        // value, not wrapped to 2^32 - 5 by the string conversion. `what` says what is valid.
         void declareUnsignedParam(ob::ParamSet &params, const std::string &name, const std::string &what,
                                   std::function<void(unsigned int)> set, std::function<unsigned int()> get, const std::string &range)
         {
-            params.declareParam<long>(
-                name,
+            declareStrictParam<long>(
+                params, "AATSIPP", name,
                 [name, what, set](long n) {
                     if (n < 0 || n > static_cast<long>(std::numeric_limits<unsigned int>::max()))
                         throw ompl::Exception("AATSIPP: " + name + " must be " + what + ", got " + std::to_string(n));
                     set(static_cast<unsigned int>(n));
                 },
-                [get] { return static_cast<long>(get()); });
-            params[name].setRangeSuggestion(range);
+                [get] { return static_cast<long>(get()); }, range);
+        }
+
+        template <typename T>
+        void declare(ob::ParamSet &params, const std::string &name, std::function<void(T)> set, std::function<T()> get,
+                     const std::string &range)
+        {
+            declareStrictParam<T>(params, "AATSIPP", name, std::move(set), std::move(get), range);
         }
     }
 
@@ -50,18 +58,21 @@ namespace ompl_aatsipp
         specs_.directed = true;
         specs_.multithreaded = false;
 
-        declareParam<bool>("any_angle", this, &AATSIPP::setAnyAngle, &AATSIPP::getAnyAngle, "0,1");
-        declareParam<bool>("plan_for_turns", this, &AATSIPP::setPlanForTurns, &AATSIPP::getPlanForTurns, "0,1");
+        // Every string is read by ParamParsing.h: "no" is false, "maybe" and "0.2m" are refused.
+        ob::ParamSet &p = params();
+        declare<bool>(p, "any_angle", [this](bool v) { setAnyAngle(v); }, [this] { return getAnyAngle(); }, "0,1");
+        declare<bool>(p, "plan_for_turns", [this](bool v) { setPlanForTurns(v); }, [this] { return getPlanForTurns(); }, "0,1");
         declareUnsignedParam(
-            params(), "connectedness", "2..5 (2^k neighbourhood)", [this](unsigned int k) { setConnectedness(k); },
+            p, "connectedness", "2..5 (2^k neighbourhood)", [this](unsigned int k) { setConnectedness(k); },
             [this] { return getConnectedness(); }, "2:1:5");
-        declareParam<double>("inflate", this, &AATSIPP::setInflate, &AATSIPP::getInflate, "0.:0.05:2.");
-        declareParam<bool>("inflate_waits", this, &AATSIPP::setInflateWaits, &AATSIPP::getInflateWaits, "0,1");
-        declareParam<double>("acceleration", this, &AATSIPP::setAcceleration, &AATSIPP::getAcceleration, "0.:0.5:50.");
-        declareParam<bool>("waive_inflation_at_ends", this, &AATSIPP::setWaiveInflationAtEnds, &AATSIPP::getWaiveInflationAtEnds,
-                           "0,1");
-        declareParam<double>("arrival_tolerance", this, &AATSIPP::setArrivalTolerance, &AATSIPP::getArrivalTolerance,
-                             "0.:0.01:1.");
+        declare<double>(p, "inflate", [this](double v) { setInflate(v); }, [this] { return getInflate(); }, "0.:0.05:2.");
+        declare<bool>(p, "inflate_waits", [this](bool v) { setInflateWaits(v); }, [this] { return getInflateWaits(); }, "0,1");
+        declare<double>(p, "acceleration", [this](double v) { setAcceleration(v); }, [this] { return getAcceleration(); },
+                        "0.:0.5:50.");
+        declare<bool>(p, "waive_inflation_at_ends", [this](bool v) { setWaiveInflationAtEnds(v); },
+                      [this] { return getWaiveInflationAtEnds(); }, "0,1");
+        declare<double>(p, "arrival_tolerance", [this](double v) { setArrivalTolerance(v); },
+                        [this] { return getArrivalTolerance(); }, "0.:0.01:1.");
 
         addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_); });
         addPlannerProgressProperty("generated states INTEGER", [this] { return std::to_string(generated_); });
@@ -69,7 +80,53 @@ namespace ompl_aatsipp
         addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(solutionCost_); });
     }
 
+    struct AATSIPP::PlanModel
+    {
+        const ob::StateValidityChecker *base;
+        const Scenario *scenario;
+        std::size_t replacements;
+        double inflate;
+        bool inflateWaits;
+        bool planForTurns;
+        std::vector<std::size_t> waived;
+        bool operator==(const PlanModel &o) const
+        {
+            return base == o.base && scenario == o.scenario && replacements == o.replacements && inflate == o.inflate &&
+                   inflateWaits == o.inflateWaits && planForTurns == o.planForTurns && waived == o.waived;
+        }
+    };
+
     AATSIPP::~AATSIPP() { freeDataStates(); }
+
+    void AATSIPP::ensurePlanSpaceInformation()
+    {
+        const auto *base = dynamic_cast<const FclValidityChecker *>(si_->getStateValidityChecker().get());
+        PlanModel model{base, scenario_.get(), replacements_, tableInflate_, inflateWaits_,
+                        planForTurns_, waived_};
+        if (planSi_ && planModel_ && *planModel_ == model)
+            return;
+        auto si = std::make_shared<ob::SpaceInformation>(si_->getStateSpace());
+        std::shared_ptr<const Scenario> scenario = scenario_;
+        if (!replaced_.empty())
+        {
+            auto copy = std::make_shared<Scenario>(*scenario_);
+            for (const auto &[i, o] : replaced_)
+                copy->obstacles[i] = o;
+            scenario = copy;
+        }
+        auto checker = base ? std::make_shared<FclValidityChecker>(si, *base, scenario, tableInflate_)
+                            : std::make_shared<FclValidityChecker>(si, scenario, tableInflate_);
+        checker->setWaivedObstacles(waived_);
+        checker->setInflateWaits(inflateWaits_);
+        si->setStateValidityChecker(checker);
+        auto validator = std::make_shared<TimeAugmentedMotionValidator>(si);
+        validator->setInstantaneousTurns(!planForTurns_);
+        si->setMotionValidator(validator);
+        si->setStateValidityCheckingResolution(si_->getStateValidityCheckingResolution());
+        si->setup();
+        planSi_ = std::move(si);
+        planModel_ = std::make_unique<PlanModel>(std::move(model));
+    }
 
     void AATSIPP::freeDataStates()
     {
@@ -204,6 +261,7 @@ namespace ompl_aatsipp
             throw ompl::Exception("AATSIPP::replaceObstacle: obstacle " + std::to_string(i) + " of " +
                                   std::to_string(scenario_->obstacles.size()));
         replaced_[i] = o;
+        ++replacements_;
         table_->replaceObstacle(i, o);
     }
 
@@ -338,9 +396,11 @@ namespace ompl_aatsipp
                 break;
         }
 
-        // The states handed over rather than copied (PathGeometric's copy clones every state).
-        og::PathGeometric built = toPath(si_, r.plan);
-        auto path = std::make_shared<og::PathGeometric>(si_);
+        // The path judges by this plan's model (see the class comment). The states are handed
+        // over rather than copied (PathGeometric's copy clones every state).
+        ensurePlanSpaceInformation();
+        og::PathGeometric built = toPath(planSi_, r.plan);
+        auto path = std::make_shared<og::PathGeometric>(planSi_);
         path->getStates().swap(built.getStates());
         solutionCost_ = r.plan.cost();
         ob::PlannerSolution solution(path);

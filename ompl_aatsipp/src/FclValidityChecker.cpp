@@ -139,7 +139,26 @@ namespace ompl_aatsipp
         if (scenario_->grid.width() <= 0 || scenario_->grid.height() <= 0)
             throw ompl::Exception("FclValidityChecker: the scenario's grid is empty");
         setInflate(inflate);
-        impl_ = std::make_unique<Impl>(scenario_->grid, r);
+        impl_ = std::make_shared<const Impl>(scenario_->grid, r);
+        specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
+    }
+
+    FclValidityChecker::FclValidityChecker(const ompl::base::SpaceInformationPtr &si, const FclValidityChecker &other,
+                                           std::shared_ptr<const Scenario> scenario, double inflate)
+      : ompl::base::StateValidityChecker(si), scenario_(std::move(scenario)), inflate_(0.0), impl_(other.impl_)
+    {
+        if (!si || !dynamic_cast<const TimeAugmentedStateSpace *>(si->getStateSpace().get()))
+            throw ompl::Exception("FclValidityChecker: the space information must use a TimeAugmentedStateSpace");
+        if (!scenario_)
+            throw ompl::Exception("FclValidityChecker: the scenario is null");
+        const Grid &a = scenario_->grid, &b = other.scenario().grid;
+        bool sameGrid = a.width() == b.width() && a.height() == b.height() && a.cellSize() == b.cellSize();
+        for (int row = 0; sameGrid && row < a.height(); ++row)
+            for (int col = 0; sameGrid && col < a.width(); ++col)
+                sameGrid = a.isBlocked({col, row}) == b.isBlocked({col, row});
+        if (!sameGrid || scenario_->robot.radius != other.scenario().robot.radius)
+            throw ompl::Exception("FclValidityChecker: sharing a checker's cells needs its grid and robot radius");
+        setInflate(inflate);
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
 
@@ -153,6 +172,20 @@ namespace ompl_aatsipp
         inflate_ = inflate;
     }
 
+    void FclValidityChecker::setWaivedObstacles(const std::vector<std::size_t> &waived)
+    {
+        std::vector<bool> flags(scenario_->obstacles.size(), false);
+        for (std::size_t i : waived)
+        {
+            if (i >= flags.size())
+                throw ompl::Exception("FclValidityChecker: waived obstacle " + std::to_string(i) + " of " +
+                                      std::to_string(flags.size()));
+            flags[i] = true;
+        }
+        waived_ = std::move(flags);
+        waivedList_ = waived;
+    }
+
     bool FclValidityChecker::isValid(const ompl::base::State *state) const
     {
         const auto *s = state->as<TimeAugmentedStateSpace::StateType>();
@@ -163,10 +196,11 @@ namespace ompl_aatsipp
         if (!impl_->insideGrid(x, y) || impl_->staticCollision(x, y))
             return false;
         const double r = scenario_->robot.radius;
-        for (const DynamicObstacle &o : scenario_->obstacles)
+        for (std::size_t i = 0; i < scenario_->obstacles.size(); ++i)
         {
+            const DynamicObstacle &o = scenario_->obstacles[i];
             const TimedPose p = o.at(t);
-            if (std::hypot(x - p.x, y - p.y) < r + o.radius + inflate_ - kTouchTolerance)
+            if (std::hypot(x - p.x, y - p.y) < r + o.radius + inflateFor(i, false) - kTouchTolerance)
                 return false;
         }
         return true;
@@ -178,10 +212,11 @@ namespace ompl_aatsipp
         const double x = s->getX(), y = s->getY(), t = s->getTime();
         double c = impl_->staticClearance(x, y);
         const double r = scenario_->robot.radius;
-        for (const DynamicObstacle &o : scenario_->obstacles)
+        for (std::size_t i = 0; i < scenario_->obstacles.size(); ++i)
         {
+            const DynamicObstacle &o = scenario_->obstacles[i];
             const TimedPose p = o.at(t);
-            c = std::min(c, std::hypot(x - p.x, y - p.y) - r - o.radius - inflate_);
+            c = std::min(c, std::hypot(x - p.x, y - p.y) - r - o.radius - inflateFor(i, false));
         }
         return c;
     }

@@ -3,8 +3,11 @@
 #include <cmath>
 #include <string>
 
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Exception.h>
 
+#include "ompl_aatsipp/ArrivalTimeObjective.h"
 #include "ompl_aatsipp/FclValidityChecker.h"
 #include "ompl_aatsipp/TimeAugmentedMotionValidator.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
@@ -90,6 +93,20 @@ namespace ompl_aatsipp
         pdef->setGoal(spaceTimeGoal);
         si->freeState(state);
         return pdef;
+    }
+
+    ompl::geometric::SimpleSetupPtr createSimpleSetup(std::shared_ptr<const Scenario> scenario, double inflate)
+    {
+        const ompl::base::SpaceInformationPtr si = createSpaceInformation(std::move(scenario), inflate);
+        const ompl::base::ProblemDefinitionPtr pdef = createProblemDefinition(si);
+        auto setup = std::make_shared<ompl::geometric::SimpleSetup>(si);
+        setup->setStartState(ompl::base::ScopedState<>(si->getStateSpace(), pdef->getStartState(0)));
+        setup->setGoal(pdef->getGoal());
+        auto objective = std::make_shared<ArrivalTimeObjective>(si);
+        setup->setOptimizationObjective(objective);
+        // setGoal() made a simplifier for the goal with OMPL's default objective (path length).
+        setup->getPathSimplifier() = std::make_shared<ompl::geometric::PathSimplifier>(si, pdef->getGoal(), objective);
+        return setup;
     }
 
     std::shared_ptr<const Scenario> scenarioOf(const ompl::base::SpaceInformation &si)

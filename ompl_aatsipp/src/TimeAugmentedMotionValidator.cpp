@@ -29,6 +29,12 @@ namespace ompl_aatsipp
             return {a->getX() + u * (b->getX() - a->getX()), a->getY() + u * (b->getY() - a->getY())};
         }
 
+        // A translation, as opposed to a wait or a turn in place (the robot at rest in its cell).
+        bool isMove(const StateType *a, const StateType *b)
+        {
+            return std::hypot(b->getX() - a->getX(), b->getY() - a->getY()) > kAbsoluteTolerance;
+        }
+
         void requireTimeAugmented(const ompl::base::SpaceInformation *si)
         {
             if (!si || !dynamic_cast<const TimeAugmentedStateSpace *>(si->getStateSpace().get()))
@@ -105,9 +111,13 @@ namespace ompl_aatsipp
             return Result::StaticCollision;
         const double t0 = a->getTime();
         const detail::LinearMotion motion{t0, p0, t0 + fraction * (b->getTime() - t0), p1};
-        for (const DynamicObstacle &o : scenario.obstacles)
-            if (detail::closestApproach(motion, o).distance < r + o.radius + c.getInflate() - kTouchTolerance)
+        const bool moving = isMove(a, b);
+        for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+        {
+            const DynamicObstacle &o = scenario.obstacles[i];
+            if (detail::closestApproach(motion, o).distance < r + o.radius + c.inflateFor(i, moving) - kTouchTolerance)
                 return Result::DynamicCollision;
+        }
         return Result::Valid;
     }
 
@@ -143,9 +153,13 @@ namespace ompl_aatsipp
         }
         const double t0 = a->getTime(), dt = b->getTime() - t0;
         const detail::LinearMotion motion{t0, p0, b->getTime(), positionAt(a, b, 1.0)};
-        for (const DynamicObstacle &o : scenario.obstacles)
-            if (auto t = detail::firstTimeWithin(motion, o, r + o.radius + c.getInflate() - kTouchTolerance))
+        const bool moving = isMove(a, b);
+        for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+        {
+            const DynamicObstacle &o = scenario.obstacles[i];
+            if (auto t = detail::firstTimeWithin(motion, o, r + o.radius + c.inflateFor(i, moving) - kTouchTolerance))
                 u = std::min(u, dt > 0.0 ? (*t - t0) / dt : 0.0);
+        }
 
         // The exact contact time may round to just inside the obstacle: back off until the prefix is valid.
         double step = 1e-12;

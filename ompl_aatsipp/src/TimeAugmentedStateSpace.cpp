@@ -1,11 +1,14 @@
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <sstream>
 
 #include <ompl/util/Exception.h>
+
+#include "ompl_aatsipp/ParamParsing.h"
 
 namespace ompl_aatsipp
 {
@@ -34,8 +37,9 @@ namespace ompl_aatsipp
         addSubspace(std::make_shared<ompl::base::TimeStateSpace>(), timeWeight);
         lock();
         // Settable by name from OMPL apps and benchmarks; the setter still refuses bad values.
-        params().declareParam<double>("v_max", [this](double v) { setVMax(v); }, [this] { return getVMax(); });
-        params()["v_max"].setRangeSuggestion("0.01:0.01:100.");
+        declareStrictParam<double>(
+            params(), "TimeAugmentedStateSpace", "v_max", [this](double v) { setVMax(v); }, [this] { return getVMax(); },
+            "0.01:0.01:100.");
     }
 
     void TimeAugmentedStateSpace::setSpaceBounds(const ompl::base::RealVectorBounds &bounds)
@@ -87,14 +91,15 @@ namespace ompl_aatsipp
 
     double TimeAugmentedStateSpace::distance(const ompl::base::State *a, const ompl::base::State *b) const
     {
+        const double extent = getMaximumExtent();
         const double ds = distanceSpace(a, b);
         const double dt = distanceTime(a, b);
         if (ds > vMax_ * dt * (1.0 + kRelativeSpeedTolerance) + kAbsoluteDistanceTolerance)
-            return std::numeric_limits<double>::infinity();
+            return extent;
         // The SE2 part includes the heading, so a turn in place is not at distance zero.
         const auto *ca = a->as<StateType>();
         const auto *cb = b->as<StateType>();
-        return weights_[0] * components_[0]->distance(ca->components[0], cb->components[0]) + weights_[1] * dt;
+        return std::min(extent, weights_[0] * components_[0]->distance(ca->components[0], cb->components[0]) + weights_[1] * dt);
     }
 
     double TimeAugmentedStateSpace::getMaximumExtent() const

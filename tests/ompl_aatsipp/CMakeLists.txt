@@ -19,3 +19,4 @@ add_aatsipp_test(test_instance_generator SOURCES test_InstanceGenerator.cpp LIBS
 # OMPL_AATSIPP_PROJECT_VERSION: project()'s version as CMake knows it, beside the generated header.
 add_aatsipp_test(test_version SOURCES test_Version.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 target_compile_definitions(test_version PRIVATE OMPL_AATSIPP_PROJECT_VERSION="${PROJECT_VERSION}")
+add_aatsipp_test(test_simple_setup SOURCES test_SimpleSetup.cpp LIBS ompl_aatsipp::ompl_aatsipp)

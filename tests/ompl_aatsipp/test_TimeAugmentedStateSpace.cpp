@@ -89,25 +89,27 @@ TEST(TimeAugmentedStateSpace, DeclaresVMaxAsAParameter)
     EXPECT_EQ(space->params()["v_max"].getValue(), "2.5");
 }
 
-TEST(TimeAugmentedStateSpace, DistanceIsInfiniteForTooFastPairs)
+TEST(TimeAugmentedStateSpace, DistanceIsTheMaximumExtentForTooFastPairs)
 {
     auto space = boundedSpace(1.0);
+    const double extent = space->getMaximumExtent();
+    ASSERT_TRUE(std::isfinite(extent));
     const State a = state(space, 0.0, 0.0, 0.0, 0.0);
-    EXPECT_TRUE(std::isinf(space->distance(a.get(), state(space, 3.0, 0.0, 0.0, 1.0).get())));
-    EXPECT_TRUE(std::isinf(space->distance(a.get(), state(space, 1.0 + 1e-6, 0.0, 0.0, 1.0).get())));
-    EXPECT_TRUE(std::isinf(space->distance(a.get(), state(space, 0.5, 0.0, 0.0, 0.0).get())));
+    EXPECT_DOUBLE_EQ(space->distance(a.get(), state(space, 3.0, 0.0, 0.0, 1.0).get()), extent);
+    EXPECT_DOUBLE_EQ(space->distance(a.get(), state(space, 1.0 + 1e-6, 0.0, 0.0, 1.0).get()), extent);
+    EXPECT_DOUBLE_EQ(space->distance(a.get(), state(space, 0.5, 0.0, 0.0, 0.0).get()), extent);
     // Exactly at vMax is reachable: 0.5 * 1 m + 0.5 * 1 s.
     EXPECT_NEAR(space->distance(a.get(), state(space, 1.0, 0.0, 0.0, 1.0).get()), 1.0, 1e-12);
     EXPECT_NEAR(space->timeToCoverDistance(a.get(), state(space, 3.0, 4.0, 0.0, 0.0).get()), 5.0, 1e-12);
 }
 
-TEST(TimeAugmentedStateSpace, DistanceIsInfiniteBackwardsInTimeWhenUnreachable)
+TEST(TimeAugmentedStateSpace, DistanceIsTheMaximumExtentBackwardsInTimeWhenUnreachable)
 {
     auto space = boundedSpace(1.0);
     const State a = state(space, 0.0, 0.0, 0.0, 5.0);
     const State past = state(space, 2.0, 0.0, 0.0, 4.0);
-    EXPECT_TRUE(std::isinf(space->distance(a.get(), past.get())));
-    EXPECT_TRUE(std::isinf(space->distance(past.get(), a.get())));
+    EXPECT_DOUBLE_EQ(space->distance(a.get(), past.get()), space->getMaximumExtent());
+    EXPECT_DOUBLE_EQ(space->distance(past.get(), a.get()), space->getMaximumExtent());
     // Symmetric, as OMPL's nearest-neighbour structures need; the motion validator refuses the
     // backwards direction (see test_TimeAugmentedMotionValidator).
     const State reachable = state(space, 0.5, 0.0, 0.0, 4.0);
@@ -161,4 +163,29 @@ TEST(TimeAugmentedStateSpace, SamplesWithinBounds)
         ASSERT_GE(s->getTime(), 0.0);
         ASSERT_LE(s->getTime(), 30.0);
     }
+}
+
+// OMPL's own checks, as SpaceInformation::printProperties() (and so every ompl::tools::Benchmark
+// log) runs them: the default flags, and every flag but the triangle inequality (the distance is
+// no metric), with time unbounded and bounded.
+TEST(TimeAugmentedStateSpace, PassesOmplSanityChecks)
+{
+    for (const bool timeBounded : {false, true})
+    {
+        auto space = boundedSpace(1.0);
+        if (timeBounded)
+            space->setTimeBounds(0.0, 300.0);
+        space->setup();
+        SCOPED_TRACE(timeBounded ? "time in [0, 300] s" : "time unbounded");
+        EXPECT_NO_THROW(space->sanityChecks());
+        const unsigned int all = ~0u & ~static_cast<unsigned int>(ompl::base::StateSpace::STATESPACE_TRIANGLE_INEQUALITY);
+        EXPECT_NO_THROW(space->sanityChecks(std::numeric_limits<double>::epsilon(), std::numeric_limits<float>::epsilon(), all));
+    }
+}
+
+TEST(TimeAugmentedStateSpace, DistanceNeverExceedsTheMaximumExtent)
+{
+    auto space = boundedSpace(1.0);  // time unbounded: its extent counts as 1 s
+    const State a = state(space, 0.0, 0.0, 0.0, 0.0);
+    EXPECT_DOUBLE_EQ(space->distance(a.get(), state(space, 0.0, 0.0, 0.0, 1e6).get()), space->getMaximumExtent());
 }

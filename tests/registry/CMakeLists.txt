@@ -23,6 +23,7 @@ if(TARGET example_04_plugin_app)
       AATSIPPkConfigInflated "${PROJECT_SOURCE_DIR}/data/warehouse-demo.json" --benchmark "${log}" --runs 2 --time 5)
   set_tests_properties(plugin_app_select_plan_benchmark PROPERTIES
     LABELS plugin_app FIXTURES_SETUP plugin_app_log TIMEOUT 120
+    FAIL_REGULAR_EXPRESSION "Error:|Warning:"
     PASS_REGULAR_EXPRESSION "config:   AATSIPPkConfigInflated \\(type geometric::AATSIPP\\)\nstatus:   Exact solution\npath:     [0-9]+ states, dimension 4.*benchmark: 4 configurations x 2 runs written")
   # The log as OMPL's own tools read it: ompl_benchmark_statistics -> SQLite.
   add_test(NAME plugin_app_benchmark_statistics

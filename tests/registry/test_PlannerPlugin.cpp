@@ -1,8 +1,10 @@
 // The plugin as an application sees it: through plugin/PlannerPlugin.h and dlopen() only.
+#include <fstream>
 #include <string>
 
 #include <dlfcn.h>
 #include <gtest/gtest.h>
+#include <ompl/base/spaces/TimeStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
@@ -99,11 +101,52 @@ TEST(PlannerPlugin, PlansAProblemItLoads)
     ASSERT_EQ(setup->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_GE(setup->getSolutionPath().getStateCount(), 2u);
     EXPECT_TRUE(setup->getSolutionPath().check());
+    // SimpleSetup's simplifier on the plugin's problem: no crash, the arrival stays, the path stays correct.
+    const auto arrival = [&] {
+        const ompl::geometric::PathGeometric &path = setup->getSolutionPath();
+        return path.getState(path.getStateCount() - 1)->as<ob::CompoundState>()->as<ob::TimeStateSpace::StateType>(1)->position;
+    };
+    const double before = arrival();
+    setup->simplifySolution(1.0);
+    EXPECT_DOUBLE_EQ(arrival(), before);
+    EXPECT_TRUE(setup->getSolutionPath().check());
     std::string inflate;
     ASSERT_TRUE(planner->params().getParam("inflate", inflate));
     EXPECT_DOUBLE_EQ(std::stod(inflate), 0.2);
     EXPECT_THROW(p->allocatePlanner("geometric::Nope", setup->getSpaceInformation()), std::exception);
     EXPECT_THROW(p->loadProblem("/nonexistent.json"), std::exception);
     planner.reset();
+    setup.reset();  // before the plugin closes
+}
+
+// The configurations' strings mean what they mean through the registry: the planner reads them.
+TEST(PlannerPlugin, ConfigurationValuesAreReadByThePlanner)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const std::string path = testing::TempDir() + "plugin_bool_configs.yaml";
+    std::ofstream(path) << "planner_configs:\n"
+                           "  Spelled:\n    type: geometric::AATSIPP\n    any_angle: no\n    plan_for_turns: Off\n"
+                           "  Unparsable:\n    type: geometric::AATSIPP\n    any_angle: maybe\n";
+    const plugin::LoadedPlannerPlugin p(kPlugin);
+    ompl::geometric::SimpleSetupPtr setup = p->loadProblem(std::string(OMPL_AATSIPP_DATA_DIR) + "/aa-sipp-m/all_in_one_example.xml");
+    const auto configs = p->readPlannerConfigs(path);
+    ASSERT_EQ(configs.size(), 2u);
+    ob::PlannerPtr planner = p->allocatePlanner(configs[0].type, setup->getSpaceInformation());
+    ASSERT_TRUE(planner->params().setParams(configs[0].params));
+    EXPECT_EQ(planner->params()["any_angle"].getValue(), "0");
+    EXPECT_EQ(planner->params()["plan_for_turns"].getValue(), "0");
+    ob::PlannerPtr refused = p->allocatePlanner(configs[1].type, setup->getSpaceInformation());
+    try
+    {
+        refused->params().setParams(configs[1].params);
+        ADD_FAILURE() << "any_angle: maybe was accepted";
+    }
+    catch (const std::exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("any_angle = 'maybe' is not a boolean"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(refused->params()["any_angle"].getValue(), "1") << "a refused value must not be stored";
+    planner.reset();
+    refused.reset();
     setup.reset();  // before the plugin closes
 }

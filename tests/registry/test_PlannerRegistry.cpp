@@ -1,5 +1,7 @@
 #include <functional>
 #include <map>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -157,7 +159,9 @@ TEST(PlannerRegistry, UnknownKeysAndRefusedValuesAreReportedNotApplied)
     EXPECT_FALSE(c.report.ok());
     EXPECT_EQ(c.report.unknown, (std::vector<std::string>{"inflat"}));
     ASSERT_EQ(c.report.rejected.size(), 3u);
-    EXPECT_NE(c.report.rejected[0].find("any_angle = 'maybe': not a boolean"), std::string::npos) << c.report.rejected[0];
+    EXPECT_NE(c.report.rejected[0].find("any_angle = 'maybe': AATSIPP: parameter any_angle = 'maybe' is not a boolean"),
+              std::string::npos)
+        << c.report.rejected[0];
     EXPECT_NE(c.report.rejected[1].find("connectedness = '7'"), std::string::npos) << c.report.rejected[1];
     EXPECT_NE(c.report.rejected[1].find("2..5"), std::string::npos) << c.report.rejected[1];
     EXPECT_NE(c.report.rejected[2].find("inflate = 'lots'"), std::string::npos) << c.report.rejected[2];
@@ -183,6 +187,56 @@ TEST(PlannerRegistry, BooleansTakeYamlSpellings)
         EXPECT_TRUE(r.ok()) << text;
         EXPECT_EQ(planner.getAnyAngle(), value) << text;
     }
+}
+
+// One reading of parameter strings: the registry's applyPlannerParams, OMPL's params().setParams()
+// and params().setParam() agree on every string, accepted or refused (the plugin's configurations
+// reach the planner through setParams, see test_PlannerPlugin).
+TEST(PlannerRegistry, TheSameStringsMeanTheSameThroughEveryPath)
+{
+    auto si = createSpaceInformation(test::gapScenario());
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"any_angle", "no"},       {"any_angle", "Off"},         {"any_angle", "YES"},       {"any_angle", " 0 "},
+        {"any_angle", "maybe"},    {"any_angle", ""},            {"any_angle", "2"},         {"plan_for_turns", "false"},
+        {"inflate", "0.2"},        {"inflate", "0.2m"},          {"inflate", "-1"},          {"inflate", "nan"},
+        {"connectedness", "3"},    {"connectedness", "3.0"},     {"connectedness", "-5"},    {"arrival_tolerance", "1e-2"}};
+    for (const auto &[key, value] : cases)
+    {
+        SCOPED_TRACE(key + " = '" + value + "'");
+        AATSIPP viaRegistry(si), viaSetParams(si), viaSetParam(si);
+        const bool registryOk = applyPlannerParams(viaRegistry, {{key, value}}).ok();
+        bool setParamsOk = true, setParamOk = true;
+        try
+        {
+            setParamsOk = viaSetParams.params().setParams({{key, value}});
+        }
+        catch (const ompl::Exception &)
+        {
+            setParamsOk = false;
+        }
+        try
+        {
+            setParamOk = viaSetParam.params().setParam(key, value);
+        }
+        catch (const ompl::Exception &)
+        {
+            setParamOk = false;
+        }
+        EXPECT_EQ(registryOk, setParamsOk);
+        EXPECT_EQ(registryOk, setParamOk);
+        EXPECT_EQ(viaRegistry.params()[key].getValue(), viaSetParams.params()[key].getValue());
+        EXPECT_EQ(viaRegistry.params()[key].getValue(), viaSetParam.params()[key].getValue());
+        if (!registryOk)
+            EXPECT_EQ(viaRegistry.params()[key].getValue(), AATSIPP(si).params()[key].getValue()) << "a refused value is not stored";
+    }
+    AATSIPP planner(si);
+    ASSERT_TRUE(planner.params().setParams({{"any_angle", "no"}, {"plan_for_turns", "no"}}));
+    EXPECT_FALSE(planner.getAnyAngle());
+    EXPECT_FALSE(planner.getPlanForTurns());
+    EXPECT_EQ(thrownMessage([&] { planner.params().setParam("any_angle", "maybe"); }),
+              "AATSIPP: parameter any_angle = 'maybe' is not a boolean (1/0, true/false, yes/no, on/off)");
+    EXPECT_EQ(thrownMessage([&] { planner.params().setParam("inflate", "0.2m"); }),
+              "AATSIPP: parameter inflate = '0.2m' is not a number");
 }
 
 TEST(PlannerRegistry, PlansWhenSelectedByName)
