@@ -122,7 +122,7 @@ int main(int argc, char **argv)
             ompl::tools::Benchmark benchmark(*setup, "plugin app: " + std::string(argv[4]));
             for (const plugin::NamedPlannerConfig &cfg : configs)
                 benchmark.addPlanner(configure(*plugins, cfg, setup->getSpaceInformation()));
-            // OMPL's progress bar on a terminal only; no simplification (it would cut through waits in time).
+            // OMPL's progress bar on a terminal only; no simplification, so the log holds the planner's waypoints.
             const ompl::tools::Benchmark::Request request(timeLimit, 4096.0, runs, 0.05, isatty(STDOUT_FILENO) == 1, false, false);
             benchmark.benchmark(request);
             if (!benchmark.saveResultsToFile(benchmarkLog.c_str()))

@@ -82,7 +82,8 @@ namespace ompl_aatsipp
      * every wait/turn/translate boundary. The path's SpaceInformation (getPlanSpaceInformation())
      * shares the planner's state space and judges by the model the path was planned with: its
      * FclValidityChecker holds the planner's inflate, inflate_waits and waived obstacles, its
-     * TimeAugmentedMotionValidator lets turns take no time exactly when plan_for_turns is off. So
+     * TimeAugmentedMotionValidator lets turns take no time exactly when plan_for_turns is off and
+     * times moves and turns with the planner's acceleration. So
      * PathGeometric::check() (OMPL Benchmark's "correct solution") and OMPL's PathSimplifier, which
      * both use the path's SpaceInformation, hold every configuration to its own promise with no
      * user code, whatever the shared SpaceInformation says; INVALID_START / INVALID_GOAL when the start or goal is
@@ -186,7 +187,7 @@ namespace ompl_aatsipp
          * @brief The SpaceInformation of the last solution path: the planner's state space, an
          * FclValidityChecker with the planner's inflation, inflate_waits, waived obstacles and
          * replaced trajectories, and a TimeAugmentedMotionValidator with instantaneous turns when
-         * plan_for_turns is off. Null before the first solution.
+         * plan_for_turns is off and the planner's acceleration. Null before the first solution.
          */
         const ompl::base::SpaceInformationPtr &getPlanSpaceInformation() const { return planSi_; }
 

@@ -62,6 +62,17 @@ namespace ompl_aatsipp
         void setInstantaneousTurns(bool instantaneous) { instantaneousTurns_ = instantaneous; }
         bool getInstantaneousTurns() const { return instantaneousTurns_; }
 
+        /**
+         * @brief Acceleration-aware timing (AATSIPP's `acceleration`), m/s^2: with a > 0 a
+         * translation follows the rest-to-rest trapezoidal profile that fills its duration (checked
+         * against the obstacles as 64 chords, each within a * h^2 / 8 of the parabola, as
+         * verifyPlan does) and must last at least MotionTiming::moveDuration(), a turn at least
+         * MotionTiming::turnDuration(); 0 (default) = uniform motion. lastValid fractions stay
+         * those of uniform motion. Throws ompl::Exception for a negative or non-finite value.
+         */
+        void setAcceleration(double a);
+        double getAcceleration() const { return acceleration_; }
+
     private:
         const FclValidityChecker &checker() const;
         Result checkKinematics(const ompl::base::State *s1, const ompl::base::State *s2) const;
@@ -71,6 +82,7 @@ namespace ompl_aatsipp
 
         bool allowCombinedMotion_ = false;
         bool instantaneousTurns_ = false;
+        double acceleration_ = 0.0;
     };
 }
 

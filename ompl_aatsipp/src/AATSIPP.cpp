@@ -88,11 +88,13 @@ namespace ompl_aatsipp
         double inflate;
         bool inflateWaits;
         bool planForTurns;
+        double acceleration;
         std::vector<std::size_t> waived;
         bool operator==(const PlanModel &o) const
         {
             return base == o.base && scenario == o.scenario && replacements == o.replacements && inflate == o.inflate &&
-                   inflateWaits == o.inflateWaits && planForTurns == o.planForTurns && waived == o.waived;
+                   inflateWaits == o.inflateWaits && planForTurns == o.planForTurns && acceleration == o.acceleration &&
+                   waived == o.waived;
         }
     };
 
@@ -101,8 +103,7 @@ namespace ompl_aatsipp
     void AATSIPP::ensurePlanSpaceInformation()
     {
         const auto *base = dynamic_cast<const FclValidityChecker *>(si_->getStateValidityChecker().get());
-        PlanModel model{base, scenario_.get(), replacements_, tableInflate_, inflateWaits_,
-                        planForTurns_, waived_};
+        PlanModel model{base, scenario_.get(), replacements_, tableInflate_, inflateWaits_, planForTurns_, acceleration_, waived_};
         if (planSi_ && planModel_ && *planModel_ == model)
             return;
         auto si = std::make_shared<ob::SpaceInformation>(si_->getStateSpace());
@@ -121,6 +122,7 @@ namespace ompl_aatsipp
         si->setStateValidityChecker(checker);
         auto validator = std::make_shared<TimeAugmentedMotionValidator>(si);
         validator->setInstantaneousTurns(!planForTurns_);
+        validator->setAcceleration(acceleration_);
         si->setMotionValidator(validator);
         si->setStateValidityCheckingResolution(si_->getStateValidityCheckingResolution());
         si->setup();

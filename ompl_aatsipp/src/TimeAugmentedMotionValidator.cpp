@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <ompl/util/Exception.h>
 
 #include "ompl_aatsipp/FclValidityChecker.h"
+#include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
 #include "ompl_aatsipp/detail/ContinuousCollision.h"
 #include "ompl_aatsipp/detail/Geometry.h"
@@ -54,6 +57,14 @@ namespace ompl_aatsipp
         requireTimeAugmented(si);
     }
 
+    void TimeAugmentedMotionValidator::setAcceleration(double a)
+    {
+        if (!std::isfinite(a) || a < 0.0)
+            throw ompl::Exception("TimeAugmentedMotionValidator: acceleration must be a non-negative number of m/s^2, got " +
+                                  std::to_string(a));
+        acceleration_ = a;
+    }
+
     const FclValidityChecker &TimeAugmentedMotionValidator::checker() const
     {
         // Looked up on every call: the checker may be installed or replaced after this validator.
@@ -80,6 +91,15 @@ namespace ompl_aatsipp
         if (!instantaneousTurns_ &&
             dyaw > robot.rotationSpeed * dt * (1.0 + kRelativeSpeedTolerance) + kAbsoluteTolerance)
             return dt == 0.0 ? Result::BackwardsInTime : Result::TurnTooFast;
+        if (acceleration_ > 0.0)
+        {
+            const MotionTiming timing{robot.moveSpeed, robot.rotationSpeed, acceleration_};
+            if (ds > kAbsoluteTolerance && dt < timing.moveDuration(ds) * (1.0 - kRelativeSpeedTolerance) - kAbsoluteTolerance)
+                return dt == 0.0 ? Result::BackwardsInTime : Result::TooFast;
+            if (!instantaneousTurns_ && ds <= kAbsoluteTolerance && dyaw > kAbsoluteTolerance &&
+                dt < timing.turnDuration(dyaw) * (1.0 - kRelativeSpeedTolerance) - kAbsoluteTolerance)
+                return dt == 0.0 ? Result::BackwardsInTime : Result::TurnTooFast;
+        }
         if (!allowCombinedMotion_ && ds > kAbsoluteTolerance)
         {
             const double heading = std::atan2(dy, dx);
@@ -110,15 +130,42 @@ namespace ompl_aatsipp
         if (detail::sweptDiskHitsBlocked(grid, p0, p1, r))
             return Result::StaticCollision;
         const double t0 = a->getTime();
-        const detail::LinearMotion motion{t0, p0, t0 + fraction * (b->getTime() - t0), p1};
         const bool moving = isMove(a, b);
-        for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+        const auto hits = [&](const detail::LinearMotion &motion, double slack) {
+            for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+            {
+                const DynamicObstacle &o = scenario.obstacles[i];
+                if (detail::closestApproach(motion, o).distance < r + o.radius + c.inflateFor(i, moving) - kTouchTolerance - slack)
+                    return true;
+            }
+            return false;
+        };
+        const double T = b->getTime() - t0;
+        if (acceleration_ > 0.0 && moving && fraction >= 1.0 && T > 0.0)
         {
-            const DynamicObstacle &o = scenario.obstacles[i];
-            if (detail::closestApproach(motion, o).distance < r + o.radius + c.inflateFor(i, moving) - kTouchTolerance)
-                return Result::DynamicCollision;
+            // The rest-to-rest profile filling T: ramps at a, cruise at v_c = (T a - sqrt(T^2 a^2 - 4 L a)) / 2.
+            const double L = detail::norm(detail::sub(p1, p0)), acc = acceleration_;
+            const double vc = 0.5 * (T * acc - std::sqrt(std::max(0.0, T * T * acc * acc - 4.0 * L * acc))), tr = vc / acc;
+            const auto along = [&](double t) {
+                const double e = std::clamp(t - t0, 0.0, T);
+                const double d = e <= tr ? 0.5 * acc * e * e
+                                         : e <= T - tr ? 0.5 * acc * tr * tr + vc * (e - tr) : L - 0.5 * acc * (T - e) * (T - e);
+                const double u = std::clamp(d / L, 0.0, 1.0);
+                return Point2{p0.x + u * (p1.x - p0.x), p0.y + u * (p1.y - p0.y)};
+            };
+            constexpr int kChords = 32;
+            const double h = tr / kChords, chordError = acc * h * h / 8.0;
+            std::vector<double> cuts;
+            for (int k = 0; k <= kChords; ++k)
+                cuts.push_back(t0 + k * h);
+            for (int k = 0; k <= kChords; ++k)
+                cuts.push_back(t0 + T - tr + k * h);
+            for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+                if (cuts[k + 1] > cuts[k] && hits({cuts[k], along(cuts[k]), cuts[k + 1], along(cuts[k + 1])}, chordError))
+                    return Result::DynamicCollision;
+            return Result::Valid;
         }
-        return Result::Valid;
+        return hits({t0, p0, t0 + fraction * T, p1}, 0.0) ? Result::DynamicCollision : Result::Valid;
     }
 
     TimeAugmentedMotionValidator::Result TimeAugmentedMotionValidator::diagnose(const ompl::base::State *s1,

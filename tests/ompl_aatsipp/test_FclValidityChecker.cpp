@@ -195,3 +195,40 @@ TEST(FclValidityChecker, AgreesWithExactGeometryOnARandomSweep)
     EXPECT_GT(dynamicHits, kProbes / 100);
     EXPECT_GT(clearanceChecks, kProbes / 2);
 }
+
+TEST(FclValidityChecker, WaivedObstaclesAndInflateWaitsLowerTheDemandedClearance)
+{
+    Scenario s = test::openRoom(5, 5, 0.4);
+    s.obstacles.push_back(test::obstacle("bot", 0.3, {{0.0, 2.5, 0.5, 0.0}}));
+    s.obstacles.push_back(test::obstacle("far", 0.3, {{0.0, 0.5, 4.5, 0.0}}));
+    Room f(s, 0.1);
+    EXPECT_FALSE(f.valid(2.5, 1.25));  // 0.75 m from "bot": inside 0.7 + 0.1
+    f.checker->setWaivedObstacles({0});
+    EXPECT_EQ(f.checker->getWaivedObstacles(), std::vector<std::size_t>{0});
+    EXPECT_TRUE(f.valid(2.5, 1.25));
+    EXPECT_FALSE(f.valid(2.5, 1.15)) << "a waived obstacle is still kept from touching";
+    EXPECT_DOUBLE_EQ(f.checker->inflateFor(0, true), 0.0);
+    EXPECT_DOUBLE_EQ(f.checker->inflateFor(1, true), 0.1);
+    f.checker->setWaivedObstacles({});
+    f.checker->setInflateWaits(false);
+    EXPECT_TRUE(f.valid(2.5, 1.25)) << "at rest, inflate applies only with inflate waits on";
+    EXPECT_DOUBLE_EQ(f.checker->inflateFor(0, false), 0.0);
+    EXPECT_DOUBLE_EQ(f.checker->inflateFor(0, true), 0.1);
+    expectThrowWith<ompl::Exception>([&] { f.checker->setWaivedObstacles({2}); }, {"waived obstacle 2 of 2"});
+}
+
+TEST(FclValidityChecker, SharesTheCellsOfAnotherCheckerForTheSameGridOnly)
+{
+    Room f(roomWithPillar());
+    Scenario moved = roomWithPillar();
+    moved.obstacles.push_back(test::obstacle("bot", 0.3, {{0.0, 0.5, 0.5, 0.0}}));
+    FclValidityChecker shared(f.si, *f.checker, std::make_shared<const Scenario>(moved), 0.2);
+    EXPECT_FALSE(shared.isValid(f.at(2.5, 2.5, 0.0).get())) << "the pillar";
+    EXPECT_FALSE(shared.isValid(f.at(1.3, 0.5, 0.0).get())) << "the new obstacle, 0.8 m away, with the new inflate";
+    EXPECT_TRUE(f.checker->isValid(f.at(1.3, 0.5, 0.0).get()));
+    EXPECT_DOUBLE_EQ(shared.getInflate(), 0.2);
+    Scenario other = roomWithPillar();
+    other.grid.setBlocked({0, 0}, true);
+    expectThrowWith<ompl::Exception>([&] { FclValidityChecker c(f.si, *f.checker, std::make_shared<const Scenario>(other), 0.0); },
+                                     {"grid and robot radius"});
+}

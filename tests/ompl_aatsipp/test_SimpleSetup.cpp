@@ -187,6 +187,32 @@ TEST(SimpleSetup, EachPathIsCheckedByTheModelItWasPlannedWith)
         << "the shared checker is untouched";
 }
 
+// With acceleration the path's validator times every move by the trapezoidal profile: the path
+// passes, and a path planned with uniform motion is refused by it as too fast.
+TEST(SimpleSetup, AccelerationAwarePathsAreCheckedWithTheirProfile)
+{
+    const auto scenario = corridor();
+    const og::SimpleSetupPtr ss = createSimpleSetup(scenario);
+    auto planner = std::make_shared<AATSIPP>(ss->getSpaceInformation());
+    planner->setAcceleration(2.0);
+    ss->setPlanner(planner);
+    ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const og::PathGeometric &path = ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    const auto &validator = dynamic_cast<const TimeAugmentedMotionValidator &>(*path.getSpaceInformation()->getMotionValidator());
+    EXPECT_DOUBLE_EQ(validator.getAcceleration(), 2.0);
+    VerifierOptions options;
+    options.acceleration = 2.0;
+    options.inflate = 0.0;
+    const VerificationReport rep = verifyPlan(*scenario, toPlan(path), options);
+    EXPECT_TRUE(rep.valid) << (rep.violations.empty() ? "" : rep.violations.front());
+
+    const og::SimpleSetupPtr uniform = createSimpleSetup(scenario);
+    uniform->setPlanner(allocateAATSIPP(uniform->getSpaceInformation()));
+    ASSERT_EQ(uniform->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(toPath(path.getSpaceInformation(), toPlan(uniform->getSolutionPath())).check());
+}
+
 // ompl::tools::Benchmark as a user runs it, with no events: every configuration's paths are
 // "correct", and neither the console nor the log reports an error, a failed sanity check or NaN.
 TEST(SimpleSetup, BenchmarkRunHasCorrectSolutionsAndACleanLog)
@@ -202,6 +228,10 @@ TEST(SimpleSetup, BenchmarkRunHasCorrectSolutionsAndACleanLog)
     inflated->setName("AATSIPP inflate 0.5");
     inflated->setInflate(0.5);
     b.addPlanner(inflated);
+    auto accelerated = std::make_shared<AATSIPP>(ss->getSpaceInformation());
+    accelerated->setName("AATSIPP acceleration 2");
+    accelerated->setAcceleration(2.0);
+    b.addPlanner(accelerated);
 
     CountingHandler handler;
     ompl::msg::OutputHandler *previous = ompl::msg::getOutputHandler();
@@ -224,7 +254,7 @@ TEST(SimpleSetup, BenchmarkRunHasCorrectSolutionsAndACleanLog)
         << "'" << bad.str() << "' in the log at " << bad.position();
 
     const auto &exp = b.getRecordedExperimentData();
-    ASSERT_EQ(exp.planners.size(), 4u);
+    ASSERT_EQ(exp.planners.size(), 5u);
     for (const auto &p : exp.planners)
     {
         ASSERT_EQ(p.runs.size(), 2u) << p.name;

@@ -283,3 +283,26 @@ TEST(TimeAugmentedMotionValidator, AgreesWithDenseSamplingOnRandomMotions)
     RecordProperty("invalid", invalid);
     RecordProperty("missedByCoarseSampling", missedByCoarseSampling);
 }
+
+// The clearance model comes from the checker: a waived obstacle is only kept from touching, and
+// with inflate waits off a wait (the robot at rest) asks for contact only while a move asks for
+// the inflation.
+TEST(TimeAugmentedMotionValidator, JudgesWithTheCheckersWaiversAndInflationScope)
+{
+    Scenario s = corridor();
+    s.obstacles.push_back(test::obstacle("parked", 0.4, {{0.0, 1.5, 3.5, 0.0}}));  // 1 m above (1.5, 2.5)
+    const Room f(s, 0.3);
+    auto &checker = dynamic_cast<FclValidityChecker &>(*f.si->getStateValidityChecker());
+    const State a = f.at(0.5, 2.5, 0.0, 0.0), b = f.at(1.5, 2.5, 0.0, 1.0), waitEnd = f.at(1.5, 2.5, 0.0, 3.0);
+    EXPECT_EQ(f.diagnose(a, b), Result::DynamicCollision);  // 1 m < 0.8 + 0.3
+    EXPECT_EQ(f.diagnose(b, waitEnd), Result::DynamicCollision);
+    checker.setInflateWaits(false);
+    EXPECT_EQ(f.diagnose(a, b), Result::DynamicCollision) << "a move keeps the inflation";
+    EXPECT_EQ(f.diagnose(b, waitEnd), Result::Valid) << "a wait asks for contact only";
+    checker.setInflateWaits(true);
+    checker.setWaivedObstacles({0});
+    EXPECT_EQ(f.diagnose(a, b), Result::Valid);
+    EXPECT_EQ(f.diagnose(b, waitEnd), Result::Valid);
+    EXPECT_EQ(f.diagnose(f.at(1.5, 2.0, kPi / 2.0, 0.0), f.at(1.5, 2.8, kPi / 2.0, 0.8)), Result::DynamicCollision)
+        << "a waived obstacle is still kept from touching";
+}
