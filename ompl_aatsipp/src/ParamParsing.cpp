@@ -4,11 +4,10 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
-#include <limits>
 #include <memory>
-#include <sstream>
 
 #include <ompl/util/Exception.h>
+#include <ompl/util/String.h>
 
 namespace ompl_aatsipp
 {
@@ -36,13 +35,7 @@ namespace ompl_aatsipp
         {
             static constexpr const char *what = "a number";
             static std::optional<double> parse(const std::string &v) { return parseRealParam(v); }
-            static std::string str(double v)
-            {
-                std::ostringstream s;
-                s.precision(std::numeric_limits<double>::max_digits10);
-                s << v;
-                return s.str();
-            }
+            static std::string str(double v) { return ompl::toString(v); }  // as OMPL's SpecificParam<double> prints it
         };
         template <>
         struct Kind<long>

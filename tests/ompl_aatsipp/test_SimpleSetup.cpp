@@ -246,7 +246,11 @@ TEST(SimpleSetup, BenchmarkRunHasCorrectSolutionsAndACleanLog)
     ompl::msg::setLogLevel(level);
 
     EXPECT_EQ(handler.lines, "") << "OMPL warned or reported errors";
-    const std::string text = log.str();
+    // The setup section (OMPL's <<<| ... |>>>), where SpaceInformation::printProperties() writes.
+    const std::string all = log.str();
+    const std::size_t from = all.find("<<<|"), to = all.find("|>>>");
+    ASSERT_TRUE(from != std::string::npos && to != std::string::npos && from < to);
+    const std::string text = all.substr(from, to - from);
     EXPECT_EQ(text.find("DID NOT PASS"), std::string::npos);
     EXPECT_NE(text.find("sanity checks for state space passed"), std::string::npos);
     std::smatch bad;
