@@ -87,6 +87,9 @@ TEST(TimeAugmentedStateSpace, DeclaresVMaxAsAParameter)
     EXPECT_TRUE(space->params().setParam("v_max", "2.5"));
     EXPECT_DOUBLE_EQ(space->getVMax(), 2.5);
     EXPECT_EQ(space->params()["v_max"].getValue(), "2.5");
+    // The whole string must be a number: OMPL's own parameters would read "3 m/s" as 3.
+    expectThrowWith<ompl::Exception>([&] { space->params().setParam("v_max", "3 m/s"); }, {"v_max", "'3 m/s'", "not a number"});
+    EXPECT_DOUBLE_EQ(space->getVMax(), 2.5);
 }
 
 TEST(TimeAugmentedStateSpace, DistanceIsTheMaximumExtentForTooFastPairs)
