@@ -15,11 +15,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <ompl/base/OptimizationObjective.h>
 #include <ompl/config.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
