@@ -7,8 +7,15 @@ add_library(ompl_aatsipp_benchmark_support STATIC BenchmarkSupport.cpp)
 target_link_libraries(ompl_aatsipp_benchmark_support PUBLIC ompl_aatsipp::ompl_aatsipp PRIVATE ompl_aatsipp::io)
 target_compile_definitions(ompl_aatsipp_benchmark_support PRIVATE OMPL_AATSIPP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
+# --shard I/N and --merge of the runners that sweep a grid (docs/cluster.md).
+add_library(ompl_aatsipp_shard STATIC Shard.cpp)
+target_include_directories(ompl_aatsipp_shard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ompl_aatsipp_shard PRIVATE ompl_aatsipp::io)
+target_compile_features(ompl_aatsipp_shard PUBLIC cxx_std_17)
+
 add_executable(ompl_aatsipp_benchmark ompl_benchmark.cpp)
-target_link_libraries(ompl_aatsipp_benchmark PRIVATE ompl_aatsipp_benchmark_support CLI11::CLI11 Threads::Threads)
+target_link_libraries(ompl_aatsipp_benchmark PRIVATE ompl_aatsipp_benchmark_support ompl_aatsipp_shard ompl_aatsipp::io CLI11::CLI11
+  Threads::Threads)
 
 add_executable(ompl_aatsipp_query_table query_table.cpp)
 target_link_libraries(ompl_aatsipp_query_table PRIVATE ompl_aatsipp_benchmark_support ompl_aatsipp::io CLI11::CLI11)

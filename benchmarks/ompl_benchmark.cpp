@@ -25,11 +25,13 @@
 #include <ompl/util/Console.h>
 
 #include "BenchmarkSupport.h"
+#include "Shard.h"
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/TimeAugmentedMotionValidator.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
+#include "ompl_aatsipp/io/WriteFile.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -56,7 +58,22 @@ namespace
         bool progress = false;
         bool simplify = false;        // let Benchmark simplify solutions (to show why it is off)
         bool showViolations = false;  // print the verifier's first violation for every solved path it rejects
+        std::string shard;                // "I/N": only the tasks of that shard (docs/cluster.md)
+        std::vector<std::string> merge;   // shard folders to gather into `output`
     };
+
+    // The options that define the logs; shards to merge must agree on them.
+    std::string gridKey(const Options &o)
+    {
+        std::ostringstream k;
+        k << "map=" << o.map << " seed=" << o.seed << " obstacles=" << o.obstacles << " tasks=" << o.tasks << " first-task=" << o.firstTask
+          << " runs=" << o.runs << " time-limit=" << bench::exact(o.timeLimit) << " memory-limit=" << bench::exact(o.memoryLimit)
+          << " time-horizon=" << bench::exact(o.timeHorizon) << " relaxed-goal-radius=" << bench::exact(o.relaxedGoalRadius)
+          << " simplify=" << o.simplify << " planners=";
+        for (const std::string &p : o.planners)
+            k << p << ';';
+        return k.str();
+    }
 
     // Stock planners are run against the project's checker and validator untouched, except "RRT
     // relaxed": translations may turn (the validator's combined motion) and the goal is any state
@@ -214,10 +231,66 @@ namespace
         // which cuts across waits and turns in time; the planner's waypoints are the plan.
         ot::Benchmark::Request req(opt.timeLimit, opt.memoryLimit, opt.runs, 0.05, opt.progress, false, opt.simplify);
         b.benchmark(req);
-        const std::string log = (std::filesystem::path(opt.output) / taskLogName(task)).string();
-        std::ofstream out(log);
-        if (!out || !(out << withVersion(b)))
-            throw std::runtime_error("cannot write " + log);
+        io::writeFileAtomically((std::filesystem::path(opt.output) / taskLogName(task)).string(), withVersion(b));
+    }
+
+    void printTally(const Options &opt, std::map<std::string, Tally> &tally)
+    {
+        std::printf("%-22s %6s %7s %8s %9s %13s %12s\n", "planner", "runs", "solved", "correct", "verified", "all inflated",
+                    "mean time s");
+        for (const std::string &name : opt.planners)
+        {
+            const Tally &t = tally[name];
+            std::printf("%-22s %6u %7u %8u %9u %13s %12.4f\n", name.c_str(), t.runs, t.solved, t.correct, t.verified,
+                        isSippConfig(name) ? std::to_string(t.allInflated).c_str() : "-", t.runs ? t.time / t.runs : 0.0);
+        }
+    }
+
+    // The shards' logs into opt.output, each task from the one shard that ran it.
+    int mergeShards(const Options &opt)
+    {
+        const std::vector<bench::ShardRecord> records = bench::readShardRecords(opt.merge, "ompl_aatsipp_benchmark", gridKey(opt));
+        std::map<std::size_t, std::string> logs;  // task -> shard folder
+        std::map<std::string, Tally> tally;
+        for (const bench::ShardRecord &r : records)
+        {
+            if (r.fields[0] == "log")
+            {
+                bench::requireFields(r, 2);
+                const std::size_t task = bench::toSize(r, 1);
+                if (!logs.emplace(task, r.dir).second)
+                    throw std::invalid_argument(r.where + ": task " + std::to_string(task) + " is in two shards");
+            }
+            else if (r.fields[0] == "tally")
+            {
+                bench::requireFields(r, 8);
+                Tally &t = tally[bench::unescapeField(r.fields[1])];
+                t.runs += bench::toSize(r, 2);
+                t.solved += bench::toSize(r, 3);
+                t.correct += bench::toSize(r, 4);
+                t.verified += bench::toSize(r, 5);
+                t.allInflated += bench::toSize(r, 6);
+                t.time += bench::toDouble(r, 7);
+            }
+            else
+                throw std::invalid_argument(r.where + ": unknown record '" + r.fields[0] + "'");
+        }
+        for (std::size_t task = opt.firstTask; task < opt.firstTask + opt.tasks; ++task)
+            if (!logs.count(task))
+                throw std::invalid_argument("--merge: no shard has task " + std::to_string(task));
+        std::filesystem::create_directories(opt.output);
+        for (const auto &[task, dir] : logs)
+        {
+            const std::string from = (std::filesystem::path(dir) / taskLogName(task)).string();
+            std::ifstream in(from, std::ios::binary);
+            std::ostringstream text;
+            if (!in || !(text << in.rdbuf()))
+                throw std::invalid_argument(from + ": cannot read the shard's log");
+            io::writeFileAtomically((std::filesystem::path(opt.output) / taskLogName(task)).string(), text.str());
+        }
+        printTally(opt, tally);
+        std::printf("wrote %zu logs from %zu shards to %s\n", logs.size(), opt.merge.size(), opt.output.c_str());
+        return 0;
     }
 }
 
@@ -241,13 +314,26 @@ int main(int argc, char **argv)
     app.add_flag("--simplify", opt.simplify,
                  "let OMPL Benchmark simplify each solution (off by default; 'verified' then checks the simplified path)");
     app.add_flag("--show-violations", opt.showViolations, "print why the verifier rejects a solved path");
-    CLI11_PARSE(app, argc, argv);
+    app.add_option("--shard", opt.shard, "I/N: run only shard I of N (the tasks k with k % N = I, counted from --first-task)");
+    app.add_option("--merge", opt.merge, "shard folders: gather their logs into --output (give the shards' other options)")
+        ->excludes("--shard");
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        return app.exit(e) == 0 ? 0 : 2;
+    }
 
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
         for (const std::string &name : opt.planners)
             requireKnownPlanner(name);
+        const bench::Shard shard = opt.shard.empty() ? bench::Shard{} : bench::parseShard(opt.shard);
+        if (!opt.merge.empty())
+            return mergeShards(opt);
         std::filesystem::create_directories(opt.output);
 
         const auto t0 = std::chrono::steady_clock::now();
@@ -257,18 +343,34 @@ int main(int argc, char **argv)
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 
         std::map<std::string, Tally> tally;
+        std::string records;
+        std::size_t written = 0;
         for (std::size_t task = opt.firstTask; task < set.tasks.size(); ++task)
-            runTask(opt, set, task, tally);
-
-        std::printf("%-22s %6s %7s %8s %9s %13s %12s\n", "planner", "runs", "solved", "correct", "verified", "all inflated",
-                    "mean time s");
-        for (const std::string &name : opt.planners)
+            if (shard.owns(task - opt.firstTask))
+            {
+                runTask(opt, set, task, tally);
+                records += "log\t" + std::to_string(task) + "\n";
+                ++written;
+            }
+        printTally(opt, tally);
+        if (!opt.shard.empty())
         {
-            const Tally &t = tally[name];
-            std::printf("%-22s %6u %7u %8u %9u %13s %12.4f\n", name.c_str(), t.runs, t.solved, t.correct, t.verified,
-                        isSippConfig(name) ? std::to_string(t.allInflated).c_str() : "-", t.runs ? t.time / t.runs : 0.0);
+            for (const std::string &name : opt.planners)
+            {
+                const Tally &t = tally[name];
+                records += "tally\t" + bench::escapeField(name) + "\t" + std::to_string(t.runs) + "\t" + std::to_string(t.solved) + "\t" +
+                           std::to_string(t.correct) + "\t" + std::to_string(t.verified) + "\t" + std::to_string(t.allInflated) +
+                           "\t" + bench::exact(t.time) + "\n";
+            }
+            bench::writeShardRecords(opt.output, "ompl_aatsipp_benchmark", shard, gridKey(opt), records);
         }
-        std::printf("wrote %zu logs to %s\n", set.tasks.size() - opt.firstTask, opt.output.c_str());
+        std::printf("wrote %zu logs to %s%s\n", written, opt.output.c_str(),
+                    opt.shard.empty() ? "" : (" (shard " + shard.text() + ")").c_str());
+    }
+    catch (const io::WriteError &e)
+    {
+        std::fprintf(stderr, "ompl_aatsipp_benchmark: error: %s\n", e.what());
+        return 5;
     }
     catch (const std::exception &e)
     {

@@ -18,12 +18,14 @@
 #include <CLI/CLI.hpp>
 #include <ompl/util/Console.h>
 
+#include "Shard.h"
 #include "control/TrackingErrorBound.h"
 #include "online/Conditions.h"
 #include "online/OnlineExecutor.h"
 #include "ompl_aatsipp/InstanceGenerator.h"
 #include "ompl_aatsipp/io/AASippM.h"
 #include "ompl_aatsipp/io/MapFile.h"
+#include "ompl_aatsipp/io/WriteFile.h"
 
 using namespace ompl_aatsipp;
 using namespace ompl_aatsipp::online;
@@ -67,6 +69,111 @@ namespace
         std::snprintf(buf, sizeof buf, "%.*f", digits, v);
         return buf;
     }
+
+    std::string joined(const std::vector<double> &values)
+    {
+        std::string out;
+        for (double v : values)
+            out += (out.empty() ? "" : ",") + bench::exact(v);
+        return out.empty() ? "-" : out;
+    }
+
+    std::vector<double> split(const bench::ShardRecord &r, std::size_t field)
+    {
+        std::vector<double> out;
+        const std::string &text = r.fields[field];
+        if (text == "-")
+            return out;
+        for (std::size_t begin = 0, comma;; begin = comma + 1)
+        {
+            comma = text.find(',', begin);
+            bench::ShardRecord one{{text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)}, r.where, r.dir};
+            out.push_back(bench::toDouble(one, 0));
+            if (comma == std::string::npos)
+                return out;
+        }
+    }
+
+    // A run at full precision (the merge computes the tables from these very numbers), then its planner calls.
+    std::string runRecords(std::size_t job, const Run &r)
+    {
+        std::string out = "run\t" + std::to_string(job);
+        for (std::size_t v : {std::size_t(r.nominalSolved), std::size_t(r.arrived), std::size_t(r.success), std::size_t(r.withinLimits),
+                              std::size_t(r.allVerified), std::size_t(r.dynamicFree), r.replans, r.moving, r.atRest, r.unavoidable,
+                              r.staticHits, r.staticAtStart})
+            out += '\t' + std::to_string(v);
+        for (double v : {r.nominalArrival, r.arrival, r.wall})
+            out += '\t' + bench::exact(v);
+        out += '\t' + joined(r.latencies) + '\t' + joined(r.cpu) + '\n';
+        for (const ReplanRecord &p : r.plans)
+        {
+            out += "replan\t" + std::to_string(job) + '\t' + std::to_string(static_cast<int>(p.reason)) + '\t' + std::to_string(p.solved) +
+                   '\t' + std::to_string(p.verified);
+            for (double v : {p.time, p.startTime, p.conflictTime, p.latency, p.cpuLatency, p.margin})
+                out += '\t' + bench::exact(v);
+            out += '\t' + bench::escapeField(p.verification) + '\n';
+        }
+        return out;
+    }
+
+    // Fills runs (task, seed, a_max and disturbance already set) from the shards' records; returns the runs they hold.
+    std::size_t mergeRuns(std::vector<Run> &runs, const std::vector<bench::ShardRecord> &records, double &wall, unsigned &threads)
+    {
+        std::vector<char> seen(runs.size(), 0);
+        std::size_t count = 0;
+        for (const bench::ShardRecord &rec : records)
+        {
+            const std::string &kind = rec.fields[0];
+            if (kind == "meta")
+            {
+                bench::requireFields(rec, 3);
+                wall += bench::toDouble(rec, 1);
+                threads += static_cast<unsigned>(bench::toSize(rec, 2));
+                continue;
+            }
+            if (kind != "run" && kind != "replan")
+                throw std::invalid_argument(rec.where + ": unknown record '" + kind + "'");
+            const std::size_t job = bench::toSize(rec, 1);
+            if (job >= runs.size())
+                throw std::invalid_argument(rec.where + ": run " + std::to_string(job) + " is outside the grid of these options");
+            Run &r = runs[job];
+            if (kind == "run")
+            {
+                bench::requireFields(rec, 19);
+                if (seen[job]++)
+                    throw std::invalid_argument(rec.where + ": run " + std::to_string(job) + " is in two shards");
+                ++count;
+                bool *flags[] = {&r.nominalSolved, &r.arrived, &r.success, &r.withinLimits, &r.allVerified, &r.dynamicFree};
+                for (std::size_t k = 0; k < 6; ++k)
+                    *flags[k] = bench::toSize(rec, 2 + k) != 0;
+                std::size_t *counts[] = {&r.replans, &r.moving, &r.atRest, &r.unavoidable, &r.staticHits, &r.staticAtStart};
+                for (std::size_t k = 0; k < 6; ++k)
+                    *counts[k] = bench::toSize(rec, 8 + k);
+                r.nominalArrival = bench::toDouble(rec, 14);
+                r.arrival = bench::toDouble(rec, 15);
+                r.wall = bench::toDouble(rec, 16);
+                r.latencies = split(rec, 17);
+                r.cpu = split(rec, 18);
+                continue;
+            }
+            bench::requireFields(rec, 12);
+            if (!seen[job])
+                throw std::invalid_argument(rec.where + ": a planner call before its run");
+            ReplanRecord p;
+            const std::size_t reason = bench::toSize(rec, 2);
+            if (reason > static_cast<std::size_t>(ReplanReason::Retry))
+                throw std::invalid_argument(rec.where + ": unknown replan reason " + std::to_string(reason));
+            p.reason = static_cast<ReplanReason>(reason);
+            p.solved = bench::toSize(rec, 3) != 0;
+            p.verified = bench::toSize(rec, 4) != 0;
+            double *values[] = {&p.time, &p.startTime, &p.conflictTime, &p.latency, &p.cpuLatency, &p.margin};
+            for (std::size_t k = 0; k < 6; ++k)
+                *values[k] = bench::toDouble(rec, 5 + k);
+            p.verification = bench::unescapeField(rec.fields[11]);
+            r.plans.push_back(p);
+        }
+        return count;
+    }
 }
 
 int main(int argc, char **argv)
@@ -99,21 +206,78 @@ int main(int argc, char **argv)
     app.add_flag("--incremental", incremental,
                  "one planner per run, updated with the predictions that changed (default: a new planner per call)");
     app.add_option("--output", outDir, "folder for runs.csv and tables.md")->capture_default_str();
-    CLI11_PARSE(app, argc, argv);
+    std::string shardText;
+    std::vector<std::string> mergeDirs;
+    app.add_option("--shard", shardText,
+                   "I/N: run only shard I of N (the runs k of the task x a_max x disturbance x seed grid with k % N = I); the merge "
+                   "writes the tables");
+    app.add_option("--merge", mergeDirs, "shard folders: write into --output what one run writes (give the shards' other options)")
+        ->excludes("--shard");
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        return app.exit(e) == 0 ? 0 : 2;
+    }
     try
     {
         for (const std::string &d : disturbances)
             parseDisturbance(d);
+        const bench::Shard shard = shardText.empty() ? bench::Shard{} : bench::parseShard(shardText);
+        std::ostringstream key;
+        key << "map=" << map << " obstacles=" << gen.numObstacles << " tasks=" << gen.numTasks << " set-seed=" << gen.seed
+            << " seeds=" << seeds << " max-duration=" << bench::exact(maxDuration) << " rate-uncertainty="
+            << bench::exact(predictorDefaults.rateUncertainty) << " horizon=" << bench::exact(predictorDefaults.horizon)
+            << " hysteresis=" << bench::exact(hysteresis) << " incremental=" << incremental << " a-max=";
+        for (double a : aMaxes)
+            key << bench::exact(a) << ';';
+        key << " disturbance=";
+        for (const std::string &d : disturbances)
+            key << d << ';';
         const auto t0 = std::chrono::steady_clock::now();
+        const std::size_t A = aMaxes.size(), D = disturbances.size();
+        std::size_t T = gen.numTasks;
+        std::vector<Run> runs(T * A * D * seeds);
+        for (std::size_t job = 0; job < runs.size(); ++job)
+        {
+            const std::size_t i = job / (A * D * seeds), a = job / (D * seeds) % A, d = job / seeds % D, s = job % seeds;
+            runs[job].task = i;
+            runs[job].aMax = aMaxes[a];
+            runs[job].disturbance = disturbances[d];
+            runs[job].seed = 1000 * s + i + 1;
+        }
+        std::vector<std::size_t> mine;  // the runs of this shard (all of them without --shard)
+        double wall = 0.0;
+        if (!mergeDirs.empty())
+        {
+            threads = 0;
+            mergeRuns(runs, bench::readShardRecords(mergeDirs, "ompl_aatsipp_online_study", key.str()), wall, threads);
+            for (std::size_t job = 0; job < runs.size(); ++job)
+                mine.push_back(job);
+        }
+        else
+        {
         const InstanceSet set = generateInstances(io::readMapFile(map), gen);
-        const std::size_t T = set.tasks.size(), A = aMaxes.size(), D = disturbances.size();
+        if (set.tasks.size() != T)
+            throw std::runtime_error(std::to_string(set.tasks.size()) + " tasks generated, not " + std::to_string(T));
         std::vector<std::shared_ptr<const Scenario>> scenarios(T);
         for (std::size_t i = 0; i < T; ++i)
             scenarios[i] = std::make_shared<const Scenario>(set.scenario(i));
+        for (std::size_t job = 0; job < runs.size(); ++job)
+            if (shard.owns(job))
+                mine.push_back(job);
 
-        // The nominal tracking-aware plan of each task at each a_max: the known obstacles, no disturbance.
+        // The nominal tracking-aware plan of each task at each a_max: the known obstacles, no disturbance
+        // (those of the shard's runs only).
+        std::vector<char> needed(T * A, 0);
+        for (std::size_t job : mine)
+            needed[job / (D * seeds)] = 1;
         std::vector<PlanAttempt> nominal(T * A);
         parallelFor(T * A, threads, [&](std::size_t job) {
+            if (!needed[job])
+                return;
             const std::size_t i = job / A, a = job % A;
             control::TrackerParams tp;
             tp.aMax = aMaxes[a];
@@ -126,16 +290,12 @@ int main(int argc, char **argv)
             nominal[job] = Replanner(scenarios[i], ro).plan(exact, scenarios[i]->robot.start, scenarios[i]->robot.startHeading, 0.0);
         });
 
-        std::vector<Run> runs(T * A * D * seeds);
         std::atomic<std::size_t> done{0};
         std::mutex printMutex;
-        parallelFor(runs.size(), threads, [&](std::size_t job) {
-            const std::size_t i = job / (A * D * seeds), a = job / (D * seeds) % A, d = job / seeds % D, s = job % seeds;
+        parallelFor(mine.size(), threads, [&](std::size_t k) {
+            const std::size_t job = mine[k];
+            const std::size_t i = job / (A * D * seeds), a = job / (D * seeds) % A, d = job / seeds % D;
             Run &r = runs[job];
-            r.task = i;
-            r.aMax = aMaxes[a];
-            r.disturbance = disturbances[d];
-            r.seed = 1000 * s + i + 1;
             const PlanAttempt &nom = nominal[i * A + a];
             r.nominalSolved = nom.plan.has_value();
             r.nominalArrival = nom.plan ? nom.plan->cost() : 0.0;
@@ -178,19 +338,20 @@ int main(int argc, char **argv)
             r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             const std::size_t n = ++done;
             std::lock_guard<std::mutex> lock(printMutex);
-            std::fprintf(stderr, "\r%zu / %zu runs", n, runs.size());
+            std::fprintf(stderr, "\r%zu / %zu runs", n, mine.size());
         });
         std::fprintf(stderr, "\n");
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
 
         std::filesystem::create_directories(outDir);
         {
-            const std::string tmp = outDir + "/runs.csv.tmp";
-            std::ofstream csv(tmp);
+            std::ostringstream csv;
             csv << "task,seed,a_max,disturbance,nominal_arrival,arrived,success,arrival,replans,latency_max_ms,within_limits,"
                    "all_verified,moving,at_rest,unavoidable,static,wall_s\n";
-            for (const Run &r : runs)
+            for (std::size_t job : mine)
             {
+                const Run &r = runs[job];
                 if (!r.nominalSolved)
                     continue;
                 const double lmax = r.latencies.empty() ? 0.0 : *std::max_element(r.latencies.begin(), r.latencies.end());
@@ -199,25 +360,31 @@ int main(int argc, char **argv)
                     << r.allVerified << ',' << r.moving << ',' << r.atRest << ',' << r.unavoidable << ',' << r.staticHits << ','
                     << r.wall << '\n';
             }
-            csv.close();
-            if (!csv)
-                throw std::runtime_error("cannot write " + tmp);
-            std::filesystem::rename(tmp, outDir + "/runs.csv");
+            io::writeFileAtomically(outDir + "/runs.csv", csv.str());
         }
         {
-            const std::string tmp = outDir + "/replans.csv.tmp";
-            std::ofstream csv(tmp);
+            std::ostringstream csv;
             csv << "task,seed,a_max,disturbance,time,start_time,reason,conflict_time,latency_ms,cpu_latency_ms,solved,verified,margin,"
                    "note\n";
-            for (const Run &r : runs)
-                for (const ReplanRecord &p : r.plans)
+            for (std::size_t job : mine)
+                for (const ReplanRecord &p : runs[job].plans)
+                {
+                    const Run &r = runs[job];
                     csv << r.task << ',' << r.seed << ',' << r.aMax << ',' << r.disturbance << ',' << p.time << ',' << p.startTime << ','
                         << reasonName(p.reason) << ',' << p.conflictTime << ',' << 1e3 * p.latency << ',' << 1e3 * p.cpuLatency << ','
                         << p.solved << ',' << p.verified << ',' << p.margin << ",\"" << p.verification << "\"\n";
-            csv.close();
-            if (!csv)
-                throw std::runtime_error("cannot write " + tmp);
-            std::filesystem::rename(tmp, outDir + "/replans.csv");
+                }
+            io::writeFileAtomically(outDir + "/replans.csv", csv.str());
+        }
+        if (!shardText.empty())
+        {
+            std::string records = "meta\t" + bench::exact(wall) + '\t' + std::to_string(threads) + '\n';
+            for (std::size_t job : mine)
+                records += runRecords(job, runs[job]);
+            bench::writeShardRecords(outDir, "ompl_aatsipp_online_study", shard, key.str(), records);
+            std::printf("shard %s: %zu of %zu runs written to %s (the merge writes tables.md)\n", shard.text().c_str(), mine.size(),
+                        runs.size(), outDir.c_str());
+            return 0;
         }
         std::ostringstream md;
         md << "| disturbance | a_max | runs | success | static contacts (at the start) | arrival vs nominal | replans / run | CPU latency p50 / p99 / max (ms) | wall p99 (ms) | "
@@ -259,25 +426,23 @@ int main(int argc, char **argv)
                    << fixed(1e3 * cs.p99, 2) << " / " << fixed(1e3 * cs.max, 2) << " | " << fixed(1e3 * ls.p99, 2) << " | " << viol << " | " << unver << " | " << mov
                    << " / " << rest << " / " << unav << " | " << lost << " |\n";
             }
+        // Every run of a task and a_max has the same nominal plan (the first run of each says whether there was one).
         std::size_t unsolved = 0;
-        for (std::size_t k = 0; k < nominal.size(); ++k)
-            unsolved += !nominal[k].plan;
+        for (std::size_t k = 0; k < T * A && D * seeds > 0; ++k)
+            unsolved += !runs[k * D * seeds].nominalSolved;
  md << "\nsuccess: arrived without a dynamic collision (the paper's measure); static contacts: runs that touched a wall, "
               "(at the start): those whose start was already in one.\n";
         md << "\n" << T << " tasks x " << seeds << " seeds, " << gen.numObstacles << " obstacles (set seed " << gen.seed << "); "
-           << unsolved << " of " << nominal.size() << " nominal plans not found (their runs skipped); wall " << fixed(wall, 1)
+           << unsolved << " of " << T * A << " nominal plans not found (their runs skipped); wall " << fixed(wall, 1)
            << " s on " << threads << " threads.\n";
-        {
-            const std::string tmp = outDir + "/tables.md.tmp";
-            std::ofstream out(tmp);
-            out << md.str();
-            out.close();
-            if (!out)
-                throw std::runtime_error("cannot write " + tmp);
-            std::filesystem::rename(tmp, outDir + "/tables.md");
-        }
+        io::writeFileAtomically(outDir + "/tables.md", md.str());
         std::printf("%s", md.str().c_str());
         return 0;
+    }
+    catch (const io::WriteError &e)
+    {
+        std::fprintf(stderr, "ompl_aatsipp_online_study: error: %s\n", e.what());
+        return 5;
     }
     catch (const std::exception &e)
     {

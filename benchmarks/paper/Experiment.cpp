@@ -36,6 +36,7 @@ namespace ompl_aatsipp::paper
         if (pr.solved)
         {
             pr.plan = *o.plan;
+            pr.cost = pr.plan.cost();
             // Physical validity (no contact), with the plan's own timing law.
             pr.verified = verifyPlan(*scenario, pr.plan, verifierOptionsFor(o)).valid;
         }

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "Shard.h"
 #include "control/Tracker.h"
 #include "control/TrackingErrorBound.h"
 #include "ompl_aatsipp/Scenario.h"
@@ -25,6 +26,7 @@ namespace ompl_aatsipp::paper
     {
         bool solved = false;
         Plan plan;
+        double cost = 0.0;  // s, plan.cost() when solved
         double planningTime = 0.0;
         bool verified = false;
     };
@@ -131,10 +133,24 @@ namespace ompl_aatsipp::paper
         std::vector<Condition> conditions;
         std::vector<std::size_t> pairings;  // aware.size() stands for the paper's best
         std::vector<std::size_t> robustOk, robustN, robustEarly;
+        /// the tasks these results hold (all of them unless a shard's); robust* count over these
+        std::vector<std::size_t> taskList;
     };
 
-    /** @brief Writes runs.csv, collisions.csv and tables.md to outDir and prints the tables. */
+    /**
+     * @brief Writes runs.csv and collisions.csv (the rows of results.taskList) to outDir; when
+     * the results hold every task, tables.md too, and prints the tables. Atomic per file.
+     */
     void writeResults(const Results &results, const std::string &outDir);
+
+    /** @brief What a merge needs of a shard's results: every plan and execution of its tasks, full precision. */
+    std::string shardRecords(const Results &results);
+    /**
+     * @brief Fills `results` (its grid — inflates, aMaxes, tasks, aware, conditions, pairings —
+     * set as for a run) from the records of every shard; throws std::invalid_argument naming the
+     * record unless each task comes from exactly one shard.
+     */
+    void mergeShardRecords(Results &results, const std::vector<bench::ShardRecord> &records);
 }
 
 #endif

@@ -70,6 +70,7 @@ namespace ompl_aatsipp::paper
         if (pr.solved)
         {
             pr.plan.waypoints = log.front().trajectory.waypoints;
+            pr.cost = pr.plan.cost();
             pr.verified = verifyPlan(scenario, pr.plan).valid;
         }
         return pr;

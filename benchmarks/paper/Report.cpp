@@ -18,7 +18,7 @@ namespace ompl_aatsipp::paper
                       bool inflateWaits)
         {
             csv << task << ',' << inflate << ',' << aMax << ',' << p.solved << ',' << p.verified << ','
-                << (p.solved ? p.plan.cost() : std::nan("")) << ',' << p.planningTime * 1e3 << ',' << e.dynamicFree << ',' << e.staticFree
+                << (p.solved ? p.cost : std::nan("")) << ',' << p.planningTime * 1e3 << ',' << e.dynamicFree << ',' << e.staticFree
                 << ',' << e.rmse1 << ',' << e.rmse2 << ',' << e.minDynamicClearance << ',' << e.referenceWithinLimits << ','
                 << e.referenceMaxSpeed << ',' << e.referenceMaxAcceleration << ',' << inflateWaits << '\n';
         }
@@ -48,14 +48,14 @@ namespace ompl_aatsipp::paper
         const unsigned threads = r.threads;
 
         std::filesystem::create_directories(outDir);
-        std::ofstream runsCsv(outDir + "/runs.csv"), colCsv(outDir + "/collisions.csv"), md(outDir + "/tables.md");
+        std::ostringstream runsCsv, colCsv;
         runsCsv << "task,inflate,a_max,solved,verified,cost,planning_ms,dynamic_free,static_free,rmse1,rmse2,min_dynamic_clearance,"
                    "reference_within_limits,reference_max_speed,reference_max_acceleration,inflate_waits\n";
         colCsv << "task,inflate,a_max,obstacle,time,depth,planned_clearance,deviation_plan,deviation_reference,along_track,"
                   "planned_at_rest,cause\n";
         std::map<std::string, int> causes;
         for (std::size_t d = 0; d < I; ++d)
-            for (std::size_t i = 0; i < T; ++i)
+            for (std::size_t i : r.taskList)
             {
                 const PlanResult &p = plans[d * T + i];
                 for (std::size_t a = 0; a < A; ++a)
@@ -73,8 +73,8 @@ namespace ompl_aatsipp::paper
                 }
             }
         for (std::size_t d = 0; d < I; ++d)
-            for (std::size_t i = 0; i < T && inflates[d] != 0.0; ++i)
-                for (std::size_t a = 0; a < A; ++a)
+            for (std::size_t i : r.taskList)
+                for (std::size_t a = 0; a < A && inflates[d] != 0.0; ++a)
                     writeRun(runsCsv, i, inflates[d], aMaxes[a], movesOnlyPlans[d * T + i], movesOnlyRuns[(d * T + i) * A + a], false);
         if (!r.peerPlans.empty())
         {
@@ -87,6 +87,10 @@ namespace ompl_aatsipp::paper
                         writeRun(peerCsv, i, inflates[d], aMaxes[a], r.peerPlans[d * T + i], r.peerRuns[(d * T + i) * A + a], false);
             io::writeFileAtomically(outDir + "/aa-sipp-m-runs.csv", peerCsv.str());
         }
+        io::writeFileAtomically(outDir + "/runs.csv", runsCsv.str());
+        io::writeFileAtomically(outDir + "/collisions.csv", colCsv.str());
+        if (r.taskList.size() != T)
+            return;  // a shard's: the tables need every task (the merge writes them)
 
         const double paperSuccess[3] = {57, 69, 73}, paperRmse1[3] = {0.06980, 0.04705, 0.03077}, paperRmse2[3] = {0.02156, 0.01997, 0.01878};
         const auto paperIdx = [&](double a) { return a == 5.0 ? 0 : a == 8.0 ? 1 : a == 15.0 ? 2 : -1; };
@@ -152,7 +156,7 @@ namespace ompl_aatsipp::paper
                         ++n;
                         ok += executed[(d * T + i) * A + a].dynamicFree;
                         if (base[i].solved)
-                            rel.push_back(100.0 * p.plan.cost() / base[i].plan.cost());
+                            rel.push_back(100.0 * p.cost / base[i].cost);
                     }
                     const int p = paperIdx(aMaxes[a]);
                     const int q = inflates[d] == 0.05 ? 0 : inflates[d] == 0.1 ? 1 : inflates[d] == 0.2 ? 2 : inflates[d] == 0.5 ? 3 : -1;
@@ -222,8 +226,8 @@ namespace ompl_aatsipp::paper
                     maxDev = std::max(maxDev, e.maxDeviation2);
                     if (best < I && plans[best * T + i].solved)
                     {
-                        ours.push_back(p.plan.cost());
-                        theirs.push_back(plans[best * T + i].plan.cost());
+                        ours.push_back(p.cost);
+                        theirs.push_back(plans[best * T + i].cost);
                     }
                 }
                 out << "| " << aware[w].name << " | " << aMaxes[a] << " | " << awareSettings[w * A + a].inflate << " | " << n << " / " << T << " | "
@@ -273,7 +277,7 @@ namespace ompl_aatsipp::paper
                 verified += p.verified;
             }
         out << "\nEvery plan checked by the independent verifier: " << verified << " of " << solvedAll << " valid.\n";
-        md << out.str();
+        io::writeFileAtomically(outDir + "/tables.md", out.str());
         std::printf("%s", out.str().c_str());
     }
 }
