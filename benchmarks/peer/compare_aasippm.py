@@ -28,6 +28,7 @@ from peer_compare.files import is_connected, movingai_text, warehouse_256
 from peer_compare.instances import make_family
 from peer_compare.planners import compare_family
 from peer_compare.report import family_report, overview, write_csv
+from peer_compare.shards import grid_key, merge_families, parse_shard, read_shards, write_shard
 
 
 def default_aatsipp():
@@ -69,7 +70,19 @@ def parse_args(argv):
     ap.add_argument("--progress", action="store_true", help="a line per task on stderr")
     ap.add_argument("--write-large-map", type=Path, metavar="PATH",
                     help="write the large family's generated map (MovingAI format) to PATH and exit")
+    ap.add_argument("--shard", metavar="I/N",
+                    help="compare only shard I of N: the tasks k (counted over the families in order) with k %% N = I; "
+                         "OUT gets their rows and shard.json, the merge writes the tables")
+    ap.add_argument("--merge", nargs="+", type=Path, metavar="DIR",
+                    help="shard folders: write into --out what one run writes (give the shards' other options)")
     args = ap.parse_args(argv)
+    if args.shard is not None:
+        if args.merge:
+            ap.error("--shard and --merge exclude each other")
+        try:
+            args.shard = parse_shard(args.shard)
+        except ValueError as e:
+            ap.error(f"--shard: {e}")
 
     names = []
     for item in args.family or ["paper,peer-traffic,large"]:
@@ -121,14 +134,32 @@ def main(argv=None):
         raise Failure(f"--out: cannot create {args.out}: {e.strerror}", EXIT_USAGE) from e
     args.out = args.out.resolve()
 
+    key = grid_key(args, peer, aatsipp)
+    if args.merge:
+        families = iter(merge_families(read_shards(args.merge, key), args.out))
+    elif args.shard is not None:
+        shard_rows, first = [], 0
+        for name in args.families:
+            fam = make_family(name, args, peer, aatsipp, log)
+            only = {t for t in range(len(fam.files)) if (first + t) % args.shard[1] == args.shard[0]}
+            first += len(fam.files)
+            shard_rows.append((fam, compare_family(fam, args, peer, aatsipp, log, only)))
+        write_csv(args.out / "results.csv", [r for _, rows in shard_rows for r in rows])
+        write_shard(args.out, args.shard, key, shard_rows)
+        print(f"shard {args.shard[0]}/{args.shard[1]}: {sum(len(rows) for _, rows in shard_rows)} tasks compared; wrote "
+              f"{args.out / 'results.csv'} and {args.out / 'shard.json'} (the merge writes report.md)")
+        return EXIT_OK
+    else:
+        families = ((fam, compare_family(fam, args, peer, aatsipp, log))
+                    for fam in (make_family(name, args, peer, aatsipp, log) for name in args.families))
+
     all_rows, summaries, report = [], [], []
     head = (f"# `aatsipp plan` against {PEER_NAME}\n\n- ours: {aatsipp}\n- {PEER_NAME}: {peer}\n"
             f"- planning time: {PEER_NAME}'s <summary runtime> against the `time:` of `aatsipp plan`; "
             f"ratio = {PEER_NAME} / ours per task\n")
     print(head)
-    for name in args.families:
-        fam = make_family(name, args, peer, aatsipp, log)
-        rows = compare_family(fam, args, peer, aatsipp, log)
+    for fam, rows in families:
+        name = fam.name
         all_rows += rows
         write_csv(args.out / "results.csv", all_rows)
         text, s = family_report(fam, rows, args)

@@ -93,10 +93,13 @@ CSV_FIELDS = ["family", "task", "file", "first", "ours_solved", "ours_status", "
               "ratio", "wall_ratio", "note"]
 
 
-def compare_family(fam, args, peer, aatsipp, log):
+def compare_family(fam, args, peer, aatsipp, log, only=None):
+    """Both planners on every task of the family, or on the task indices in `only` (a shard's)."""
     rows = []
     timeout = args.time_limit * 2 + 30
     for t, f in enumerate(fam.files):
+        if only is not None and t not in only:
+            continue
         xml = fam.folder / f
         ours, theirs, first = [], [], None
         for r in range(args.repeat):
