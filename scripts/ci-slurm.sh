@@ -6,16 +6,25 @@
 # an unsharded run on this machine except their timings (benchmarks/compare_results.py). Stops
 # every daemon by its PID and removes the scratch folder on any exit. Installs slurm-wlm and munge
 # when they are missing (as root, with apt-get); without them and without root it exits 77 (skipped).
-#   scripts/ci-slurm.sh [BUILD_DIR]     (default: $OMPL_AATSIPP_BUILD_DIR or build/)
+#   scripts/ci-slurm.sh [--ctest] [BUILD_DIR]     (default: $OMPL_AATSIPP_BUILD_DIR or build/)
+# --ctest (ctest slurm_array_merge, label slurm): skipped unless OMPL_AATSIPP_TEST_SLURM=1, so
+# that the test suite neither installs packages nor starts daemons unasked.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+say() { echo "ci-slurm: [$(date +%T)] $*"; }
+if [ "${1:-}" = --ctest ]; then
+  shift
+  if [ "${OMPL_AATSIPP_TEST_SLURM:-0}" != 1 ]; then
+    say "set OMPL_AATSIPP_TEST_SLURM=1 to start a one-node Slurm (installing slurm-wlm and munge when missing): skipped"
+    exit 77
+  fi
+fi
 build=$(cd "${1:-${OMPL_AATSIPP_BUILD_DIR:-$root/build}}" && pwd)
 paper=$build/benchmarks/paper/ompl_aatsipp_paper_experiment
 bench=$build/benchmarks/ompl_aatsipp_benchmark
 for exe in "$paper" "$bench"; do
   [ -x "$exe" ] || { echo "ci-slurm: error: $exe is not built" >&2; exit 2; }
 done
-say() { echo "ci-slurm: [$(date +%T)] $*"; }
 
 if ! command -v sbatch > /dev/null || ! command -v slurmctld > /dev/null || ! command -v slurmd > /dev/null ||
    ! command -v munged > /dev/null || ! command -v ompl_benchmark_statistics > /dev/null; then

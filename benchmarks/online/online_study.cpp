@@ -259,89 +259,89 @@ int main(int argc, char **argv)
         }
         else
         {
-        const InstanceSet set = generateInstances(io::readMapFile(map), gen);
-        if (set.tasks.size() != T)
-            throw std::runtime_error(std::to_string(set.tasks.size()) + " tasks generated, not " + std::to_string(T));
-        std::vector<std::shared_ptr<const Scenario>> scenarios(T);
-        for (std::size_t i = 0; i < T; ++i)
-            scenarios[i] = std::make_shared<const Scenario>(set.scenario(i));
-        for (std::size_t job = 0; job < runs.size(); ++job)
-            if (shard.owns(job))
-                mine.push_back(job);
+            const InstanceSet set = generateInstances(io::readMapFile(map), gen);
+            if (set.tasks.size() != T)
+                throw std::runtime_error(std::to_string(set.tasks.size()) + " tasks generated, not " + std::to_string(T));
+            std::vector<std::shared_ptr<const Scenario>> scenarios(T);
+            for (std::size_t i = 0; i < T; ++i)
+                scenarios[i] = std::make_shared<const Scenario>(set.scenario(i));
+            for (std::size_t job = 0; job < runs.size(); ++job)
+                if (shard.owns(job))
+                    mine.push_back(job);
 
-        // The nominal tracking-aware plan of each task at each a_max: the known obstacles, no disturbance
-        // (those of the shard's runs only).
-        std::vector<char> needed(T * A, 0);
-        for (std::size_t job : mine)
-            needed[job / (D * seeds)] = 1;
-        std::vector<PlanAttempt> nominal(T * A);
-        parallelFor(T * A, threads, [&](std::size_t job) {
-            if (!needed[job])
-                return;
-            const std::size_t i = job / A, a = job % A;
-            control::TrackerParams tp;
-            tp.aMax = aMaxes[a];
-            tp.feedForward = true;
-            ReplannerOptions ro;
-            ro.acceleration = aMaxes[a];
-            ro.trackingMargin = control::worstCaseTrackingErrorBound(tp) + 1e-3;
-            ro.timeLimit = 10.0;
-            const Prediction exact(0.0, scenarios[i]->obstacles, {}, 0.0, 0.0, 1.0);
-            nominal[job] = Replanner(scenarios[i], ro).plan(exact, scenarios[i]->robot.start, scenarios[i]->robot.startHeading, 0.0);
-        });
+            // The nominal tracking-aware plan of each task at each a_max: the known obstacles, no disturbance
+            // (those of the shard's runs only).
+            std::vector<char> needed(T * A, 0);
+            for (std::size_t job : mine)
+                needed[job / (D * seeds)] = 1;
+            std::vector<PlanAttempt> nominal(T * A);
+            parallelFor(T * A, threads, [&](std::size_t job) {
+                if (!needed[job])
+                    return;
+                const std::size_t i = job / A, a = job % A;
+                control::TrackerParams tp;
+                tp.aMax = aMaxes[a];
+                tp.feedForward = true;
+                ReplannerOptions ro;
+                ro.acceleration = aMaxes[a];
+                ro.trackingMargin = control::worstCaseTrackingErrorBound(tp) + 1e-3;
+                ro.timeLimit = 10.0;
+                const Prediction exact(0.0, scenarios[i]->obstacles, {}, 0.0, 0.0, 1.0);
+                nominal[job] = Replanner(scenarios[i], ro).plan(exact, scenarios[i]->robot.start, scenarios[i]->robot.startHeading, 0.0);
+            });
 
-        std::atomic<std::size_t> done{0};
-        std::mutex printMutex;
-        parallelFor(mine.size(), threads, [&](std::size_t k) {
-            const std::size_t job = mine[k];
-            const std::size_t i = job / (A * D * seeds), a = job / (D * seeds) % A, d = job / seeds % D;
-            Run &r = runs[job];
-            const PlanAttempt &nom = nominal[i * A + a];
-            r.nominalSolved = nom.plan.has_value();
-            r.nominalArrival = nom.plan ? nom.plan->cost() : 0.0;
-            if (!nom.plan)
-                return;
-            const auto begin = std::chrono::steady_clock::now();
-            OnlineOptions oo;
-            oo.tracker.aMax = aMaxes[a];
-            oo.tracker.feedForward = true;
-            oo.maxDuration = maxDuration;
-            oo.replanHysteresis = hysteresis;
-            oo.incrementalUpdate = incremental;
-            const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
-            World world(scenarios[i], conditions.world);
-            const SensorOptions &so = conditions.sensor;
-            PredictorOptions po = conditions.predictor;
-            po.rateUncertainty = predictorDefaults.rateUncertainty;
-            po.horizon = predictorDefaults.horizon;
-            Sensor sensor(world, so);
-            Predictor predictor(scenarios[i]->obstacles, po);
-            const OnlineResult res = OnlineExecutor(scenarios[i], oo).run(world, sensor, predictor);
-            r.arrived = res.arrived;
-            r.success = res.success;
-            r.arrival = res.arrival;
-            r.replans = res.replans();
-            r.allVerified = res.allVerified();
-            r.plans = res.plans;
-            r.withinLimits = res.execution.limits.referenceWithinLimits && res.execution.limits.executedWithinLimits;
-            for (std::size_t k = 1; k < res.plans.size(); ++k)
-            {
-                r.latencies.push_back(res.plans[k].latency);
-                r.cpu.push_back(res.plans[k].cpuLatency);
-            }
-            for (const Failure &f : res.failures)
-                (f.kind == FailureKind::Moving ? r.moving : f.kind == FailureKind::AtRest ? r.atRest : r.unavoidable) += 1;
-            r.staticHits = res.execution.collision->count(control::CollisionKind::Static);
-            for (const control::CollisionRecord &c : res.execution.collision->collisions)
-                r.staticAtStart += c.kind == control::CollisionKind::Static && c.startTime < 1e-9;
-            r.dynamicFree = res.arrived && res.execution.collision->count(control::CollisionKind::Dynamic) == 0;
-            r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-            const std::size_t n = ++done;
-            std::lock_guard<std::mutex> lock(printMutex);
-            std::fprintf(stderr, "\r%zu / %zu runs", n, mine.size());
-        });
-        std::fprintf(stderr, "\n");
-        wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::atomic<std::size_t> done{0};
+            std::mutex printMutex;
+            parallelFor(mine.size(), threads, [&](std::size_t k) {
+                const std::size_t job = mine[k];
+                const std::size_t i = job / (A * D * seeds), a = job / (D * seeds) % A, d = job / seeds % D;
+                Run &r = runs[job];
+                const PlanAttempt &nom = nominal[i * A + a];
+                r.nominalSolved = nom.plan.has_value();
+                r.nominalArrival = nom.plan ? nom.plan->cost() : 0.0;
+                if (!nom.plan)
+                    return;
+                const auto begin = std::chrono::steady_clock::now();
+                OnlineOptions oo;
+                oo.tracker.aMax = aMaxes[a];
+                oo.tracker.feedForward = true;
+                oo.maxDuration = maxDuration;
+                oo.replanHysteresis = hysteresis;
+                oo.incrementalUpdate = incremental;
+                const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
+                World world(scenarios[i], conditions.world);
+                const SensorOptions &so = conditions.sensor;
+                PredictorOptions po = conditions.predictor;
+                po.rateUncertainty = predictorDefaults.rateUncertainty;
+                po.horizon = predictorDefaults.horizon;
+                Sensor sensor(world, so);
+                Predictor predictor(scenarios[i]->obstacles, po);
+                const OnlineResult res = OnlineExecutor(scenarios[i], oo).run(world, sensor, predictor);
+                r.arrived = res.arrived;
+                r.success = res.success;
+                r.arrival = res.arrival;
+                r.replans = res.replans();
+                r.allVerified = res.allVerified();
+                r.plans = res.plans;
+                r.withinLimits = res.execution.limits.referenceWithinLimits && res.execution.limits.executedWithinLimits;
+                for (std::size_t k = 1; k < res.plans.size(); ++k)
+                {
+                    r.latencies.push_back(res.plans[k].latency);
+                    r.cpu.push_back(res.plans[k].cpuLatency);
+                }
+                for (const Failure &f : res.failures)
+                    (f.kind == FailureKind::Moving ? r.moving : f.kind == FailureKind::AtRest ? r.atRest : r.unavoidable) += 1;
+                r.staticHits = res.execution.collision->count(control::CollisionKind::Static);
+                for (const control::CollisionRecord &c : res.execution.collision->collisions)
+                    r.staticAtStart += c.kind == control::CollisionKind::Static && c.startTime < 1e-9;
+                r.dynamicFree = res.arrived && res.execution.collision->count(control::CollisionKind::Dynamic) == 0;
+                r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                const std::size_t n = ++done;
+                std::lock_guard<std::mutex> lock(printMutex);
+                std::fprintf(stderr, "\r%zu / %zu runs", n, mine.size());
+            });
+            std::fprintf(stderr, "\n");
+            wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
 
         std::filesystem::create_directories(outDir);

@@ -80,3 +80,28 @@ if(OMPL_AATSIPP_BUILD_BENCHMARKS)
       --work-dir ${CMAKE_CURRENT_BINARY_DIR}/paper_peer_plans)
   set_tests_properties(paper_peer_plans PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS benchmarks)
 endif()
+
+# --shard I/N and --merge of every runner that sweeps a grid, on one machine: the merged results
+# equal one run except their timings (benchmarks/compare_results.py), bad shards and merges are
+# refused with exit 2. The peer comparison's shards run when OMPL_AATSIPP_PEER_AASIPPM is set.
+if(OMPL_AATSIPP_BUILD_BENCHMARKS AND OMPL_AATSIPP_BUILD_EXAMPLES)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME benchmark_shards_merge
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_shards.py
+      --paper $<TARGET_FILE:ompl_aatsipp_paper_experiment>
+      --online $<TARGET_FILE:ompl_aatsipp_online_study>
+      --benchmark $<TARGET_FILE:ompl_aatsipp_benchmark>
+      --aatsipp $<TARGET_FILE:aatsipp>
+      --statistics ${OMPL_BENCHMARK_STATISTICS}
+      --harness ${PROJECT_SOURCE_DIR}/benchmarks/peer/compare_aasippm.py
+      --compare ${PROJECT_SOURCE_DIR}/benchmarks/compare_results.py
+      --db-script ${PROJECT_SOURCE_DIR}/scripts/slurm/benchmark-db.sh
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/shards)
+  set_tests_properties(benchmark_shards_merge PROPERTIES TIMEOUT 600 LABELS "benchmarks;shards")
+
+  # The same on a real Slurm: a one-node cluster started by the test itself (scripts/ci-slurm.sh,
+  # which .ci/run calls; it installs slurm-wlm and munge when missing). Skipped unless
+  # OMPL_AATSIPP_TEST_SLURM=1: `OMPL_AATSIPP_TEST_SLURM=1 ctest -L slurm`.
+  add_test(NAME slurm_array_merge COMMAND ${PROJECT_SOURCE_DIR}/scripts/ci-slurm.sh --ctest ${PROJECT_BINARY_DIR})
+  set_tests_properties(slurm_array_merge PROPERTIES TIMEOUT 300 LABELS "slurm;benchmarks" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
