@@ -54,6 +54,7 @@ namespace ompl_aatsipp::bench
     void writeShardRecords(const std::string &dir, const std::string &runner, const Shard &shard, const std::string &gridKey,
                            const std::string &records)
     {
+        std::filesystem::create_directories(dir);
         const std::string header = kMagic + "\nrunner\t" + runner + "\nshard\t" + shard.text() + "\ngrid\t" + escapeField(gridKey) + "\n";
         io::writeFileAtomically((std::filesystem::path(dir) / kShardRecords).string(), header + records);
     }

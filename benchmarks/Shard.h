@@ -31,7 +31,7 @@ namespace ompl_aatsipp::bench
 
     /**
      * @brief Writes `records` (what the merge needs, one tab-separated record a line) to
-     * DIR/shard-records.tsv after a header naming the runner, the shard and `gridKey`, the
+     * DIR/shard-records.tsv (DIR made when missing) after a header naming the runner, the shard and `gridKey`, the
      * options that define the grid. Atomic; throws io::WriteError naming the file.
      */
     void writeShardRecords(const std::string &dir, const std::string &runner, const Shard &shard, const std::string &gridKey,

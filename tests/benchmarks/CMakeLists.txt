@@ -1,3 +1,8 @@
+# --shard I/N parsing and the shard record files (benchmarks/Shard.h).
+if(OMPL_AATSIPP_BUILD_BENCHMARKS)
+  add_aatsipp_test(test_shard SOURCES test_Shard.cpp LIBS ompl_aatsipp_shard)
+endif()
+
 # The OMPL Benchmark pipeline end to end: ompl_aatsipp_benchmark on a small set, OMPL's own
 # ompl_benchmark_statistics into SQLite, then checks of the database (and the PDF of plots when
 # matplotlib is there).

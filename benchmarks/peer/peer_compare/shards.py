@@ -3,7 +3,6 @@ with k % N = I and writes its rows and its families to OUT/shard.json; the merge
 shards' rows, instances, logs and plans into one OUT, as one run writes it (docs/cluster.md)."""
 import json
 import re
-import shutil
 from pathlib import Path
 
 from .common import EXIT_USAGE, Failure, write_atomic
@@ -32,6 +31,14 @@ def grid_key(args, peer, aatsipp):
             "repeat": args.repeat, "time_limit": args.time_limit, "obstacle_time_limit": args.obstacle_time_limit,
             "min_distance": args.min_distance, "large_map": str(args.large_map or ""), "slowest": args.slowest,
             "generate_with": str(args.generate_with or ""), "peer": str(peer), "aatsipp": str(aatsipp)}
+
+
+def copy_atomic(src, dst):
+    try:
+        text = src.read_text()
+    except OSError as e:
+        raise Failure(f"--merge: cannot read {src}: {e.strerror}", EXIT_USAGE) from e
+    write_atomic(dst, text)
 
 
 def write_shard(out, shard, key, families):
@@ -90,11 +97,11 @@ def merge_families(shards, out):
                 stem = row["task"]
                 for f in (f"{stem}.xml", f"{stem}_log.xml", f"{stem}.plan.json"):
                     if (src / f).is_file():
-                        shutil.copyfile(src / f, folder / f)
+                        copy_atomic(src / f, folder / f)
                 row = dict(row, file=str(folder / Path(row["file"]).name))
                 by_task[stem] = row
         if (Path(first["folder"]) / "instances.json").is_file():
-            shutil.copyfile(Path(first["folder"]) / "instances.json", folder / "instances.json")
+            copy_atomic(Path(first["folder"]) / "instances.json", folder / "instances.json")
         rows = []
         for f in first["files"]:
             stem = Path(f).stem
