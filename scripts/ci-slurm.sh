@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # CI: an experiment on a real Slurm. Starts a one-node cluster on this machine (munged, slurmctld
 # and slurmd in the foreground, children of this script, on ports of their own and a munge socket
-# of their own in a scratch folder), submits a small paper experiment and a small OMPL Benchmark
-# as 4 shards and a merge each (scripts/slurm/submit.sh), and checks that the merged results equal
-# an unsharded run on this machine except their timings (benchmarks/compare_results.py). Stops
+# of their own in a scratch folder), submits a small paper experiment, OMPL Benchmark and online
+# study as 4 shards and a merge each (scripts/slurm/submit.sh), and checks that the merged results
+# equal an unsharded run on this machine except their timings (benchmarks/compare_results.py). Stops
 # every daemon by its PID and removes the scratch folder on any exit. Installs slurm-wlm and munge
 # when they are missing (as root, with apt-get); without them and without root it exits 77 (skipped).
 #   scripts/ci-slurm.sh [--ctest] [BUILD_DIR]     (default: $OMPL_AATSIPP_BUILD_DIR or build/)
@@ -22,7 +22,8 @@ fi
 build=$(cd "${1:-${OMPL_AATSIPP_BUILD_DIR:-$root/build}}" && pwd)
 paper=$build/benchmarks/paper/ompl_aatsipp_paper_experiment
 bench=$build/benchmarks/ompl_aatsipp_benchmark
-for exe in "$paper" "$bench"; do
+online=$build/benchmarks/online/ompl_aatsipp_online_study
+for exe in "$paper" "$bench" "$online"; do
   [ -x "$exe" ] || { echo "ci-slurm: error: $exe is not built" >&2; exit 2; }
 done
 
@@ -142,17 +143,22 @@ say "one-node cluster up on $host (slurmctld port $ctld_port, slurmd port $slurm
 
 paper_args=(--tasks 6 --obstacles 16 --a-max 5 15 --inflate 0 0.2 --threads 1 --no-progress)
 bench_args=(--tasks 6 --obstacles 16 --planners AATSIPP,AA-SIPP,SIPP --time-limit 2)
+online_args=(--tasks 2 --obstacles 12 --seeds 2 --a-max 8 --disturbance executed noise:0.05 --threads 1)
 out=$scratch/out
 say "submitting"
 timeout 150 "$root/scripts/slurm/submit.sh" -n 4 -o "$out/paper" -w -- "$paper" "${paper_args[@]}"
 say "paper merged"
 timeout 150 "$root/scripts/slurm/submit.sh" -n 4 -o "$out/bench" -w -- "$bench" "${bench_args[@]}"
 say "bench merged"
+timeout 150 "$root/scripts/slurm/submit.sh" -n 4 -o "$out/online" -w -- "$online" "${online_args[@]}"
+say "online merged"
 
 say "unsharded runs on this machine"
 "$paper" "${paper_args[@]}" --output "$out/paper-one" > /dev/null 2>&1
 "$bench" "${bench_args[@]}" --output "$out/bench-one" > /dev/null 2>&1
+"$online" "${online_args[@]}" --output "$out/online-one" > /dev/null 2>&1
 "$root/scripts/slurm/benchmark-db.sh" "$out/bench-one"
 python3 "$root/benchmarks/compare_results.py" paper "$out/paper-one" "$out/paper/merged"
 python3 "$root/benchmarks/compare_results.py" ompl "$out/bench-one" "$out/bench/merged"
+python3 "$root/benchmarks/compare_results.py" online "$out/online-one" "$out/online/merged"
 say "the merged results of 4 Slurm shards equal one run on this machine"
