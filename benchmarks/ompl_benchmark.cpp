@@ -364,6 +364,8 @@ int main(int argc, char **argv)
             }
             bench::writeShardRecords(opt.output, "ompl_aatsipp_benchmark", shard, gridKey(opt), records);
         }
+        else
+            std::filesystem::remove(std::filesystem::path(opt.output) / bench::kShardRecords);  // an earlier shard's
         std::printf("wrote %zu logs to %s%s\n", written, opt.output.c_str(),
                     opt.shard.empty() ? "" : (" (shard " + shard.text() + ")").c_str());
     }

@@ -381,6 +381,7 @@ int main(int argc, char **argv)
             std::string records = "meta\t" + bench::exact(wall) + '\t' + std::to_string(threads) + '\n';
             for (std::size_t job : mine)
                 records += runRecords(job, runs[job]);
+            std::filesystem::remove(std::filesystem::path(outDir) / "tables.md");  // an earlier run's, not this shard's
             bench::writeShardRecords(outDir, "ompl_aatsipp_online_study", shard, key.str(), records);
             std::printf("shard %s: %zu of %zu runs written to %s (the merge writes tables.md)\n", shard.text().c_str(), mine.size(),
                         runs.size(), outDir.c_str());
@@ -436,6 +437,7 @@ int main(int argc, char **argv)
            << unsolved << " of " << T * A << " nominal plans not found (their runs skipped); wall " << fixed(wall, 1)
            << " s on " << threads << " threads.\n";
         io::writeFileAtomically(outDir + "/tables.md", md.str());
+        std::filesystem::remove(std::filesystem::path(outDir) / bench::kShardRecords);  // an earlier shard's
         std::printf("%s", md.str().c_str());
         return 0;
     }

@@ -342,10 +342,13 @@ int run(const std::string &mapPath, const std::string &outDir, const InstanceSet
     writeResults(results, outDir);
     if (!shardText.empty())
     {
+        std::filesystem::remove(std::filesystem::path(outDir) / "tables.md");  // an earlier run's, not this shard's
         bench::writeShardRecords(outDir, "ompl_aatsipp_paper_experiment", shard, key.str(), shardRecords(results));
         std::printf("shard %s: %zu of %zu tasks written to %s (the merge writes tables.md)\n", shard.text().c_str(), M, T,
                     outDir.c_str());
     }
+    else
+        std::filesystem::remove(std::filesystem::path(outDir) / bench::kShardRecords);  // an earlier shard's
     return 0;
 }
 }

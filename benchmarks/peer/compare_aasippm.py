@@ -146,6 +146,7 @@ def main(argv=None):
             shard_rows.append((fam, compare_family(fam, args, peer, aatsipp, log, only)))
         write_csv(args.out / "results.csv", [r for _, rows in shard_rows for r in rows])
         write_shard(args.out, args.shard, key, shard_rows)
+        (args.out / "report.md").unlink(missing_ok=True)  # an earlier run's, not this shard's
         print(f"shard {args.shard[0]}/{args.shard[1]}: {sum(len(rows) for _, rows in shard_rows)} tasks compared; wrote "
               f"{args.out / 'results.csv'} and {args.out / 'shard.json'} (the merge writes report.md)")
         return EXIT_OK
@@ -169,6 +170,7 @@ def main(argv=None):
     summary = "## all families\n\n" + overview(summaries)
     print(summary)
     write_atomic(args.out / "report.md", head + "\n" + "\n".join(report) + "\n" + summary)
+    (args.out / "shard.json").unlink(missing_ok=True)  # an earlier shard's
     print(f"wrote {args.out / 'results.csv'} and {args.out / 'report.md'}")
     return EXIT_OK
 
