@@ -32,7 +32,8 @@ namespace
 {
     int run(const std::string &mapPath, const std::string &outDir, const InstanceSetOptions &gen, const std::vector<double> &aMaxes,
             const std::vector<double> &inflates, unsigned threads, unsigned connectedness, double timeLimit, bool progress,
-            const ctl::TrackerParams &tracker, const std::string &shardText, const std::vector<std::string> &mergeDirs);
+            const ctl::TrackerParams &tracker, const std::string &shardText, const std::vector<std::string> &mergeDirs,
+            const std::string &peer);
 }
 
 int main(int argc, char **argv)
