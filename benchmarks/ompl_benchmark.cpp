@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 #include <ompl/config.h>
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -32,6 +33,7 @@
 #include "ompl_aatsipp/TimeAugmentedMotionValidator.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
 #include "ompl_aatsipp/io/WriteFile.h"
+#include "ompl_aatsipp/detail/OmplCompat.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -132,8 +134,7 @@ namespace
         std::string log = ss.str();
         const std::string empty = "OMPL version \n";
         if (log.compare(0, empty.size(), empty) == 0)
-            log.replace(0, empty.size(), "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
-                                             std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + "\n");
+            log.replace(0, empty.size(), "OMPL version " + ompl_aatsipp::detail::omplVersionString() + "\n");
         return log;
     }
 

@@ -56,6 +56,9 @@ extern "C"
 
     OMPL_AATSIPP_PLUGIN_EXPORT unsigned int ompl_planner_plugin_ompl_version() { return OMPL_VERSION_VALUE; }
 
+    OMPL_AATSIPP_PLUGIN_EXPORT extern const char ompl_planner_plugin_ompl_tag[];
+    const char ompl_planner_plugin_ompl_tag[] = OMPL_PLANNER_PLUGIN_OMPL_TAG;
+
     OMPL_AATSIPP_PLUGIN_EXPORT plugin::PlannerPlugin *ompl_planner_plugin_create(unsigned int abiVersion, unsigned int omplVersionValue)
     {
         lastError.clear();

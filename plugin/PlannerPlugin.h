@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
 #include <dlfcn.h>
 
 #include <ompl/base/Planner.h>
@@ -26,11 +30,20 @@
  *   the plugin, or null when `abi` or the major.minor of `omplVersion` differs from its own
  *   (then `ompl_planner_plugin_last_error()` says why);
  * - `void ompl_planner_plugin_destroy(PlannerPlugin *)`;
- * - `const char *ompl_planner_plugin_last_error()`.
+ * - `const char *ompl_planner_plugin_last_error()`;
+ * - `const char ompl_planner_plugin_ompl_tag[]`: OMPL_PLANNER_PLUGIN_OMPL_TAG, the OMPL version as
+ *   text that a loader reads from the file before opening it (pluginOmplVersion()).
  *
  * The library must stay loaded while anything it allocated (planners, problems) is alive: keep
  * the LoadedPlannerPlugin until then.
  */
+#define OMPL_AATSIPP_PLUGIN_STRINGIFY_(x) #x
+#define OMPL_AATSIPP_PLUGIN_STRINGIFY(x) OMPL_AATSIPP_PLUGIN_STRINGIFY_(x)
+/** @brief The OMPL version a plugin was compiled against, as it stands in the plugin's file. */
+#define OMPL_PLANNER_PLUGIN_OMPL_TAG                                                                                       \
+    "ompl_planner_plugin built against OMPL " OMPL_AATSIPP_PLUGIN_STRINGIFY(OMPL_MAJOR_VERSION) "." OMPL_AATSIPP_PLUGIN_STRINGIFY( \
+        OMPL_MINOR_VERSION) "." OMPL_AATSIPP_PLUGIN_STRINGIFY(OMPL_PATCH_VERSION)
+
 namespace ompl_aatsipp::plugin
 {
     /** @brief Version of this interface; a plugin built for another one refuses to load. */
@@ -85,17 +98,49 @@ namespace ompl_aatsipp::plugin
         return std::to_string(value / 1000000) + "." + std::to_string(value / 1000 % 1000) + "." + std::to_string(value % 1000);
     }
 
+    /**
+     * @brief The OMPL_VERSION_VALUE the plugin file at `path` was built against, read from its
+     * OMPL_PLANNER_PLUGIN_OMPL_TAG without loading it; 0 when the file has no tag. Throws
+     * std::runtime_error when the file cannot be read (a plugin is named by its path, not
+     * searched for as dlopen() searches a bare library name).
+     */
+    inline unsigned int pluginOmplVersion(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw std::runtime_error("cannot load planner plugin " + path + ": no readable file at this path");
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string tag = "ompl_planner_plugin built against OMPL ";
+        for (auto pos = bytes.find(tag); pos != std::string::npos; pos = bytes.find(tag, pos + 1))
+        {
+            unsigned int major = 0, minor = 0, patch = 0;
+            if (std::sscanf(bytes.c_str() + pos + tag.size(), "%3u.%3u.%3u", &major, &minor, &patch) == 3)
+                return major * 1000000 + minor * 1000 + patch;
+        }
+        return 0;
+    }
+
     /** @brief A plugin library opened with dlopen() and the plugin it created; closes both in the right order. */
     class LoadedPlannerPlugin
     {
     public:
         /**
-         * @brief Opens `path`, checks the interface version and the OMPL version the plugin was
-         * built against (major.minor must equal this application's OMPL_VERSION_VALUE's) and
-         * creates the plugin. Throws std::runtime_error naming the path and the reason.
+         * @brief Checks the OMPL version the plugin at `path` was built against (major.minor must
+         * equal this application's OMPL_VERSION_VALUE's) before it opens the file, so that a
+         * plugin of another OMPL never brings a second OMPL library into the process; then opens
+         * it, checks the interface version and creates the plugin. Throws std::runtime_error
+         * naming the path and the reason.
          */
         explicit LoadedPlannerPlugin(const std::string &path, unsigned int omplVersionValue = OMPL_VERSION_VALUE)
         {
+            const unsigned int built = pluginOmplVersion(path);
+            if (built == 0)
+                throw std::runtime_error("planner plugin " + path +
+                                         " does not say which OMPL it was built against (no ompl_planner_plugin_ompl_tag): not opened");
+            if (built / 1000 != omplVersionValue / 1000)
+                throw std::runtime_error("planner plugin " + path + " refused to load: the plugin was built against OMPL " +
+                                         omplVersionString(built) + ", the application uses OMPL " + omplVersionString(omplVersionValue) +
+                                         ": rebuild the plugin (not opened, so that one process never holds two OMPLs)");
             handle_ = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
             if (!handle_)
                 throw std::runtime_error("cannot load planner plugin " + path + ": " + ::dlerror());
@@ -164,6 +209,8 @@ extern "C"
     void ompl_planner_plugin_destroy(ompl_aatsipp::plugin::PlannerPlugin *plugin);
     /** @brief Why the last ompl_planner_plugin_create() returned null (empty when it did not). */
     const char *ompl_planner_plugin_last_error();
+    /** @brief OMPL_PLANNER_PLUGIN_OMPL_TAG as the plugin was compiled. */
+    extern const char ompl_planner_plugin_ompl_tag[];
 }
 
 #endif

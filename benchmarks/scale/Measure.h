@@ -9,8 +9,6 @@
 
 #include <malloc.h>
 
-#include <ompl/base/PlannerStatus.h>
-
 // Clocks and memory gauges of the scale programs (Linux, glibc).
 namespace ompl_aatsipp::scale
 {
@@ -34,15 +32,6 @@ namespace ompl_aatsipp::scale
             if (line.rfind("VmHWM:", 0) == 0)
                 return std::stod(line.substr(6)) / 1024.0;
         return 0.0;
-    }
-
-    /** The status enumerator's name: OMPL 1.5's PlannerStatus::asString() says "Unknown status" for ABORT. */
-    inline const char *statusName(ompl::base::PlannerStatus s)
-    {
-        static const char *names[] = {"UNKNOWN", "INVALID_START", "INVALID_GOAL", "UNRECOGNIZED_GOAL_TYPE", "TIMEOUT",
-                                      "APPROXIMATE_SOLUTION", "EXACT_SOLUTION", "CRASH", "ABORT"};
-        const auto k = static_cast<std::size_t>(ompl::base::PlannerStatus::StatusType(s));
-        return k < sizeof names / sizeof names[0] ? names[k] : "?";
     }
 
     /** The q-quantile (0..1) by nearest rank. */

@@ -15,6 +15,7 @@
 #include "SyntheticScenario.h"
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/detail/OmplCompat.h"
 
 namespace ob = ompl::base;
 using namespace ompl_aatsipp;
@@ -53,7 +54,7 @@ namespace
         const ob::PlannerStatus status = planner->solveWithin(timeLimit);
         r.solveMs = (scale::now() - t) * 1e3;
         r.heapMiB = scale::heapInUseMiB() - heap0;  // table, search nodes and queue, still held by the planner
-        r.status = scale::statusName(status);
+        r.status = ompl_aatsipp::detail::plannerStatusName(status);
         r.expansions = planner->getExpansions();
         r.cost = planner->getSolutionCost();
         return r;

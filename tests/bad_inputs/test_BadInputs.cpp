@@ -21,6 +21,7 @@
 #include "control/TrackerParams.h"
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
+#include "ompl_aatsipp/detail/OmplCompat.h"
 #include "ompl_aatsipp/io/AASippM.h"
 #include "ompl_aatsipp/io/FormatError.h"
 #include "ompl_aatsipp/io/LoadScenario.h"
@@ -90,15 +91,6 @@ namespace
         ompl::msg::LogLevel level_;
     };
 
-    /** OMPL 1.5's PlannerStatus::asString() says "Unknown status" for ABORT: the enumerator names instead. */
-    std::string statusName(ob::PlannerStatus s)
-    {
-        static const char *names[] = {"UNKNOWN", "INVALID_START", "INVALID_GOAL", "UNRECOGNIZED_GOAL_TYPE", "TIMEOUT",
-                                      "APPROXIMATE_SOLUTION", "EXACT_SOLUTION", "CRASH", "ABORT"};
-        const auto k = static_cast<std::size_t>(ob::PlannerStatus::StatusType(s));
-        return k < std::size(names) ? names[k] : "?";
-    }
-
     /** The planner's answer: "<status>: <what it logged, messages joined by ' | '>". */
     std::string planOutcome(const std::string &path)
     {
@@ -113,7 +105,7 @@ namespace
         std::string logged;
         for (const std::string &line : capture.lines)
             logged += (logged.empty() ? "" : " | ") + line;
-        return statusName(status) + ": " + logged;
+        return std::string(ompl_aatsipp::detail::plannerStatusName(status)) + ": " + logged;
     }
 
     /** Reads the file as `check` says; the refusal's message with the catalogue directory removed. */

@@ -20,3 +20,7 @@ add_aatsipp_test(test_instance_generator SOURCES test_InstanceGenerator.cpp LIBS
 add_aatsipp_test(test_version SOURCES test_Version.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 target_compile_definitions(test_version PRIVATE OMPL_AATSIPP_PROJECT_VERSION="${PROJECT_VERSION}")
 add_aatsipp_test(test_simple_setup SOURCES test_SimpleSetup.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+# Against OMPL 1.6+, TimeAugmentedStateSpace beside OMPL's own SpaceTimeStateSpace.
+if(OMPL_AATSIPP_FOUND_OMPL_VERSION VERSION_GREATER_EQUAL 1.6)
+  add_aatsipp_test(test_space_time_state_space SOURCES test_SpaceTimeStateSpace.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+endif()

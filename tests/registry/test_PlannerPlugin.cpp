@@ -1,5 +1,7 @@
 // The plugin as an application sees it: through plugin/PlannerPlugin.h and dlopen() only.
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <dlfcn.h>
@@ -53,6 +55,38 @@ TEST(PlannerPlugin, RefusesAnotherOmplMinorVersion)
     EXPECT_NO_THROW(plugin::LoadedPlannerPlugin(kPlugin, OMPL_VERSION_VALUE / 1000 * 1000 + 999));
 }
 
+TEST(PlannerPlugin, ItsFileSaysTheOmplItWasBuiltAgainst)
+{
+    EXPECT_EQ(plugin::pluginOmplVersion(kPlugin), static_cast<unsigned int>(OMPL_VERSION_VALUE));
+}
+
+TEST(PlannerPlugin, APluginOfAnotherOmplIsNeverOpened)
+{
+    // A copy of the plugin whose tag names OMPL 9.<minor>.<patch>: refused before dlopen(), so
+    // its OMPL library never joins this process.
+    std::ifstream in(kPlugin, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string tag = OMPL_PLANNER_PLUGIN_OMPL_TAG;
+    const auto pos = bytes.find(tag);
+    ASSERT_NE(pos, std::string::npos);
+    const std::string other = "9" + tag.substr(tag.find(" OMPL ") + 7);
+    bytes.replace(pos + tag.find(" OMPL ") + 6, other.size(), other);
+    const std::string copy = ::testing::TempDir() + "ompl_aatsipp_plugin_of_another_ompl.so";
+    std::ofstream(copy, std::ios::binary) << bytes;
+
+    const std::string msg = loadError(copy);
+    EXPECT_NE(msg.find("built against OMPL " + other), std::string::npos) << msg;
+    EXPECT_NE(msg.find("the application uses OMPL " + plugin::omplVersionString(OMPL_VERSION_VALUE)), std::string::npos) << msg;
+    EXPECT_NE(msg.find("not opened"), std::string::npos) << msg;
+    EXPECT_EQ(::dlopen(copy.c_str(), RTLD_NOW | RTLD_NOLOAD), nullptr);
+
+    // Without a tag it cannot be checked before opening: also refused.
+    bytes.replace(pos, tag.size(), std::string(tag.size(), 'x'));
+    std::ofstream(copy, std::ios::binary | std::ios::trunc) << bytes;
+    EXPECT_NE(loadError(copy).find("does not say which OMPL it was built against"), std::string::npos);
+    std::filesystem::remove(copy);
+}
+
 TEST(PlannerPlugin, RefusesAnotherInterfaceVersionThroughTheCEntryPoint)
 {
     void *handle = ::dlopen(kPlugin.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -71,7 +105,7 @@ TEST(PlannerPlugin, ExportsOnlyItsEntryPoints)
     void *handle = ::dlopen(kPlugin.c_str(), RTLD_NOW | RTLD_LOCAL);
     ASSERT_NE(handle, nullptr) << ::dlerror();
     for (const char *entry : {"ompl_planner_plugin_abi_version", "ompl_planner_plugin_ompl_version", "ompl_planner_plugin_create",
-                              "ompl_planner_plugin_destroy", "ompl_planner_plugin_last_error"})
+                              "ompl_planner_plugin_destroy", "ompl_planner_plugin_last_error", "ompl_planner_plugin_ompl_tag"})
         EXPECT_NE(::dlsym(handle, entry), nullptr) << entry;
     // ompl_aatsipp::defaultPlannerRegistry() and ompl_aatsipp::io::loadScenario(...) stay inside.
     EXPECT_EQ(::dlsym(handle, "_ZN12ompl_aatsipp22defaultPlannerRegistryEv"), nullptr);
@@ -83,8 +117,23 @@ TEST(PlannerPlugin, ExportsOnlyItsEntryPoints)
 TEST(PlannerPlugin, MissingFilesAndEntryPointsAreNamed)
 {
     EXPECT_NE(loadError("/nonexistent/libplugin.so").find("cannot load planner plugin /nonexistent/libplugin.so"), std::string::npos);
-    // libm is a shared library without the entry points.
-    EXPECT_NE(loadError("libm.so.6").find("has no entry point ompl_planner_plugin_abi_version"), std::string::npos);
+    // libm is a shared library that names no OMPL: not opened. With a tag appended it is
+    // opened, and has none of the entry points.
+    void *libm = ::dlopen("libm.so.6", RTLD_NOW | RTLD_LOCAL);
+    ASSERT_NE(libm, nullptr) << ::dlerror();
+    Dl_info info{};
+    ASSERT_NE(::dladdr(::dlsym(libm, "cos"), &info), 0);
+    const std::string libmPath = info.dli_fname;
+    ::dlclose(libm);
+    EXPECT_NE(loadError(libmPath).find("does not say which OMPL it was built against"), std::string::npos) << libmPath;
+    const std::string tagged = ::testing::TempDir() + "ompl_aatsipp_tagged_libm.so";
+    {
+        std::ifstream in(libmPath, std::ios::binary);
+        std::ofstream out(tagged, std::ios::binary);
+        out << in.rdbuf() << OMPL_PLANNER_PLUGIN_OMPL_TAG;
+    }
+    EXPECT_NE(loadError(tagged).find("has no entry point ompl_planner_plugin_abi_version"), std::string::npos);
+    std::filesystem::remove(tagged);
 }
 
 TEST(PlannerPlugin, PlansAProblemItLoads)
