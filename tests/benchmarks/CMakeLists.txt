@@ -16,7 +16,8 @@ if(OMPL_AATSIPP_BUILD_BENCHMARKS)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_benchmark_pipeline.py
       --benchmark $<TARGET_FILE:ompl_aatsipp_benchmark>
       --statistics ${OMPL_BENCHMARK_STATISTICS}
-      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_pipeline)
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_pipeline
+      --ompl-version ${OMPL_AATSIPP_FOUND_OMPL_VERSION})
   set_tests_properties(benchmark_statistics_pipeline PROPERTIES TIMEOUT 120 LABELS benchmarks
     FIXTURES_SETUP benchmark_db)
 

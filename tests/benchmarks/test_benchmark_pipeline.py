@@ -43,6 +43,7 @@ def main():
     parser.add_argument("--benchmark", required=True, help="ompl_aatsipp_benchmark executable")
     parser.add_argument("--statistics", default="ompl_benchmark_statistics", help="OMPL's ompl_benchmark_statistics")
     parser.add_argument("--work-dir", required=True, help="scratch folder (emptied first)")
+    parser.add_argument("--ompl-version", required=True, help="major.minor.patch of the OMPL the benchmark was built against")
     args = parser.parse_args()
 
     statistics = shutil.which(args.statistics)
@@ -75,7 +76,8 @@ def main():
     experiments = cur.execute("SELECT name, version, task, obstacles FROM experiments ORDER BY task").fetchall()
     check([e[0] for e in experiments] == ["warehouse_seed1_%dobstacles_task_%03d" % (OBSTACLES, i) for i in range(TASKS)],
           "experiment names name the task (%s)" % [e[0] for e in experiments])
-    check(all(e[1].startswith("OMPL 1.") for e in experiments), "OMPL version recorded (%s)" % experiments[0][1])
+    check(all(e[1] == "OMPL " + args.ompl_version for e in experiments),
+          "OMPL version recorded (%s, built against %s)" % (experiments[0][1], args.ompl_version))
     check([(e[2], e[3]) for e in experiments] == [(i, OBSTACLES) for i in range(TASKS)], "task and obstacles columns")
     names = {n for (n,) in cur.execute("SELECT name FROM plannerConfigs")}
     for p in PLANNERS:
