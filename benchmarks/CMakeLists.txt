@@ -17,6 +17,16 @@ add_executable(ompl_aatsipp_benchmark ompl_benchmark.cpp)
 target_link_libraries(ompl_aatsipp_benchmark PRIVATE ompl_aatsipp_benchmark_support ompl_aatsipp_shard ompl_aatsipp::io CLI11::CLI11
   Threads::Threads)
 
+# ST-RRT* exists from OMPL 1.6 on: compiled into the OMPL Benchmark program only when the OMPL found has it.
+include(${PROJECT_SOURCE_DIR}/cmake/OmplStrrtStar.cmake)
+if(OMPL_AATSIPP_HAVE_STRRTSTAR)
+  message(STATUS "OMPL ${OMPL_AATSIPP_FOUND_OMPL_VERSION} has ST-RRT*: ompl_aatsipp_benchmark runs it")
+  target_sources(ompl_aatsipp_benchmark PRIVATE SpaceTimeRrtStar.cpp)
+  target_compile_definitions(ompl_aatsipp_benchmark PRIVATE OMPL_AATSIPP_HAVE_STRRTSTAR)
+else()
+  message(STATUS "OMPL ${OMPL_AATSIPP_FOUND_OMPL_VERSION} has no ST-RRT* (OMPL 1.6 and later): ompl_aatsipp_benchmark runs without it")
+endif()
+
 add_executable(ompl_aatsipp_query_table query_table.cpp)
 target_link_libraries(ompl_aatsipp_query_table PRIVATE ompl_aatsipp_benchmark_support ompl_aatsipp::io CLI11::CLI11)
 

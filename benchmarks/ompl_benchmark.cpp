@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,6 +29,7 @@
 
 #include "BenchmarkSupport.h"
 #include "Shard.h"
+#include "SpaceTimeRrtStar.h"
 #include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
@@ -94,17 +97,7 @@ namespace
                            [&](const bench::SippConfig &c) { return c.name == name; });
     }
 
-    void requireKnownPlanner(const std::string &name)
-    {
-        if (isSippConfig(name) || std::find(std::begin(kStockPlanners), std::end(kStockPlanners), name) != std::end(kStockPlanners))
-            return;
-        std::string known;
-        for (const bench::SippConfig &c : bench::sippConfigs())
-            known += c.name + ", ";
-        for (const char *n : kStockPlanners)
-            known += std::string(n) + (n == kStockPlanners[std::size(kStockPlanners) - 1] ? "" : ", ");
-        throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
-    }
+    const std::string kStrrtStar = bench::kStrrtStarName;
 
     ob::PlannerPtr makeStockPlanner(const ob::SpaceInformationPtr &si, const std::string &name, StockConfig &cfg)
     {
@@ -144,6 +137,108 @@ namespace
         double time = 0.0;
     };
 
+    /**
+     * The same independent check for every planner's run: verifyPlan on its path (`plan`, null
+     * without a solution; `exact` = it reaches the goal), against what the AAt-SIPP family
+     * promises for theirs (`sipp`) and with `vopt` for the others. Records "verified",
+     * "arrival time" and the verifier's figures in `run` and counts the run in `t`.
+     */
+    void judgeRun(const Options &opt, const Scenario &scenario, std::size_t task, const std::string &name, const Plan *plan,
+                  bool exact, const AATSIPP *sipp, const VerifierOptions &vopt, ot::Benchmark::RunProperties &run, Tally &t)
+    {
+        ++t.runs;
+        t.time += std::stod(run["time REAL"]);
+        bool verified = false;
+        if (plan)
+        {
+            const VerificationReport rep = sipp ? bench::verifyAgainstPlanner(scenario, *plan, *sipp) : verifyPlan(scenario, *plan, vopt);
+            if (sipp)
+            {
+                // The paper's delta on every obstacle, waiver or not.
+                const bool strict = bench::verifyAsPromised(scenario, *plan, sipp->getInflate(), sipp->getPlanForTurns()).valid;
+                run["verified all inflated BOOLEAN"] = strict && exact ? "1" : "0";
+                t.allInflated += strict && exact;
+            }
+            verified = rep.valid && exact;
+            if (opt.showViolations && exact && !rep.valid)
+                std::printf("task %zu, %s: not verified (%zu violations): %s\n", task, name.c_str(), rep.violations.size(),
+                            rep.violations.empty() ? "" : rep.violations.front().c_str());
+            run["arrival time REAL"] = std::to_string(plan->cost());
+            run["verifier violations INTEGER"] = std::to_string(rep.violations.size());
+            run["min dynamic clearance REAL"] = std::to_string(rep.minDynamicClearance);
+            run["min static clearance REAL"] = std::to_string(rep.minStaticClearance);
+            t.solved += exact;
+            t.correct += run["correct solution BOOLEAN"] == "1";
+        }
+        run["verified BOOLEAN"] = verified ? "1" : "0";
+        if (sipp != nullptr && run.count("verified all inflated BOOLEAN") == 0)
+            run["verified all inflated BOOLEAN"] = "0";
+        t.verified += verified;
+    }
+
+    /** Benchmark whose results can take the planners of another run on the same task (another state space). */
+    class MergedBenchmark : public ot::Benchmark
+    {
+    public:
+        using ot::Benchmark::Benchmark;
+        bool hasPlanners() const { return !planners_.empty(); }
+        /** Appends e's planners; takes all of e when this one ran no planner. */
+        void merge(const CompleteExperiment &e)
+        {
+            if (exp_.planners.empty())
+            {
+                exp_ = e;
+                return;
+            }
+            exp_.planners.insert(exp_.planners.end(), e.planners.begin(), e.planners.end());
+            exp_.totalDuration += e.totalDuration;
+        }
+    };
+
+    // ST-RRT* is built only against an OMPL that has it (SpaceTimeRrtStar.cpp, CMake's check).
+#ifdef OMPL_AATSIPP_HAVE_STRRTSTAR
+    constexpr bool kHaveStrrtStar = true;
+    /** ST-RRT*'s runs on the task, judged as the others' (positions, turns taking no time). */
+    ot::Benchmark::CompleteExperiment benchmarkStrrtStar(const Options &opt, const std::shared_ptr<const Scenario> &scenario,
+                                                         std::size_t task, const ot::Benchmark::Request &req,
+                                                         const std::function<void(ot::Benchmark &)> &setupExperiment, Tally &t)
+    {
+        VerifierOptions vopt;
+        vopt.instantaneousTurns = true;
+        return bench::benchmarkStrrtStar(scenario, req, setupExperiment,
+                                         [&](const Plan *plan, ot::Benchmark::RunProperties &run) {
+                                             judgeRun(opt, *scenario, task, kStrrtStar, plan, plan != nullptr, nullptr, vopt, run, t);
+                                         });
+    }
+#else
+    constexpr bool kHaveStrrtStar = false;
+    /** ST-RRT*'s runs on the task, judged as the others' (positions, turns taking no time). */
+    ot::Benchmark::CompleteExperiment benchmarkStrrtStar(const Options &opt, const std::shared_ptr<const Scenario> &scenario,
+                                                         std::size_t task, const ot::Benchmark::Request &req,
+                                                         const std::function<void(ot::Benchmark &)> &setupExperiment, Tally &t)
+    {
+        (void)opt, (void)scenario, (void)task, (void)req, (void)setupExperiment, (void)t;
+        throw std::logic_error("ST-RRT* is not built");
+    }
+#endif
+
+    void requireKnownPlanner(const std::string &name)
+    {
+        if (name == kStrrtStar && !kHaveStrrtStar)
+            throw std::invalid_argument("planner '" + name + "' is not built: OMPL " + ompl_aatsipp::detail::omplVersionString() +
+                                        " has no STRRTstar (OMPL 1.6 and later have it)");
+        if (name == kStrrtStar || isSippConfig(name) || std::find(std::begin(kStockPlanners), std::end(kStockPlanners), name) != std::end(kStockPlanners))
+            return;
+        std::string known;
+        for (const bench::SippConfig &c : bench::sippConfigs())
+            known += c.name + ", ";
+        for (const char *n : kStockPlanners)
+            known += std::string(n) + (n == kStockPlanners[std::size(kStockPlanners) - 1] ? "" : ", ");
+        if (kHaveStrrtStar)
+            known += ", " + kStrrtStar;
+        throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
+    }
+
     void runTask(const Options &opt, const InstanceSet &set, std::size_t task, std::map<std::string, Tally> &tally)
     {
         auto scenario = std::make_shared<const Scenario>(set.scenario(task));
@@ -159,24 +254,31 @@ namespace
         const double goalThreshold = goal->getThreshold();
 
         // One word: ompl_benchmark_statistics keeps only the last word of the experiment line.
-        ot::Benchmark b(ss, "warehouse_seed" + std::to_string(opt.seed) + "_" + std::to_string(set.obstacles.size()) +
-                                "obstacles_" + taskLogName(task).substr(0, 8));
-        b.addExperimentParameter("seed", "INTEGER", std::to_string(opt.seed));
-        b.addExperimentParameter("obstacles", "INTEGER", std::to_string(set.obstacles.size()));
-        b.addExperimentParameter("task", "INTEGER", std::to_string(task));
-        const RobotSpec &r = scenario->robot;
-        b.addExperimentParameter("start_col", "INTEGER", std::to_string(r.start.col));
-        b.addExperimentParameter("start_row", "INTEGER", std::to_string(r.start.row));
-        b.addExperimentParameter("goal_col", "INTEGER", std::to_string(r.goal.col));
-        b.addExperimentParameter("goal_row", "INTEGER", std::to_string(r.goal.row));
-        const Point2 s = scenario->startPoint(), g = scenario->goalPoint();
-        b.addExperimentParameter("straight_line_distance", "REAL", std::to_string(std::hypot(g.x - s.x, g.y - s.y)));
+        const std::string experiment = "warehouse_seed" + std::to_string(opt.seed) + "_" + std::to_string(set.obstacles.size()) +
+                                       "obstacles_" + taskLogName(task).substr(0, 8);
+        const auto setupExperiment = [&](ot::Benchmark &bm) {
+            bm.setExperimentName(experiment);
+            bm.addExperimentParameter("seed", "INTEGER", std::to_string(opt.seed));
+            bm.addExperimentParameter("obstacles", "INTEGER", std::to_string(set.obstacles.size()));
+            bm.addExperimentParameter("task", "INTEGER", std::to_string(task));
+            const RobotSpec &r = scenario->robot;
+            bm.addExperimentParameter("start_col", "INTEGER", std::to_string(r.start.col));
+            bm.addExperimentParameter("start_row", "INTEGER", std::to_string(r.start.row));
+            bm.addExperimentParameter("goal_col", "INTEGER", std::to_string(r.goal.col));
+            bm.addExperimentParameter("goal_row", "INTEGER", std::to_string(r.goal.row));
+            const Point2 s = scenario->startPoint(), g = scenario->goalPoint();
+            bm.addExperimentParameter("straight_line_distance", "REAL", std::to_string(std::hypot(g.x - s.x, g.y - s.y)));
+        };
+        MergedBenchmark b(ss);
+        setupExperiment(b);
 
         std::map<const ob::Planner *, StockConfig> stock;
         for (const std::string &name : opt.planners)
         {
             if (isSippConfig(name))
                 b.addPlanner(bench::makePlanner(si, bench::sippConfig(name)));
+            else if (name == kStrrtStar)
+                continue;  // its own space and Benchmark, below
             else
             {
                 StockConfig cfg;
@@ -195,43 +297,23 @@ namespace
         });
         b.setPostRunEvent([&](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run) {
             const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
-            Tally &t = tally[planner->getName()];
-            ++t.runs;
-            t.time += std::stod(run["time REAL"]);
-            bool verified = false;
+            const auto *sipp = dynamic_cast<const AATSIPP *>(planner.get());
+            std::optional<Plan> plan;
             if (pdef->hasSolution())
-            {
-                const Plan plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
-                const auto *sipp = dynamic_cast<const AATSIPP *>(planner.get());
-                const VerificationReport rep = sipp ? bench::verifyAgainstPlanner(*scenario, plan, *sipp) : verifyPlan(*scenario, plan);
-                if (sipp)
-                {
-                    // The paper's delta on every obstacle, waiver or not.
-                    const bool strict = bench::verifyAsPromised(*scenario, plan, sipp->getInflate(), sipp->getPlanForTurns()).valid;
-                    run["verified all inflated BOOLEAN"] = strict && pdef->hasExactSolution() ? "1" : "0";
-                    t.allInflated += strict && pdef->hasExactSolution();
-                }
-                verified = rep.valid && pdef->hasExactSolution();
-                if (opt.showViolations && pdef->hasExactSolution() && !rep.valid)
-                    std::printf("task %zu, %s: not verified (%zu violations): %s\n", task, planner->getName().c_str(),
-                                rep.violations.size(), rep.violations.empty() ? "" : rep.violations.front().c_str());
-                run["arrival time REAL"] = std::to_string(plan.cost());
-                run["verifier violations INTEGER"] = std::to_string(rep.violations.size());
-                run["min dynamic clearance REAL"] = std::to_string(rep.minDynamicClearance);
-                run["min static clearance REAL"] = std::to_string(rep.minStaticClearance);
-                t.solved += pdef->hasExactSolution();
-                t.correct += run["correct solution BOOLEAN"] == "1";
-            }
-            run["verified BOOLEAN"] = verified ? "1" : "0";
-            if (dynamic_cast<const AATSIPP *>(planner.get()) != nullptr && run.count("verified all inflated BOOLEAN") == 0)
-                run["verified all inflated BOOLEAN"] = "0";
-            t.verified += verified;
+                plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
+            if (pdef->hasExactSolution())
+                run["time to first solution REAL"] = run["time REAL"];
+            judgeRun(opt, *scenario, task, planner->getName(), plan ? &*plan : nullptr, pdef->hasExactSolution(), sipp,
+                     VerifierOptions{}, run, tally[planner->getName()]);
         });
 
         // No simplification by default: OMPL's simplifier joins states by the space's interpolation,
         // which cuts across waits and turns in time; the planner's waypoints are the plan.
         ot::Benchmark::Request req(opt.timeLimit, opt.memoryLimit, opt.runs, 0.05, opt.progress, false, opt.simplify);
-        b.benchmark(req);
+        if (b.hasPlanners())
+            b.benchmark(req);
+        if (std::find(opt.planners.begin(), opt.planners.end(), kStrrtStar) != opt.planners.end())
+            b.merge(benchmarkStrrtStar(opt, scenario, task, req, setupExperiment, tally[kStrrtStar]));
         io::writeFileAtomically((std::filesystem::path(opt.output) / taskLogName(task)).string(), withVersion(b));
     }
 
@@ -298,6 +380,8 @@ namespace
 int main(int argc, char **argv)
 {
     Options opt;
+    if (kHaveStrrtStar)
+        opt.planners.push_back(kStrrtStar);
     CLI::App app{"OMPL Benchmark of AAt-SIPP, AA-SIPP, SIPP and stock OMPL planners on the warehouse instances"};
     app.add_option("--map", opt.map, "map: AA-SIPP-m .xml, MovingAI .map or ROS map_server .yaml")->capture_default_str();
     app.add_option("--seed", opt.seed, "instance seed")->capture_default_str();
