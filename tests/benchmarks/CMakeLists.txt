@@ -53,6 +53,26 @@ if(OMPL_AATSIPP_BUILD_BENCHMARKS)
     FIXTURES_REQUIRED benchmark_db SKIP_RETURN_CODE 77)
 endif()
 
+# ST-RRT* side by side with AAt-SIPP (3 tasks, 0.3 s): its rows in each task's log and in the
+# database. Only against an OMPL that has ST-RRT*; otherwise the program must refuse the name.
+if(OMPL_AATSIPP_BUILD_BENCHMARKS)
+  include(${PROJECT_SOURCE_DIR}/cmake/OmplStrrtStar.cmake)
+  if(OMPL_AATSIPP_HAVE_STRRTSTAR)
+    add_test(NAME benchmark_strrtstar_side_by_side
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_strrtstar_benchmark.py
+        --benchmark $<TARGET_FILE:ompl_aatsipp_benchmark>
+        --statistics ${OMPL_BENCHMARK_STATISTICS}
+        --work-dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_strrtstar)
+    set_tests_properties(benchmark_strrtstar_side_by_side PROPERTIES TIMEOUT 120 LABELS benchmarks)
+  else()
+    add_test(NAME benchmark_refuses_strrtstar_without_it
+      COMMAND $<TARGET_FILE:ompl_aatsipp_benchmark> --tasks 1 --planners ST-RRT*
+        --output ${CMAKE_CURRENT_BINARY_DIR}/benchmark_no_strrtstar)
+    set_tests_properties(benchmark_refuses_strrtstar_without_it PROPERTIES LABELS benchmarks
+      PASS_REGULAR_EXPRESSION "planner 'ST-RRT\\*' is not built: OMPL [0-9.]+ has no STRRTstar")
+  endif()
+endif()
+
 # The per-query table on 3 tasks among 16 obstacles, with the one-planner mode: its tables, plans
 # verified, and the one-planner sums (no timing is checked: the targets are read from full runs).
 if(OMPL_AATSIPP_BUILD_BENCHMARKS)
