@@ -6,7 +6,7 @@ each task's .log holds both planners (ST-RRT*'s runs come from their own state s
 into the task's log), that ompl_benchmark_statistics puts ST-RRT*'s rows in the database next to
 AAt-SIPP's, and that the verdicts are consistent: a verified path was solved, has an arrival time no
 earlier than the straight line at the robot's speed allows, and ST-RRT*'s first solution came
-within the run's time.
+within the run's time; every ST-RRT* solution must pass verifyPlan, resting at the goal included.
 """
 import argparse
 import shutil
@@ -95,6 +95,8 @@ def main():
         check(all(f is not None and 0.0 < f <= t + 1e-6 for (s, _, _, f, t, _) in rs if s == 1),
               "%s: time to first solution recorded, within the run's time" % p)
     check(all(v == 1 for (_, v, *_) in rows("AATSIPP")), "AATSIPP: every path verified")
+    check(all(v == 1 for (s, v, *_) in rows("ST-RRT*") if s == 1),
+          "ST-RRT*: every solution passes verifyPlan (its goal asks that the robot can rest there from arrival on)")
     check(any(s == 1 for (s, *_) in rows("ST-RRT*")), "ST-RRT* solves at least one task (16 obstacles, %g s)" % TIME_LIMIT)
     con.close()
     print("%d failed" % len(failures) if failures else "all checks passed")
