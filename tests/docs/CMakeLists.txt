@@ -18,9 +18,18 @@ add_test(NAME docs_release_metadata
 set_tests_properties(docs_release_metadata PROPERTIES LABELS docs
   PASS_REGULAR_EXPRESSION "CITATION.cff and CHANGELOG.md name version ${PROJECT_VERSION}")
 
-# The docs name OMPL's library by the SONAME of the one the build links (Debian 12: libompl.so.16).
-find_library(OMPL_AATSIPP_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS})
+# The docs name OMPL's library by its SONAME with the OMPL version it belongs to
+# ("`libompl.so.16` is 1.5"); the pair of the OMPL the build links must be right.
+set(_ompl_type "")
+if(TARGET ompl::ompl)
+  get_target_property(_ompl_type ompl::ompl TYPE)
+endif()
+if(_ompl_type STREQUAL "SHARED_LIBRARY")
+  set(OMPL_AATSIPP_OMPL_LIBRARY $<TARGET_FILE:ompl::ompl>)
+else()
+  find_library(OMPL_AATSIPP_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS})
+endif()
 add_test(NAME docs_ompl_soname
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOMPL_LIBRARY=${OMPL_AATSIPP_OMPL_LIBRARY}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckOmplSoname.cmake)
+    -DOMPL_VERSION=${OMPL_AATSIPP_FOUND_OMPL_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckOmplSoname.cmake)
 set_tests_properties(docs_ompl_soname PROPERTIES LABELS docs PASS_REGULAR_EXPRESSION "the docs name libompl\\.so\\.[0-9]+ [1-9]")
