@@ -1,5 +1,6 @@
 // Built only against OMPL 1.6 or later, which has ompl::base::SpaceTimeStateSpace: where the two
 // spaces agree and where they differ (docs/ompl-versions.md).
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -72,8 +73,9 @@ TEST(SpaceTimeStateSpace, SameDistanceAndTimesAtOneHeading)
                 EXPECT_DOUBLE_EQ(p.ours->timeToCoverDistance(p.a.get(), p.b.get()),
                                  p.omplSpace->timeToCoverDistance(p.oa.get(), p.ob_.get()));
                 EXPECT_DOUBLE_EQ(TimeAugmentedStateSpace::getStateTime(p.b.get()), ob::SpaceTimeStateSpace::getStateTime(p.ob_.get()));
-                EXPECT_DOUBLE_EQ(p.ours->distance(p.a.get(), p.b.get()), p.omplSpace->distance(p.oa.get(), p.ob_.get()))
-                    << "vMax " << vMax << " timeWeight " << w;
+                // OMPL's distance (infinite when unreachable), capped at our maximum extent.
+                const double expected = std::min(p.omplSpace->distance(p.oa.get(), p.ob_.get()), p.ours->getMaximumExtent());
+                EXPECT_DOUBLE_EQ(p.ours->distance(p.a.get(), p.b.get()), expected) << "vMax " << vMax << " timeWeight " << w;
             }
         }
 }
@@ -87,5 +89,5 @@ TEST(SpaceTimeStateSpace, HeadingCountsInOmplsReachabilityOnly)
     EXPECT_EQ(p.ours->distanceSpace(p.a.get(), p.b.get()), 0.0);
     EXPECT_GT(p.omplSpace->distanceSpace(p.oa.get(), p.ob_.get()), 1.0);
     EXPECT_TRUE(std::isinf(p.omplSpace->distance(p.oa.get(), p.ob_.get())));
-    EXPECT_TRUE(std::isfinite(p.ours->distance(p.a.get(), p.b.get())));
+    EXPECT_LE(p.ours->distance(p.a.get(), p.b.get()), p.ours->getMaximumExtent());
 }
