@@ -10,7 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${OMPL_AATSIPP_FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${OMPL_AATSIPP_FUZZ_SECONDS:-10}
-targets=(aasippm_xml movingai_map scenario_json plan_json planner executor)
+targets=(aasippm_xml movingai_map scenario_json plan_json planner executor ros_map_pgm)
 
 have_clang() { command -v clang++-14 >/dev/null && compgen -G "/usr/lib/llvm-14/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null; }
 if ! have_clang; then
@@ -31,8 +31,8 @@ echo "ci-fuzz: build took $(( $(date +%s) - start )) s"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
-declare -A dict=([aasippm_xml]=xml.dict [movingai_map]=movingai.dict [scenario_json]=json.dict [plan_json]=json.dict [executor]=json.dict)
-declare -A maxlen=([aasippm_xml]=16384 [movingai_map]=4096 [scenario_json]=8192 [plan_json]=4096 [planner]=512 [executor]=8192)
+declare -A dict=([aasippm_xml]=xml.dict [movingai_map]=movingai.dict [scenario_json]=json.dict [plan_json]=json.dict [executor]=json.dict [ros_map_pgm]=pgm.dict)
+declare -A maxlen=([aasippm_xml]=16384 [movingai_map]=4096 [scenario_json]=8192 [plan_json]=4096 [planner]=512 [executor]=8192 [ros_map_pgm]=4096)
 failed=()
 for name in "${targets[@]}"; do
   corpus="$build/fuzz-corpus/$name"
