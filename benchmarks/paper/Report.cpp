@@ -14,6 +14,11 @@ namespace ompl_aatsipp::paper
 {
     namespace
     {
+        // The columns writeRun() writes: runs.csv and aa-sipp-m-runs.csv.
+        constexpr const char *kRunHeader =
+            "task,inflate,a_max,solved,verified,cost,planning_ms,dynamic_free,static_free,rmse1,rmse2,min_dynamic_clearance,"
+            "reference_within_limits,reference_max_speed,reference_max_acceleration,inflate_waits\n";
+
         void writeRun(std::ostream &csv, std::size_t task, double inflate, double aMax, const PlanResult &p, const Execution &e,
                       bool inflateWaits)
         {
@@ -49,8 +54,7 @@ namespace ompl_aatsipp::paper
 
         std::filesystem::create_directories(outDir);
         std::ostringstream runsCsv, colCsv;
-        runsCsv << "task,inflate,a_max,solved,verified,cost,planning_ms,dynamic_free,static_free,rmse1,rmse2,min_dynamic_clearance,"
-                   "reference_within_limits,reference_max_speed,reference_max_acceleration,inflate_waits\n";
+        runsCsv << kRunHeader;
         colCsv << "task,inflate,a_max,obstacle,time,depth,planned_clearance,deviation_plan,deviation_reference,along_track,"
                   "planned_at_rest,cause\n";
         std::map<std::string, int> causes;
@@ -79,8 +83,7 @@ namespace ompl_aatsipp::paper
         if (!r.peerPlans.empty())
         {
             std::ostringstream peerCsv;
-            peerCsv << "task,inflate,a_max,solved,verified,cost,planning_ms,dynamic_free,static_free,rmse1,rmse2,min_dynamic_clearance,"
-                       "reference_within_limits,reference_max_speed,reference_max_acceleration,inflate_waits\n";
+            peerCsv << kRunHeader;
             for (std::size_t d = 0; d < I; ++d)
                 for (std::size_t i = 0; i < T; ++i)
                     for (std::size_t a = 0; a < A; ++a)
