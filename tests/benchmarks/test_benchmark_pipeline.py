@@ -10,9 +10,10 @@ Arena on this database is plannerarena_serves_benchmark_db (test_plannerarena.py
 import argparse
 import shutil
 import sqlite3
-import subprocess
 import sys
 from pathlib import Path
+
+from check_harness import check, failures, find_statistics, run
 
 TASKS = 2
 OBSTACLES = 16
@@ -24,20 +25,6 @@ REQUIRED_COLUMNS = ["time", "memory", "solved", "status", "correct_solution", "b
                     "generated_states", "verified", "arrival_time", "verifier_violations", "min_dynamic_clearance",
                     "graph_states", "search_exhausted"]
 
-failures = []
-
-
-def check(condition, message):
-    print(("ok:   " if condition else "FAIL: ") + message)
-    if not condition:
-        failures.append(message)
-
-
-def run(cmd, **kwargs):
-    print("$ " + " ".join(str(c) for c in cmd), flush=True)
-    return subprocess.run([str(c) for c in cmd], text=True, capture_output=True, **kwargs)
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--benchmark", required=True, help="ompl_aatsipp_benchmark executable")
@@ -46,9 +33,8 @@ def main():
     parser.add_argument("--ompl-version", required=True, help="major.minor.patch of the OMPL the benchmark was built against")
     args = parser.parse_args()
 
-    statistics = shutil.which(args.statistics)
+    statistics = find_statistics(args.statistics)
     if statistics is None:
-        print("FAIL: ompl_benchmark_statistics not found (Debian package ompl-demos)")
         return 1
 
     work = Path(args.work_dir)

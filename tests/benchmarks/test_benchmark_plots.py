@@ -15,16 +15,9 @@ import sys
 import zlib
 from pathlib import Path
 
+from check_harness import check, failures, find_statistics
+
 PLANNERS = ["AATSIPP", "AA-SIPP", "SIPP", "AATSIPP inflate 0.2", "RRTConnect", "RRT", "RRT relaxed"]
-
-failures = []
-
-
-def check(condition, message):
-    print(("ok:   " if condition else "FAIL: ") + message, flush=True)
-    if not condition:
-        failures.append(message)
-
 
 def interpreter_of(script):
     """The interpreter named by a script's #! line (ompl_benchmark_statistics uses /usr/bin/python3)."""
@@ -53,9 +46,8 @@ def main():
     parser.add_argument("--work-dir", required=True, help="scratch folder (emptied first)")
     args = parser.parse_args()
 
-    statistics = shutil.which(args.statistics)
+    statistics = find_statistics(args.statistics)
     if statistics is None:
-        print("FAIL: ompl_benchmark_statistics not found (Debian package ompl-demos)")
         return 1
     python = interpreter_of(statistics)
     mpl = subprocess.run(python + ["-c", "import matplotlib, numpy"], capture_output=True, text=True)

@@ -11,29 +11,16 @@ within the run's time; every ST-RRT* solution must pass verifyPlan, resting at t
 import argparse
 import shutil
 import sqlite3
-import subprocess
 import sys
 from pathlib import Path
+
+from check_harness import check, failures, find_statistics, run
 
 TASKS = 3
 OBSTACLES = 16
 TIME_LIMIT = 0.3
 PLANNERS = ["AATSIPP", "ST-RRT*"]
 SPEED = 1.0  # m/s, the warehouse robot's moveSpeed
-
-failures = []
-
-
-def check(condition, message):
-    print(("ok:   " if condition else "FAIL: ") + message)
-    if not condition:
-        failures.append(message)
-
-
-def run(cmd):
-    print("$ " + " ".join(str(c) for c in cmd), flush=True)
-    return subprocess.run([str(c) for c in cmd], text=True, capture_output=True)
-
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
@@ -42,9 +29,8 @@ def main():
     parser.add_argument("--work-dir", required=True, help="scratch folder (emptied first)")
     args = parser.parse_args()
 
-    statistics = shutil.which(args.statistics)
+    statistics = find_statistics(args.statistics)
     if statistics is None:
-        print("FAIL: ompl_benchmark_statistics not found (Debian package ompl-demos)")
         return 1
     work = Path(args.work_dir)
     shutil.rmtree(work, ignore_errors=True)
