@@ -26,7 +26,8 @@ namespace ompl_aatsipp::detail
         double rotationSpeed = M_PI; // rad/s
         double radius = 0.5;         // m
         double acceleration = 0.0;   // m/s^2; 0 = instantaneous (uniform motion), see MotionTiming
-        // Heuristic: the larger of the straight-line distance and the grid distance (GoalDistance).
+        // Heuristic: the larger of the straight-line distance and the grid distance (GoalDistance,
+        // with knight steps, and round blocked corners for a robot this wide).
         bool gridHeuristic = true;
         // Expansions during which states of equal queue key are taken nearest the goal first
         // (greedy toward the goal) before A*'s order (earliest g + h first); 0 = A*'s order only.

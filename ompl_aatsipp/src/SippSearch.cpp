@@ -34,7 +34,7 @@ namespace ompl_aatsipp::detail
 
     SippSearch::SippSearch(const Grid &grid, SafeIntervalTable &table, const SearchOptions &options)
       : grid_(grid), table_(table), options_(options), timing_(options.timing()), moves_(neighbourhood(options.connectedness)),
-        goalDistance_(grid)
+        goalDistance_(grid, options.radius)
     {
         moveClear_.assign(grid_.numCells() * moves_.size(), -1);
         nearSight_.assign(grid_.numCells(), 0);

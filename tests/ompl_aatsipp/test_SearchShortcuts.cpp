@@ -11,6 +11,7 @@
 
 #include "ScenarioFixtures.h"
 #include "ompl_aatsipp/SafeIntervals.h"
+#include "ompl_aatsipp/detail/Geometry.h"
 #include "ompl_aatsipp/detail/GoalDistance.h"
 #include "ompl_aatsipp/detail/SippSearch.h"
 
@@ -321,22 +322,138 @@ TEST(SearchShortcuts, BucketTimesBeyondTheFloatRangeStayConservative)
     }
 }
 
-TEST(SearchShortcuts, GridDistanceIsTheWeightedOctileDistanceOnAnOpenGrid)
+namespace
 {
-    const Grid g(9, 7);
+    // The grid distance's step weights (in cells): orth and knight from the tangent at beta,
+    // half the angle of (2, 1); diag as GoalDistance finds it, checked below by its tangency.
+    const double kBeta = std::atan(0.5) / 2.0;
+    const double kOrth = std::cos(kBeta), kKnight = 2.0 * std::cos(kBeta) + std::sin(kBeta);
+
+    // The distance on an open grid: the two generators next to the offset's direction.
+    double openGridDistance(int dc, int dr, double diag)
+    {
+        const int a = std::max(std::abs(dc), std::abs(dr)), b = std::min(std::abs(dc), std::abs(dr));
+        return 2 * b <= a ? b * kKnight + (a - 2 * b) * kOrth : (a - b) * kKnight + (2 * b - a) * diag;
+    }
+}
+
+TEST(SearchShortcuts, GridDistanceUsesKnightStepsOnAnOpenGrid)
+{
+    const Grid g(13, 9);
     GoalDistance d(g);
-    d.reset({0, 0}, {8, 6}, {}, {});
-    const double orth = std::cos(M_PI / 8.0), diag = std::cos(M_PI / 8.0) + std::sin(M_PI / 8.0);
-    for (int col = 0; col < 9; ++col)
-        for (int row = 0; row < 7; ++row)
+    d.reset({0, 0}, {12, 8}, {}, {});
+    // The diagonal weight: the distance of one diagonal step.
+    const double diag = d.distance(static_cast<std::uint32_t>(g.index({11, 7})));
+    // Below sqrt 2, and the line from the knight's point (1/2, knight / 2) to (1, diag) touches
+    // sqrt(1 + t^2) without crossing it.
+    EXPECT_LT(diag, std::sqrt(2.0));
+    double worst = 1.0;
+    for (int i = 0; i <= 1000; ++i)
+    {
+        const double t = 0.5 + 0.5 * i / 1000.0;
+        const double ratio = ((1.0 - t) * kKnight + (2.0 * t - 1.0) * diag) / std::sqrt(1.0 + t * t);
+        EXPECT_LE(ratio, 1.0) << t;
+        worst = std::min(worst, ratio);
+    }
+    EXPECT_GT(worst, 0.97);
+    for (int col = 0; col < 13; ++col)
+        for (int row = 0; row < 9; ++row)
         {
-            const int dc = 8 - col, dr = 6 - row;
-            const double expected = orth * std::abs(dc - dr) + diag * std::min(dc, dr);
+            const int dc = 12 - col, dr = 8 - row;
             const double actual = d.distance(static_cast<std::uint32_t>(g.index({col, row})));
-            EXPECT_NEAR(actual, expected, 1e-6) << col << "," << row;
-            // Never above the straight line between the centres.
+            EXPECT_NEAR(actual, openGridDistance(dc, dr, diag), 1e-6) << col << "," << row;
+            // Never above the straight line between the centres, never far below it.
             EXPECT_LE(actual, std::hypot(dc, dr) + 1e-12);
+            EXPECT_GE(actual, kOrth * std::hypot(dc, dr) - 1e-6);
         }
+}
+
+TEST(SearchShortcuts, GridDistanceNeverExceedsAStraightMoveTheRobotCanMake)
+{
+    // The bound's claim, move by move: between any two free cell centres whose swept disk
+    // meets no blocked cell, the grid distance is at most the straight line; for robots on
+    // either side of a quarter of the cell's diagonal (0.3536 cells), where corner cutting stops.
+    std::mt19937 rng(5);
+    std::size_t moves = 0;
+    for (int sc = 0; sc < 24; ++sc)
+    {
+        const double radius = sc % 3 == 0 ? 0.35 : sc % 3 == 1 ? 0.36 : 0.5;
+        const Scenario s = test::randomScenario(rng, 12, 9, 1.0, radius, 0);
+        GoalDistance d(s.grid, radius);
+        for (std::uint32_t a = 0; a < s.grid.numCells(); ++a)
+        {
+            if (s.grid.isBlocked(s.grid.cellOf(a)))
+                continue;
+            d.reset(s.grid.cellOf(a), s.grid.cellOf(a), {}, {});
+            for (std::uint32_t b = 0; b < s.grid.numCells(); ++b)
+            {
+                const Point2 pa = s.grid.center(s.grid.cellOf(a)), pb = s.grid.center(s.grid.cellOf(b));
+                if (a == b || s.grid.isBlocked(s.grid.cellOf(b)) || sweptDiskHitsBlocked(s.grid, pa, pb, s.robot.radius))
+                    continue;
+                // From b to the goal a: the search resumes toward b, whatever the reset's start.
+                const double bound = d.distance(b);
+                const double length = std::hypot(pb.x - pa.x, pb.y - pa.y);
+                ASSERT_LE(bound, length + 1e-9) << "scenario " << sc << " cells " << a << " -> " << b;
+                // And no path is shorter than cos(beta) times the straight line.
+                ASSERT_GE(bound, kOrth * length * (1.0 - 1e-8)) << "scenario " << sc << " cells " << a << " -> " << b;
+                ++moves;
+            }
+        }
+    }
+    EXPECT_GT(moves, 2000u);
+}
+
+TEST(SearchShortcuts, AWideRobotsGridDistanceGoesRoundBlockedCorners)
+{
+    // Cell (1, 0) blocked: the diagonal from (0, 0) to (1, 1) passes its corner, so no robot
+    // makes it; the shortest way is round the corner, two orthogonal moves of 1 m.
+    Grid g(3, 3);
+    g.setBlocked({1, 0}, true);
+    EXPECT_TRUE(detail::sweptDiskHitsBlocked(g, g.center({0, 0}), g.center({1, 1}), 0.01));
+    const auto bound = [&](double radius) {
+        GoalDistance d(g, radius);
+        d.reset({0, 0}, {1, 1}, {}, {});
+        return d.distance(static_cast<std::uint32_t>(g.index({0, 0})));
+    };
+    // A robot wider than a quarter of the diagonal cuts no corner anywhere: the bound goes round.
+    EXPECT_NEAR(bound(0.5), 2.0 * kOrth, 1e-6);
+    EXPECT_NEAR(bound(0.3536), 2.0 * kOrth, 1e-6);
+    // A narrower one may pass near corners on longer moves: the bound keeps the diagonal step.
+    EXPECT_LT(bound(0.3535), std::sqrt(2.0));
+    EXPECT_LT(bound(0.3535), 2.0 * kOrth - 0.5);
+}
+
+TEST(SearchShortcuts, GridDistanceHoldsForEveryMoveBesideOneBlockedCell)
+{
+    // Every move from (0, 0) to (dc, dr), 0 < dr <= dc <= 16, beside each single blocked cell
+    // within a cell of its line: the moves a robot can make pass closest to corners (up to
+    // sqrt(2) / 4 cell) for slopes near 1, which is where a robot just narrower than the corner
+    // rule's threshold still fits and one just wider does not.
+    constexpr int N = 17;
+    std::size_t checked = 0;
+    for (double radius : {0.3, 0.34, 0.3535, 0.3536, 0.5})
+        for (int dc = 1; dc < N; ++dc)
+            for (int dr = 1; dr <= dc; ++dr)
+            {
+                for (int col = 0; col <= dc; ++col)
+                    for (int row = 0; row <= dr; ++row)
+                    {
+                        Grid g(N, N);
+                        const Point2 a = g.center({0, 0}), b = g.center({dc, dr});
+                        if ((col == 0 && row == 0) || (col == dc && row == dr) ||
+                            pointSegmentDistance2(g.center({col, row}), a, b) > 1.5 * 1.5)
+                            continue;
+                        g.setBlocked({col, row}, true);
+                        if (sweptDiskHitsBlocked(g, a, b, radius))
+                            continue;
+                        GoalDistance d(g, radius);
+                        d.reset({0, 0}, {dc, dr}, {}, {});
+                        ASSERT_LE(d.distance(0), std::hypot(dc, dr) + 1e-9)
+                            << "radius " << radius << " move to " << dc << "," << dr << " blocked " << col << "," << row;
+                        ++checked;
+                    }
+            }
+    EXPECT_GT(checked, 5000u);
 }
 
 TEST(SearchShortcuts, GridDistanceBoundsEveryStaticPlanAndSeesWalls)
@@ -345,10 +462,10 @@ TEST(SearchShortcuts, GridDistanceBoundsEveryStaticPlanAndSeesWalls)
     std::size_t compared = 0, unreachable = 0, detours = 0;
     for (int sc = 0; sc < 30; ++sc)
     {
-        Scenario s = test::randomScenario(rng, 14, 10, 1.0, 0.35, 0);
+        Scenario s = test::randomScenario(rng, 14, 10, 1.0, sc % 2 == 0 ? 0.35 : 0.5, 0);
         s.robot.rotationSpeed = 1e6;  // turns cost nothing: the plan's duration is its length
         SafeIntervalTable table(s, s.robot.radius, s.robot.moveSpeed, 0.0);
-        GoalDistance d(s.grid);
+        GoalDistance d(s.grid, s.robot.radius);
         for (int col = 0; col < 14; ++col)
             for (int row = 0; row < 10; row += 3)
             {
@@ -400,7 +517,7 @@ TEST(SearchShortcuts, RemovedCellsAreWallsAndTheStopConditionIsHonoured)
     EXPECT_EQ(e.settled(), 1024u);
     GoalDistance f(big);
     f.reset({0, 0}, {199, 199}, {}, {});
-    EXPECT_NEAR(f.distance(static_cast<std::uint32_t>(big.index({0, 199}))), 199.0 * std::cos(M_PI / 8.0), 1e-6);
+    EXPECT_NEAR(f.distance(static_cast<std::uint32_t>(big.index({0, 199}))), 199.0 * kOrth, 1e-6);
 }
 
 TEST(SearchShortcuts, AnObstacleParkedForEverCoversItsCellFromItsArrival)
