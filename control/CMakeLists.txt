@@ -6,6 +6,7 @@ add_library(ompl_aatsipp_control
   src/ThreePhaseProfile.cpp
   src/SegmentReference.cpp
   src/Tracker.cpp
+  src/SettledMotion.cpp
   src/ExecutionReport.cpp
   src/CollisionCheck.cpp
   src/ReportWriter.cpp

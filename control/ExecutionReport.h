@@ -55,6 +55,10 @@ namespace ompl_aatsipp::control
         std::vector<TrajectorySample> samples;  ///< the time grid, increasing; segment boundaries are on it
         double sampleStep = 0.0;     ///< s, longest spacing of the grid: IntegratorParams::sampleStep, or more when capped
         bool samplesCapped = false;  ///< the plan was too long for IntegratorParams::maxSamples at the asked sampleStep
+        /// integrator steps taken: RK4 steps, or the accepted steps of DormandPrince5
+        std::size_t integratorSteps = 0;
+        /// s, how much of the plan was crossed in closed form, where the robot had settled (Tracker)
+        double fastForwardedTime = 0.0;
         std::vector<SegmentSummary> segments;   ///< executed segments (zero-duration ones are skipped), then the settle hold if any
         double rmse1 = 0.0;  ///< m, RMSE of executed vs planned position over the samples
         double rmse2 = 0.0;  ///< m, RMSE of executed vs reference position over the samples

@@ -26,13 +26,22 @@ namespace ompl_aatsipp::control
         /// s, spacing of the report's time grid: each segment is split into equal intervals no longer
         /// than this, so segment boundaries are grid points; finite, > 0
         double sampleStep = 0.01;
-        /// most samples the report's grid is given beyond one per segment boundary: a plan longer
-        /// than maxSamples * sampleStep is sampled more coarsely (ExecutionReport::sampleStep says
-        /// how), so memory does not grow with its duration; >= 1
+        /// most samples the report's grid is given beyond a few per segment: a plan longer than
+        /// maxSamples * sampleStep is sampled more coarsely (ExecutionReport::sampleStep says how):
+        /// at sampleStep, or what half the budget allows, over the first and last 30 / min(|l1|, |l2|)
+        /// + vMax / aMax s of each segment, where the robot settles, and coarser in between, where
+        /// it has settled; memory does not grow with the plan's duration; >= 1
         std::size_t maxSamples = 100000;
-        /// most RK4 steps one execution integrates; a plan that needs more at this step is
-        /// refused before any work, so time does not grow with its duration without bound; >= 1
+        /// most RK4 steps one execution integrates; an execution that needs more stops with
+        /// std::invalid_argument. Where the robot has settled at a reference that rests or cruises
+        /// it is advanced in closed form, without steps, so a long wait costs a few seconds of
+        /// steps, not its duration; >= 1
         double maxSteps = 2e7;
+        /// where the spatial reference rests or cruises and the part of the tracking error it does
+        /// not force is within 1e-9 (m, m/s, rad, rad/s), advance the closed loop to the end of
+        /// the piece in its exact closed form instead of stepping (docs/controller.md); false
+        /// steps everywhere, for comparison
+        bool fastForward = true;
         /// s, how long the controller keeps holding the last waypoint after the plan's last time
         /// (0 = the report ends with the plan, as the paper measures); finite, >= 0
         double settleTime = 0.0;

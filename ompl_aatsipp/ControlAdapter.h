@@ -32,6 +32,9 @@ namespace ompl_aatsipp
         std::string obstacleId(std::size_t i) const override { return scenario_->obstacles[i].id; }
         control::ObstacleDisk obstacleAt(std::size_t i, double t) const override;
         double maxObstacleSpeed() const override { return maxSpeed_; }
+        /** @brief The obstacle's trajectory between its waypoints, resting before the first and after the last. */
+        bool obstacleSections(std::size_t i, double t0, double t1,
+                              std::vector<control::ObstacleSection> &sections) const override;
 
     private:
         std::shared_ptr<const Scenario> scenario_;

@@ -1,6 +1,7 @@
 #include "control/CollisionCheck.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -25,6 +26,13 @@ namespace ompl_aatsipp::control
         // bisection tree from growing to 2^64 leaves.
         constexpr int kMaxRefinements = 1 << 12;
         constexpr int kGoldenIterations = 48;
+        // Where the Hermite curve between two samples is within this fraction of depthTolerance
+        // of its chord, the robot is taken to move on the chord, and a stretch is checked against
+        // an obstacle's linear sections in closed form.
+        constexpr double kChordFraction = 0.25;
+        // Contact is entered and left where the clearance crosses -kEntryDepth depthTolerance:
+        // inside the contact threshold, so the entry and exit times are themselves in contact.
+        constexpr double kEntryDepth = 1.5;
 
         // Robot centre between two samples: the cubic Hermite curve of their positions and velocities.
         struct Hermite
@@ -57,6 +65,15 @@ namespace ompl_aatsipp::control
             {
                 return std::max({v0.norm(), (3.0 * (p1 - p0) / h - v0 - v1).norm(), v1.norm()});
             }
+
+            // Largest distance from the chord p0 -> p1: the curve minus the chord is
+            // h (s (1 - s)^2 (v0 - c) - s^2 (1 - s) (v1 - c)) with c = (p1 - p0) / h, and both
+            // weights are at most 4 / 27.
+            double chordDeviationBound() const
+            {
+                const Eigen::Vector2d c = (p1 - p0) / h;
+                return 4.0 / 27.0 * h * ((v0 - c).norm() + (v1 - c).norm());
+            }
         };
 
         // One thing the robot may touch: an obstacle, or the static geometry.
@@ -65,6 +82,9 @@ namespace ompl_aatsipp::control
             CollisionKind kind = CollisionKind::Dynamic;
             std::size_t index = 0;
             double otherSpeed = 0.0;  // speed bound of the other body
+            bool hasSections = false;  // the obstacle's motion over the samples' span as linear sections
+            std::vector<ObstacleSection> sections;
+            std::size_t section = 0;  // first section that ends after the current sample
 
             std::size_t lastSample = std::numeric_limits<std::size_t>::max();  // sample of the last evaluation
             double lastTime = 0.0;
@@ -116,8 +136,18 @@ namespace ompl_aatsipp::control
                 channels_[0].kind = CollisionKind::Static;
                 for (std::size_t i = 0; i < workspace.numObstacles(); ++i)
                 {
-                    channels_[i + 1].index = i;
-                    channels_[i + 1].otherSpeed = obstacleSpeed;
+                    Channel &channel = channels_[i + 1];
+                    channel.index = i;
+                    channel.otherSpeed = obstacleSpeed;
+                    if (samples.size() > 1 && samples.back().t > samples.front().t)
+                    {
+                        channel.hasSections =
+                            workspace.obstacleSections(i, samples.front().t, samples.back().t, channel.sections);
+                        if (channel.hasSections)
+                            checkSections(channel, samples.front().t, samples.back().t);
+                        else
+                            channel.sections.clear();
+                    }
                 }
             }
 
@@ -132,6 +162,103 @@ namespace ompl_aatsipp::control
 
         private:
             double staticRange(double reach) const { return radius_ + 2.0 * params_.clearanceRange + reach; }
+
+            void checkSections(const Channel &channel, double t0, double t1) const
+            {
+                const std::string name = "Workspace::obstacleSections(" + std::to_string(channel.index) + ")";
+                const std::vector<ObstacleSection> &sections = channel.sections;
+                if (sections.empty() || sections.front().t0 != t0 || sections.back().t1 != t1)
+                    throw std::invalid_argument(name + " does not cover [" + detail::formatNumber(t0) + ", " +
+                                                detail::formatNumber(t1) + "] s");
+                for (std::size_t k = 0; k < sections.size(); ++k)
+                {
+                    const ObstacleSection &c = sections[k];
+                    for (double v : {c.t0, c.t1, c.x0, c.y0, c.x1, c.y1, c.radius})
+                        if (!std::isfinite(v))
+                            throw std::invalid_argument(name + ": section " + std::to_string(k) + " has a non-finite value");
+                    if (!(c.t1 >= c.t0) || !(c.radius >= 0.0) || (k > 0 && c.t0 != sections[k - 1].t1))
+                        throw std::invalid_argument(name + ": section " + std::to_string(k) +
+                                                    " does not start where the one before ends, ends before it starts "
+                                                    "or has a negative radius");
+                }
+            }
+
+            // Largest speed of the channel's sections over [ta, tb]; advances its cursor to ta.
+            double sectionSpeed(Channel &channel, double ta, double tb) const
+            {
+                const std::vector<ObstacleSection> &sections = channel.sections;
+                while (channel.section + 1 < sections.size() && sections[channel.section].t1 <= ta)
+                    ++channel.section;
+                double speed = 0.0;
+                for (std::size_t k = channel.section; k < sections.size() && sections[k].t0 < tb; ++k)
+                {
+                    const ObstacleSection &c = sections[k];
+                    if (c.t1 > c.t0)
+                        speed = std::max(speed, std::hypot(c.x1 - c.x0, c.y1 - c.y0) / (c.t1 - c.t0));
+                }
+                return speed;
+            }
+
+            // The robot on the chord of `curve` against each of the channel's sections over the
+            // interval: the relative motion is linear, so the closest approach and the times where
+            // the clearance crosses -kEntryDepth depthTolerance are solved for, and fed with the
+            // interval's ends and the sections' boundaries in time order.
+            void sweepSections(Channel &channel, const Hermite &curve, std::size_t k)
+            {
+                const double ta = curve.ta;
+                const double tb = ta + curve.h;
+                const Eigen::Vector2d robotVelocity = (curve.p1 - curve.p0) / curve.h;
+                auto robot = [&](double t) -> Eigen::Vector2d {
+                    return t >= tb ? curve.p1 : curve.p0 + robotVelocity * (t - ta);
+                };
+                if (channel.lastSample != k)
+                    feed(channel, ta, evaluate(channel, ta, curve.p0, 0.0));
+                const std::vector<ObstacleSection> &sections = channel.sections;
+                for (std::size_t j = channel.section; j < sections.size() && sections[j].t0 < tb; ++j)
+                {
+                    const ObstacleSection &c = sections[j];
+                    const double s0 = std::max(ta, c.t0);
+                    const double s1 = std::min(tb, c.t1);
+                    if (!(s1 > s0))
+                        continue;
+                    const Eigen::Vector2d c0(c.x0, c.y0);
+                    const Eigen::Vector2d velocity = Eigen::Vector2d(c.x1 - c.x0, c.y1 - c.y0) / (c.t1 - c.t0);
+                    auto centre = [&](double t) -> Eigen::Vector2d {
+                        return t >= c.t1 ? Eigen::Vector2d(c.x1, c.y1) : c0 + velocity * (t - c.t0);
+                    };
+                    const double reach = radius_ + c.radius;
+                    auto at = [&](double t) -> Evaluation {
+                        const Eigen::Vector2d p = robot(t), o = centre(t);
+                        return {(p - o).norm() - reach, p, o};
+                    };
+                    const Eigen::Vector2d d0 = robot(s0) - centre(s0);
+                    const Eigen::Vector2d w = robotVelocity - velocity;
+                    const double w2 = w.squaredNorm();
+                    std::array<double, 4> times{};
+                    std::size_t count = 0;
+                    if (w2 > 0.0)
+                    {
+                        const double closest = -d0.dot(w) / w2;  // from s0
+                        times[count++] = s0 + std::clamp(closest, 0.0, s1 - s0);
+                        // Computed from the perpendicular offset, which does not suffer the cancellation of b^2 - ac.
+                        const double offset = std::abs(d0.x() * w.y() - d0.y() * w.x()) / std::sqrt(w2);
+                        const double level = reach - kEntryDepth * params_.depthTolerance;
+                        if (level > offset)
+                        {
+                            const double half = std::sqrt((level - offset) * (level + offset) / w2);
+                            times[count++] = s0 + closest - half;
+                            times[count++] = s0 + closest + half;
+                        }
+                    }
+                    times[count++] = s1;
+                    std::sort(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(count));
+                    for (std::size_t m = 0; m < count; ++m)
+                        if (times[m] > channel.lastTime && times[m] > s0 && times[m] <= s1)
+                            feed(channel, times[m], at(times[m]));
+                }
+                channel.lastSample = k + 1;
+                channel.slack = channel.lastClearance;
+            }
 
             Evaluation evaluate(const Channel &channel, double t, const Eigen::Vector2d &robot, double range) const
             {
@@ -181,7 +308,9 @@ namespace ompl_aatsipp::control
                     const TrajectorySample &b = samples_[k + 1];
                     if (!(b.t > a.t))
                         continue;
-                    const double reach = (speedBounds_[k] + channel.otherSpeed) * (b.t - a.t);
+                    const double otherSpeed =
+                        channel.hasSections ? sectionSpeed(channel, a.t, b.t) : channel.otherSpeed;
+                    const double reach = (speedBounds_[k] + otherSpeed) * (b.t - a.t);
                     // Conservative advancement: while the clearance cannot fall below clearanceRange
                     // in this interval, nothing here needs looking at.
                     if (!channel.inContact && channel.slack - reach > params_.clearanceRange)
@@ -190,6 +319,11 @@ namespace ompl_aatsipp::control
                         continue;
                     }
                     const Hermite curve(a, b);
+                    if (channel.hasSections && curve.chordDeviationBound() <= kChordFraction * tolerance)
+                    {
+                        sweepSections(channel, curve, k);
+                        continue;
+                    }
                     const double range = staticRange(reach);
                     if (channel.lastSample != k)
                         feed(channel, a.t, evaluate(channel, a.t, curve.p0, range));

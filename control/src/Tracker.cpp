@@ -14,6 +14,7 @@
 
 #include "control/SegmentReference.h"
 #include "Require.h"
+#include "SettledMotion.h"
 
 namespace ompl_aatsipp::control
 {
@@ -30,6 +31,14 @@ namespace ompl_aatsipp::control
         // gains ~20), so it is held to the limits with a slack that tolerates that noise.
         constexpr double kExecutedLimitSlack = 1e-6;
         constexpr double kMaxSamples = 1e8;
+        // m, m/s, rad, rad/s: once the part of the tracking error that is not forced by the
+        // reference is this small, the closed loop is advanced in closed form (SettledMotion).
+        constexpr double kSettledTolerance = 1e-9;
+        // RK4 steps between two tests for a settled state.
+        constexpr std::size_t kSettleTestEvery = 8;
+        // The slowest error mode decays by e^-30 (below 1e-13) within this many time constants;
+        // a capped grid keeps the asked spacing that long at each end of a segment.
+        constexpr double kSettleTimeConstants = 30.0;
 
         // How many equal pieces of at most `step` cover `length`; the tolerance keeps 0.3 / 0.1
         // at 3 pieces instead of 4.
@@ -139,36 +148,66 @@ namespace ompl_aatsipp::control
                 return (1.0 - w) * plannedPose(segment) + w * plannedPose(segment + 1);
             }
 
-            // The grid's spacing within the sample budget, and a refusal, before any work, of a
-            // step count beyond the step budget: memory and time follow the plan's segments and
-            // the budgets, not the size of its times.
+            // The grid within the sample budget: the asked spacing while it fits, else the asked
+            // spacing (or what the budget allows) over each segment's ends, where the robot
+            // settles, and a coarse spacing in between, where it has settled and is advanced in
+            // closed form. Memory and time follow the plan's segments and the budgets, not the
+            // size of its times.
             void reserveSamples()
             {
+                window_ = kSettleTimeConstants / std::min(std::abs(tracker_.lambda1), std::abs(tracker_.lambda2)) +
+                          tracker_.vMax / tracker_.aMax;
                 double duration = integrator_.settleTime;
+                std::vector<double> durations{integrator_.settleTime};
                 for (std::size_t i = 0; i + 1 < plan_.size(); ++i)
+                {
                     duration += std::max(0.0, plan_[i + 1].t - plan_[i].t);
+                    durations.push_back(std::max(0.0, plan_[i + 1].t - plan_[i].t));
+                }
+                const double budget = static_cast<double>(integrator_.maxSamples);
+                spacing_ = denseSpacing_ = integrator_.sampleStep;
+                double asked = std::ceil(duration / integrator_.sampleStep);
+                if (duration / integrator_.sampleStep > budget)
+                {
+                    report_.samplesCapped = true;
+                    double dense = 0.0;
+                    double longSegments = 0.0;
+                    for (double d : durations)
+                        if (d > 2.0 * window_)
+                        {
+                            dense += 2.0 * window_;
+                            longSegments += 1.0;
+                        }
+                        else
+                            dense += d;
+                    // Each long segment's three stretches round up once more than one stretch does.
+                    const double usable = budget - 2.0 * longSegments;
+                    if (longSegments > 0.0 && usable >= 0.5 * budget)
+                    {
+                        const double denseCount = std::min(dense / integrator_.sampleStep, 0.5 * usable);
+                        denseSpacing_ = std::max(integrator_.sampleStep, dense / denseCount);
+                        spacing_ = std::max(integrator_.sampleStep, (duration - dense) / (usable - std::ceil(dense / denseSpacing_)));
+                        asked = std::ceil(dense / integrator_.sampleStep);
+                    }
+                    else
+                    {
+                        window_ = 0.0;
+                        spacing_ = denseSpacing_ = duration / budget;
+                        asked = std::ceil(dense / integrator_.sampleStep);
+                    }
+                }
+                else
+                    window_ = 0.0;
                 // A grid asked for beyond kMaxSamples is a parameter error, not a long plan.
-                const double asked = std::ceil(duration / integrator_.sampleStep) + static_cast<double>(plan_.size()) + 1.0;
+                asked += static_cast<double>(plan_.size()) + 1.0;
                 if (!(asked <= kMaxSamples))
                     throw std::invalid_argument("IntegratorParams.sampleStep = " +
                                                 detail::formatNumber(integrator_.sampleStep) + " gives about " +
                                                 detail::formatNumber(asked) + " samples for this plan; at most " +
                                                 detail::formatNumber(kMaxSamples) + " are allowed");
-                const double budget = static_cast<double>(integrator_.maxSamples);
-                spacing_ = integrator_.sampleStep;
-                if (duration / spacing_ > budget)
-                {
-                    spacing_ = duration / budget;
-                    report_.samplesCapped = true;
-                }
-                report_.sampleStep = spacing_;
-                if (integrator_.method == IntegrationMethod::RungeKutta4 &&
-                    !(duration / std::min(integrator_.step, spacing_) <= integrator_.maxSteps))
-                    throw std::invalid_argument("the plan lasts " + detail::formatNumber(duration) + " s: at IntegratorParams.step = " +
-                                                detail::formatNumber(integrator_.step) + " s that is more than the " +
-                                                detail::formatNumber(integrator_.maxSteps) +
-                                                " RK4 steps of IntegratorParams.maxSteps");
-                const double count = std::min(budget, std::ceil(duration / spacing_)) + static_cast<double>(plan_.size()) + 2.0;
+                report_.sampleStep = std::max(spacing_, denseSpacing_);
+                const double count = std::min(budget, std::ceil(duration / integrator_.sampleStep)) +
+                                     3.0 * static_cast<double>(plan_.size()) + 2.0;
                 report_.samples.reserve(static_cast<std::size_t>(count));
             }
 
@@ -186,25 +225,49 @@ namespace ompl_aatsipp::control
                 std::size_t nextBreak = 0;
                 const double t0 = reference.startTime();
                 const double tf = reference.endTime();
-                const double duration = tf - t0;
-                const std::size_t intervals = pieces(duration, spacing_);
-                for (std::size_t k = 0; k < intervals; ++k)
+                // Up to three stretches, each split into equal intervals: the settling ends at the
+                // dense spacing, the settled middle at the coarse one.
+                struct Stretch
                 {
-                    const double ta = t0 + duration * static_cast<double>(k) / static_cast<double>(intervals);
-                    const double tb = k + 1 == intervals
-                                          ? tf
-                                          : t0 + duration * static_cast<double>(k + 1) / static_cast<double>(intervals);
-                    record(ta, segment, reference.evaluate(ta));
-                    // x*'' jumps at the phase changes: integrating across one would cost RK4 its order.
-                    double a = ta;
-                    while (nextBreak < breaks.count && breaks.times[nextBreak] <= a)
-                        ++nextBreak;
-                    while (nextBreak < breaks.count && breaks.times[nextBreak] < tb)
+                    double from, to, spacing;
+                };
+                std::array<Stretch, 3> stretches{};
+                std::size_t count = 0;
+                if (window_ > 0.0 && tf - t0 > 2.0 * window_)
+                {
+                    const double a = t0 + window_;
+                    const double b = tf - window_;
+                    stretches = {Stretch{t0, a, denseSpacing_}, Stretch{a, b, spacing_}, Stretch{b, tf, denseSpacing_}};
+                    count = 3;
+                }
+                else
+                {
+                    stretches[0] = {t0, tf, window_ > 0.0 ? denseSpacing_ : spacing_};
+                    count = 1;
+                }
+                for (std::size_t part = 0; part < count; ++part)
+                {
+                    const Stretch &stretch = stretches[part];
+                    const double duration = stretch.to - stretch.from;
+                    const std::size_t intervals = pieces(duration, stretch.spacing);
+                    for (std::size_t k = 0; k < intervals; ++k)
                     {
-                        integrate(loop, a, breaks.times[nextBreak]);
-                        a = breaks.times[nextBreak++];
+                        const double ta = stretch.from + duration * static_cast<double>(k) / static_cast<double>(intervals);
+                        const double tb = k + 1 == intervals ? stretch.to
+                                                             : stretch.from + duration * static_cast<double>(k + 1) /
+                                                                                  static_cast<double>(intervals);
+                        record(ta, segment, reference.evaluate(ta));
+                        // x*'' jumps at the phase changes: integrating across one would cost RK4 its order.
+                        double a = ta;
+                        while (nextBreak < breaks.count && breaks.times[nextBreak] <= a)
+                            ++nextBreak;
+                        while (nextBreak < breaks.count && breaks.times[nextBreak] < tb)
+                        {
+                            integrate(loop, a, breaks.times[nextBreak]);
+                            a = breaks.times[nextBreak++];
+                        }
+                        integrate(loop, a, tb);
                     }
-                    integrate(loop, a, tb);
                 }
                 // The command just before the boundary belongs to this segment's reference.
                 ClosedLoop ending = loop;
@@ -217,6 +280,12 @@ namespace ompl_aatsipp::control
             void integrate(ClosedLoop loop, double a, double b)
             {
                 loop.phase = loop.reference->spatialProfile().phaseAt(0.5 * (a + b));
+                // Where the spatial reference does not accelerate (at rest, or cruising), a
+                // settled robot stays settled: its speed and command are constant to within the
+                // tolerance, and the rest of the piece is crossed in closed form.
+                const bool mayFastForward = integrator_.fastForward &&
+                                            (loop.reference->spatialProfile().profileCase() == ProfileCase::AtRest ||
+                                             loop.phase == ProfilePhase::Cruise);
                 if (integrator_.method == IntegrationMethod::RungeKutta4)
                 {
                     const std::size_t steps = pieces(b - a, integrator_.step);
@@ -225,12 +294,22 @@ namespace ompl_aatsipp::control
                     for (std::size_t j = 0; j < steps; ++j)
                     {
                         const double t = a + static_cast<double>(j) * h;
+                        if (mayFastForward && j % kSettleTestEvery == 0 && fastForward(loop, t, b))
+                            return;
+                        if (++report_.integratorSteps > integrator_.maxSteps)
+                            throw std::invalid_argument(
+                                "the plan needs more than IntegratorParams.maxSteps = " +
+                                detail::formatNumber(integrator_.maxSteps) + " RK4 steps at IntegratorParams.step = " +
+                                detail::formatNumber(integrator_.step) + " s (the robot does not settle at t = " +
+                                detail::formatNumber(t) + " s)");
                         loop(state_, derivative, t);
                         observe(state_, derivative, t);
                         rk4_.do_step(loop, state_, derivative, t, h);
                     }
                     return;
                 }
+                if (mayFastForward && fastForward(loop, a, b))
+                    return;
                 // The FSAL derivative cached by dopri5 belongs to the previous piece's reference.
                 dopri5_.reset();
                 odeint::integrate_adaptive(dopri5_, loop, state_, a, b, std::min(integrator_.step, b - a),
@@ -238,7 +317,34 @@ namespace ompl_aatsipp::control
                                                State derivative;
                                                loop(s, derivative, t);
                                                observe(s, derivative, t);
+                                               ++report_.integratorSteps;
                                            });
+            }
+
+            // Advances the state from t to b in closed form when what the reference does not
+            // force of the error is within kSettledTolerance; false (and nothing done) otherwise.
+            bool fastForward(const ClosedLoop &loop, double t, double b)
+            {
+                if (!(b > t))
+                    return false;
+                const MotionState ra = loop.reference->evaluate(t, loop.phase);
+                const MotionState rb = loop.reference->evaluate(b, loop.phase);
+                Eigen::Vector3d position = pose();
+                Eigen::Vector3d velocity(state_[3], state_[4], state_[5]);
+                const detail::SettledMotion motion(tracker_, t, ra, b, rb, position, velocity);
+                if (!(motion.homogeneousSize() <= kSettledTolerance))
+                    return false;
+                State derivative;
+                loop(state_, derivative, t);
+                observe(state_, derivative, t);
+                motion.at(b, rb, position, velocity);
+                for (int q = 0; q < 3; ++q)
+                {
+                    state_[q] = position[q];
+                    state_[q + 3] = velocity[q];
+                }
+                report_.fastForwardedTime += b - t;
+                return true;
             }
 
             void observe(const State &s, const State &derivative, double t)
@@ -326,7 +432,9 @@ namespace ompl_aatsipp::control
             const PlannedPath &plan_;
             ExecutionReport &report_;
             std::vector<double> yaw_;  // unwrapped planned yaw per waypoint
-            double spacing_ = 0.0;     // s, the grid's spacing: sampleStep, or more within maxSamples
+            double spacing_ = 0.0;       // s, the grid's spacing: sampleStep, or more within maxSamples
+            double denseSpacing_ = 0.0;  // s, the spacing within window_ of a segment's ends
+            double window_ = 0.0;        // s, 0 for one spacing everywhere
             State state_{};
             odeint::runge_kutta4<State> rk4_;
             Dopri5 dopri5_;

@@ -1,5 +1,6 @@
 #include "ompl_aatsipp/ControlAdapter.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ompl_aatsipp/ScenarioSetup.h"
@@ -42,5 +43,29 @@ namespace ompl_aatsipp
         const DynamicObstacle &o = scenario_->obstacles[i];
         const TimedPose p = o.at(t);
         return {p.x, p.y, o.radius};
+    }
+
+    bool ScenarioWorkspace::obstacleSections(std::size_t i, double t0, double t1,
+                                             std::vector<control::ObstacleSection> &sections) const
+    {
+        const DynamicObstacle &o = scenario_->obstacles[i];
+        sections.clear();
+        if (o.waypoints.empty() || !(t1 > t0))
+            return false;
+        double t = t0;
+        TimedPose from = o.at(t0);
+        auto next = std::upper_bound(o.waypoints.begin(), o.waypoints.end(), t0,
+                                     [](double time, const TimedPose &w) { return time < w.t; });
+        // Waypoints that share a time add no section.
+        for (; next != o.waypoints.end() && next->t < t1; ++next)
+            if (next->t > t)
+            {
+                sections.push_back({t, next->t, from.x, from.y, next->x, next->y, o.radius});
+                t = next->t;
+                from = *next;
+            }
+        const TimedPose to = o.at(t1);
+        sections.push_back({t, t1, from.x, from.y, to.x, to.y, o.radius});
+        return true;
     }
 }

@@ -61,6 +61,29 @@ namespace ompl_aatsipp::control::test
             return {d.keys.back().x, d.keys.back().y, d.radius};
         }
 
+        /// false: the check bounds the disks' motion by maxObstacleSpeed() alone
+        bool withSections = true;
+
+        bool obstacleSections(std::size_t i, double t0, double t1, std::vector<ObstacleSection> &sections) const override
+        {
+            sections.clear();
+            if (!withSections)
+                return false;
+            const MovingDisk &d = disks[i];
+            double t = t0;
+            ObstacleDisk from = obstacleAt(i, t0);
+            for (const MovingDisk::Key &k : d.keys)
+                if (k.t > t && k.t < t1)
+                {
+                    sections.push_back({t, k.t, from.x, from.y, k.x, k.y, d.radius});
+                    t = k.t;
+                    from = {k.x, k.y, d.radius};
+                }
+            const ObstacleDisk to = obstacleAt(i, t1);
+            sections.push_back({t, t1, from.x, from.y, to.x, to.y, d.radius});
+            return true;
+        }
+
         double maxObstacleSpeed() const override
         {
             double speed = 0.0;

@@ -314,28 +314,35 @@ TEST(Tracker, ALongPlanStaysWithinTheSampleAndStepBudgets)
     const PlannedPath wait = {{0.0, 0.5, 0.5, 0.0}, {1e4, 0.5, 0.5, 0.0}, {1e4 + 2.0, 2.5, 0.5, 0.0}};
     IntegratorParams budget;
     budget.maxSamples = 1000;
-    budget.maxSteps = 1e12;
     budget.step = 0.01;
     const ExecutionReport report = Tracker(TrackerParams(), budget).execute(wait);
     EXPECT_TRUE(report.samplesCapped);
     EXPECT_LE(report.samples.size(), budget.maxSamples + wait.size() + 2);
-    EXPECT_NEAR(report.sampleStep, (1e4 + 2.0) / 1000.0, 1e-9);
+    EXPECT_GT(report.sampleStep, (1e4 + 2.0) / 1000.0);
     EXPECT_EQ(report.samples.back().t, 1e4 + 2.0);
+    for (std::size_t i = 1; i < report.samples.size(); ++i)
+        EXPECT_LE(report.samples[i].t - report.samples[i - 1].t, report.sampleStep * (1.0 + 1e-12));
 
     const ExecutionReport uncapped = Tracker().execute(gridPlan(2, 10.0));
     EXPECT_FALSE(uncapped.samplesCapped);
     EXPECT_EQ(uncapped.sampleStep, IntegratorParams().sampleStep);
 
-    const PlannedPath tooLong = {{0.0, 0.5, 0.5, 0.0}, {2e5, 0.5, 0.5, 0.0}};
+    // Stepping everywhere, the same plan needs 1e6 steps: more than the budget.
+    IntegratorParams stepped = budget;
+    stepped.fastForward = false;
+    stepped.maxSteps = 1e5;
     try
     {
-        Tracker().execute(tooLong);
+        Tracker(TrackerParams(), stepped).execute(wait);
         ADD_FAILURE() << "a plan beyond the step budget was executed";
     }
     catch (const std::invalid_argument &e)
     {
-        EXPECT_STREQ(e.what(), "the plan lasts 200000 s: at IntegratorParams.step = 0.0050000000000000001 s that is more "
-                               "than the 20000000 RK4 steps of IntegratorParams.maxSteps");
+        EXPECT_EQ(std::string(e.what()).rfind("the plan needs more than IntegratorParams.maxSteps = 100000 RK4 steps at "
+                                              "IntegratorParams.step = 0.01 s (the robot does not settle at t = 998.8",
+                                              0),
+                  0u)
+            << e.what();
     }
 }
 
