@@ -250,3 +250,62 @@ TEST(CollisionCheck, RejectsBadParametersAndWorkspaceValues)
         EXPECT_STREQ(e.what(), "Workspace::maxObstacleSpeed() must be >= 0, got -1");
     }
 }
+
+// The closed form against the obstacles' linear sections and the bisection bounded by the
+// obstacles' speed find the same contacts, to the check's resolution.
+TEST(CollisionCheck, LinearSectionsAndTheSpeedBoundAgree)
+{
+    for (double offset : {0.0, 0.1, 0.19, 0.21, 0.5})
+    {
+        SCOPED_TRACE(offset);
+        TestWorkspace exact;
+        TestWorkspace bounded;
+        bounded.withSections = false;
+        const ExecutionReport a = fastPass(offset, exact);
+        const ExecutionReport b = fastPass(offset, bounded);
+        ASSERT_EQ(a.collision->collisions.size(), b.collision->collisions.size());
+        EXPECT_EQ(a.collision->collisions.size(), offset < 0.2 ? 1u : 0u);
+        for (std::size_t i = 0; i < a.collision->collisions.size(); ++i)
+        {
+            const CollisionRecord &x = a.collision->collisions[i];
+            const CollisionRecord &y = b.collision->collisions[i];
+            EXPECT_NEAR(x.startTime, y.startTime, 1e-4);
+            EXPECT_NEAR(x.endTime, y.endTime, 1e-4);
+            EXPECT_NEAR(x.deepestTime, y.deepestTime, 1e-4);
+            EXPECT_NEAR(x.depth, y.depth, 1e-4);
+        }
+        EXPECT_NEAR(a.collision->minDynamicClearance, b.collision->minDynamicClearance, 1e-4);
+        EXPECT_NEAR(a.collision->minDynamicClearance, offset - 0.2, 1e-4);
+    }
+}
+
+namespace
+{
+    // Sections that leave a gap between 1 s and 2 s.
+    class GappedWorkspace : public TestWorkspace
+    {
+    public:
+        bool obstacleSections(std::size_t, double t0, double t1, std::vector<ObstacleSection> &sections) const override
+        {
+            sections = {{t0, 1.0, 5.0, 5.0, 5.0, 5.0, 0.5}, {2.0, t1, 5.0, 5.0, 5.0, 5.0, 0.5}};
+            return true;
+        }
+    };
+}
+
+TEST(CollisionCheck, RefusesSectionsThatDoNotCoverTheMotion)
+{
+    GappedWorkspace workspace;
+    workspace.disks = {{"still", 0.5, {{0.0, 5.0, 5.0}}}};
+    const PlannedPath wait{{0.0, 0.0, 0.0, 0.0}, {3.0, 0.0, 0.0, 0.0}};
+    try
+    {
+        Tracker().execute(wait, &workspace);
+        ADD_FAILURE() << "gapped sections were accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "Workspace::obstacleSections(0): section 1 does not start where the one before ends, "
+                               "ends before it starts or has a negative radius");
+    }
+}
