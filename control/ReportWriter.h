@@ -16,7 +16,7 @@ namespace ompl_aatsipp::control
 
     /**
      * @brief Writes the report as one JSON object: "summary" (RMSEs, deviations, limit usage,
-     * success), "segments", "collision" (null without a Workspace) and, when `withSamples`,
+     * success, the grid and the integrator's work), "segments", "collision" (null without a Workspace) and, when `withSamples`,
      * "samples" as column arrays named like the CSV columns. Non-finite numbers are written as null.
      */
     void writeJson(const ExecutionReport &report, std::ostream &out, bool withSamples = true);

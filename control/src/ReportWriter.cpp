@@ -242,6 +242,10 @@ namespace ompl_aatsipp::control
                 summary.field("success", report.success);
                 summary.field("collisionChecked", report.collision.has_value());
                 summary.field("sampleCount", report.samples.size());
+                summary.field("sampleStep", report.sampleStep);
+                summary.field("samplesCapped", report.samplesCapped);
+                summary.field("integratorSteps", report.integratorSteps);
+                summary.field("fastForwardedTime", report.fastForwardedTime);
                 writeLimits(summary.key("limits"), report.limits);
             }
             std::ostream &segments = root.key("segments");

@@ -188,6 +188,17 @@ if(TARGET aatsipp)
   endforeach()
   aatsipp_exit_test(cli_verify_rejects_with_code_4 4 "verified: +INVALID" verify ${demo} --plan ${plans}/outside_the_grid.plan.json)
 
+  # Waits of 1e5 s, 9.9e5 s and 1e9 s (the time horizon) execute: the grid is capped, the wait is
+  # crossed in closed form, the report is written; render draws the longest.
+  foreach(wait 1e5 9.9e5 1e9)
+    string(MAKE_C_IDENTIFIER "${wait}" name)
+    aatsipp_exit_test(cli_execute_runs_a_wait_of_${name}_s 0
+      "verified: +valid.*samples: +[0-9]+, every [0-9.]+ s: the plan is longer than --max-samples 100000.*success: +yes.*wrote [^\n]*wait_${name}.json"
+      execute ${plans}/long_wait.scenario.json --plan ${plans}/wait_${wait}_s.plan.json --json ${out}/wait_${name}.json)
+  endforeach()
+  aatsipp_exit_test(cli_render_draws_a_wait_of_1e9_s 0 "success: +yes.*wrote [^\n]*animation.html"
+    render ${plans}/long_wait.scenario.json --plan ${plans}/wait_1e9_s.plan.json --output ${out}/render_wait_1e9)
+
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
   add_test(NAME cli_exit_codes_plan_the_demo COMMAND aatsipp plan ${demo} -o ${out}/demo.plan.json)

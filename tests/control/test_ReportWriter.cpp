@@ -72,6 +72,11 @@ TEST(ReportWriter, JsonParsesAndCarriesTheSummary)
     EXPECT_DOUBLE_EQ(json["summary"]["rmse1"].get<double>(), report.rmse1);
     EXPECT_DOUBLE_EQ(json["summary"]["rmse2"].get<double>(), report.rmse2);
     EXPECT_EQ(json["summary"]["success"].get<bool>(), report.success);
+    EXPECT_EQ(json["summary"]["integratorSteps"].get<std::size_t>(), report.integratorSteps);
+    EXPECT_GT(report.integratorSteps, 0u);
+    EXPECT_DOUBLE_EQ(json["summary"]["fastForwardedTime"].get<double>(), report.fastForwardedTime);
+    EXPECT_DOUBLE_EQ(json["summary"]["sampleStep"].get<double>(), report.sampleStep);
+    EXPECT_EQ(json["summary"]["samplesCapped"].get<bool>(), report.samplesCapped);
     EXPECT_EQ(json["summary"]["limits"]["referenceWithinLimits"].get<bool>(), report.limits.referenceWithinLimits);
     EXPECT_EQ(json["segments"].size(), report.segments.size());
     EXPECT_EQ(json["segments"][1]["profileCase"].get<std::string>(), "Feasible");
