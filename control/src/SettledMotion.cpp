@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ompl_aatsipp::control::detail
 {
@@ -24,12 +25,23 @@ namespace ompl_aatsipp::control::detail
             offset_[q] = (gainVelocity * slope_[q] - forced * alpha) / gainPosition;
             homogeneous0_[q] = position[q] - referenceA.position[q] - offset_[q];
             homogeneous1_[q] = velocity[q] - referenceA.velocity[q] - slope_[q];
+            scale_[q] = std::abs(referenceA.position[q]);
         }
     }
 
-    double SettledMotion::homogeneousSize() const
+    bool SettledMotion::settled(double tolerance) const
     {
-        return std::max(homogeneous0_.cwiseAbs().maxCoeff(), homogeneous1_.cwiseAbs().maxCoeff());
+        for (int q = 0; q < 3; ++q)
+        {
+            // RK4 stalls at a few hundred rounding units of a far position (its increments round away);
+            // the feedback turns that into velocity error at the gains' rate.
+            const double rounding = 1024.0 * std::numeric_limits<double>::epsilon() * scale_[q];
+            const double position = std::max(tolerance, rounding);
+            const double velocity = std::max(tolerance, rounding * (lambda1_ * lambda2_ - lambda1_ - lambda2_));
+            if (!(std::abs(homogeneous0_[q]) <= position) || !(std::abs(homogeneous1_[q]) <= velocity))
+                return false;
+        }
+        return true;
     }
 
     void SettledMotion::at(double t, const MotionState &reference, Eigen::Vector3d &position,

@@ -25,8 +25,12 @@ namespace ompl_aatsipp::control::detail
         SettledMotion(const TrackerParams &params, double ta, const MotionState &referenceA, double tb,
                       const MotionState &referenceB, const Eigen::Vector3d &position, const Eigen::Vector3d &velocity);
 
-        /** @brief Largest |component| of the homogeneous part at ta (m, m/s, rad, rad/s). */
-        double homogeneousSize() const;
+        /**
+         * @brief True when every component of the homogeneous part at ta is within `tolerance`
+         * (m, m/s, rad, rad/s), or within 1024 rounding units of the reference's position (times
+         * l1 l2 - l1 - l2 for a velocity): far from the origin a position carries no more digits.
+         */
+        bool settled(double tolerance) const;
 
         /**
          * @brief Position and velocity at t in [ta, tb], given the reference there.
@@ -40,6 +44,7 @@ namespace ompl_aatsipp::control::detail
         Eigen::Vector3d slope_;        // B per coordinate
         Eigen::Vector3d homogeneous0_;   // e - A at ta
         Eigen::Vector3d homogeneous1_;   // e' - B at ta
+        Eigen::Vector3d scale_;          // |x*| at ta
     };
 }
 

@@ -332,7 +332,7 @@ namespace ompl_aatsipp::control
                 Eigen::Vector3d position = pose();
                 Eigen::Vector3d velocity(state_[3], state_[4], state_[5]);
                 const detail::SettledMotion motion(tracker_, t, ra, b, rb, position, velocity);
-                if (!(motion.homogeneousSize() <= kSettledTolerance))
+                if (!motion.settled(kSettledTolerance))
                     return false;
                 State derivative;
                 loop(state_, derivative, t);

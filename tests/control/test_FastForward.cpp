@@ -101,6 +101,19 @@ TEST(FastForward, WaitsOf1e5And1e9SecondsTakeBoundedSteps)
     EXPECT_LT((end0 - end1).norm(), 1e-8);
 }
 
+// Far from the origin a position carries fewer digits than the tolerance asks for; the wait is
+// crossed all the same.
+TEST(FastForward, AWaitFarFromTheOriginIsCrossedToo)
+{
+    PlannedPath plan = moveWaitMove(1e9);
+    for (Waypoint &w : plan)
+        w.x += 1e7;
+    const ExecutionReport report = Tracker().execute(plan);
+    EXPECT_LT(report.integratorSteps, 6000u);
+    EXPECT_GT(report.fastForwardedTime, 1e9 - 20.0);
+    EXPECT_LT(std::abs(report.samples.back().executed.position.x() - (1e7 + 5.5)), 0.1);
+}
+
 // On ordinary plans (waits, turns, moves, with and without feed-forward) the closed form gives
 // what stepping everywhere gives, to RK4's own accuracy at the default step (the closed form is
 // exact; RK4 leaves up to 6e-7 rad/s of yaw rate after a turn).
