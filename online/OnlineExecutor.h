@@ -30,6 +30,10 @@ namespace ompl_aatsipp::online
         bool incrementalUpdate = false;  ///< ReplannerOptions::incremental: one planner, updated with the changed predictions
         double monitorStep = 0.05;       ///< s between the points where the plan's predicted clearance is checked; > 0
         double maxDuration = 600.0;      ///< s of simulated time before the robot gives up; > 0
+        /// during a translation that passes no cell centre it can still stop at, brake to rest on
+        /// its line and replan from there through a nearby cell centre (Replanner::planFrom);
+        /// false: carry the translation to its end
+        bool brakeOffGrid = true;
         bool classifyFailures = true;    ///< ask a planner that knows the true motion whether a collision at rest had an escape
 
         /** @brief Throws std::invalid_argument naming the field and its limit. */

@@ -18,9 +18,10 @@ namespace ompl_aatsipp::online
         BrakingStop,    ///< ... : the current translation stops at the next cell centre on its line it can still stop at, replanned from there
         WaitUnsafe,     ///< ... during a wait: replanned at once from the cell
         Retry,          ///< the previous attempt found no plan: the robot waits a sensor period at its cell and tries again
+        BrakingOffGrid, ///< ... during a translation with no cell centre to stop at: it brakes to rest on its line, replanned from there through a nearby centre
     };
 
-    /** @brief Its name in reports: initial, conflict_ahead, action_unsafe, braking_stop, wait_unsafe, retry. */
+    /** @brief Its name in reports: initial, conflict_ahead, action_unsafe, braking_stop, wait_unsafe, retry, braking_off_grid. */
     std::string reasonName(ReplanReason reason);
 
     /** @brief One call of the planner. */

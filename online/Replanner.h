@@ -73,11 +73,26 @@ namespace ompl_aatsipp::online
          * (whose obstacles must be the same, in the same order, from call to call).
          */
         PlanAttempt plan(const Prediction &prediction, Cell start, double heading, double t0) const;
+        /**
+         * @brief A plan from a point p off the cell centres, the robot at rest there with `heading`
+         * at time t0: a turn in place, a straight rest-to-rest move to one of the free cell
+         * centres nearest p, then plan() from that centre at its arrival time. Every candidate
+         * centre is tried; the answer is the verified plan that arrives first, the whole composed
+         * plan verified against `prediction`; no plan when none verifies (its status says why).
+         * Latencies are the sums over the candidates.
+         */
+        PlanAttempt planFrom(const Prediction &prediction, Point2 p, double heading, double t0) const;
 
     private:
         struct Session;
         /** Brings the planner's data up to `prediction` (incrementally, or a new planner). */
         void prepare(const std::shared_ptr<Scenario> &scenario, const Prediction &prediction) const;
+        /**
+         * The first violation of `plan` (from time t0) against `prediction` at `inflate`, none when it
+         * is valid; `offGridStart`: the plan may start off its start cell's centre.
+         */
+        std::optional<std::string> verify(const Prediction &prediction, const Plan &plan, double t0, double inflate,
+                                          bool offGridStart) const;
 
         std::shared_ptr<const Scenario> known_;
         ReplannerOptions options_;

@@ -161,7 +161,7 @@ namespace
                 throw std::invalid_argument(rec.where + ": a planner call before its run");
             ReplanRecord p;
             const std::size_t reason = bench::toSize(rec, 2);
-            if (reason > static_cast<std::size_t>(ReplanReason::Retry))
+            if (reason > static_cast<std::size_t>(ReplanReason::BrakingOffGrid))
                 throw std::invalid_argument(rec.where + ": unknown replan reason " + std::to_string(reason));
             p.reason = static_cast<ReplanReason>(reason);
             p.solved = bench::toSize(rec, 3) != 0;

@@ -130,6 +130,8 @@ namespace ompl_aatsipp::online
             const double L = std::hypot(b.x - a.x, b.y - a.y);
             if (L < 1e-9 || std::abs(b.t - a.t - timing.moveDuration(L)) > 1e-6)
                 return std::nullopt;
+            if (!grid.cellCenteredAt({a.x, a.y}) || !grid.cellCenteredAt({b.x, b.y}))
+                return std::nullopt;
             const Cell ca = grid.cellAt({a.x, a.y}), cb = grid.cellAt({b.x, b.y});
             const int g = std::gcd(std::abs(cb.col - ca.col), std::abs(cb.row - ca.row));
             for (int k = 1; k < g; ++k)
@@ -144,6 +146,31 @@ namespace ompl_aatsipp::online
                     return TimedPose{end, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw};
             }
             return std::nullopt;
+        }
+
+        /**
+         * The nearest point on the translation a -> b at which the robot, braking as early as it
+         * still can at time t, comes to rest: the rest-to-rest move a -> p that cruises until t
+         * commands what a -> b does until then (its deceleration begins when a -> b's cruise reaches
+         * p less the ramp). None for a wait, a turn, a move timed otherwise, or a stop that would
+         * save less than `minSaving` metres of the move.
+         */
+        std::optional<TimedPose> offGridStop(const TimedPose &a, const TimedPose &b, double t, const MotionTiming &timing,
+                                             double minSaving)
+        {
+            const double L = std::hypot(b.x - a.x, b.y - a.y);
+            if (L < 1e-9 || timing.uniform() || std::abs(b.t - a.t - timing.moveDuration(L)) > 1e-6)
+                return std::nullopt;
+            const double full = timing.moveSpeed * timing.moveSpeed / timing.acceleration;
+            if (L < full)
+                return std::nullopt;  // a -> b never cruises: any shorter move is another reference
+            // A cruising move of length l begins to brake at a.t + l / v; one just longer than both
+            // ramps, so that rounding does not make its cruise vanish.
+            const double l = std::max(full * (1.0 + 1e-6), timing.moveSpeed * (t - a.t)) + 1e-6;
+            if (l > L - minSaving)
+                return std::nullopt;
+            const double f = l / L;
+            return TimedPose{a.t + timing.moveDuration(l), a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw};
         }
 
         /** Each trajectory from time t on: its pose at t, then its waypoints after t. */
@@ -260,9 +287,13 @@ namespace ompl_aatsipp::online
         std::optional<double> lastStart;  // start time of the last replan
         const MotionTiming timing{known.robot.moveSpeed, known.robot.rotationSpeed, options_.tracker.aMax};
         std::string conflictObstacle;
-        auto callPlanner = [&](ReplanReason reason, double seen, double conflictTime, Cell cell, double yaw,
-                               double t0) -> std::optional<Plan> {
-            const PlanAttempt a = replanner.plan(prediction, cell, yaw, t0);
+        // From a cell centre with AATSIPP, from a point off the grid through a nearby centre.
+        auto callPlanner = [&](ReplanReason reason, double seen, double conflictTime, const TimedPose &start,
+                               bool verifiedOnly = false) -> std::optional<Plan> {
+            const double t0 = start.t;
+            const std::optional<Cell> cell = grid.cellCenteredAt({start.x, start.y});
+            const PlanAttempt a = cell ? replanner.plan(prediction, *cell, start.yaw, t0)
+                                       : replanner.planFrom(prediction, {start.x, start.y}, start.yaw, t0);
             ReplanRecord rec;
             rec.time = seen;
             rec.startTime = t0;
@@ -280,6 +311,8 @@ namespace ompl_aatsipp::online
             rec.margin = a.inflate;
             result.plans.push_back(rec);
             result.predicted.push_back(from(prediction.obstacles(), prediction.time()));
+            if (a.plan && verifiedOnly && !a.verified)
+                return std::nullopt;
             if (a.plan)
             {
                 waived = a.waived;
@@ -297,7 +330,7 @@ namespace ompl_aatsipp::online
         readUntil(planStart);
         {
             const std::optional<Plan> first =
-                callPlanner(ReplanReason::Initial, planStart, 0.0, known.robot.start, known.robot.startHeading, planStart);
+                callPlanner(ReplanReason::Initial, planStart, 0.0, {planStart, startCentre.x, startCentre.y, known.robot.startHeading});
             if (first)
                 active = first->waypoints;
             else
@@ -321,14 +354,14 @@ namespace ompl_aatsipp::online
             {
                 const TimedPose here = active.front();
                 const Cell cell = grid.cellAt({here.x, here.y});
-                if (!needPlan && cell == known.robot.goal)
+                if (!needPlan && cell == known.robot.goal && std::hypot(here.x - goal.x, here.y - goal.y) < 1e-6)
                 {
                     result.arrived = true;
                     break;
                 }
                 // No plan: try again from the cell, else wait a sensor period there.
                 readUntil(here.t);
-                const std::optional<Plan> p = callPlanner(ReplanReason::Retry, here.t, 0.0, cell, here.yaw, here.t);
+                const std::optional<Plan> p = callPlanner(ReplanReason::Retry, here.t, 0.0, here);
                 if (p && p->waypoints.size() >= 1)
                 {
                     active = p->waypoints;
@@ -369,8 +402,7 @@ namespace ompl_aatsipp::online
                 if (waiting && c->time <= b.t + kTimeSlack)
                 {
                     // At rest at a cell: replan from here, now.
-                    const Cell cell = grid.cellAt({a.x, a.y});
-                    const std::optional<Plan> p = callPlanner(ReplanReason::WaitUnsafe, ts, c->time, cell, a.yaw, ts);
+                    const std::optional<Plan> p = callPlanner(ReplanReason::WaitUnsafe, ts, c->time, {ts, a.x, a.y, a.yaw});
                     b.t = ts;
                     cut = true;
                     if (p)
@@ -394,9 +426,26 @@ namespace ompl_aatsipp::online
                     const TimedPose end = stop ? *stop : b;
                     if (!stop && inAction && lastStart && std::abs(*lastStart - b.t) < kTimeSlack)
                         continue;  // already replanned from this action's end, which cannot be changed
+                    if (!stop && inAction && options_.brakeOffGrid)
+                    {
+                        // No cell centre to stop at: brake to rest on the line, and go on from there
+                        // through a nearby centre when such a plan verifies.
+                        if (const std::optional<TimedPose> off = offGridStop(a, b, ts, timing, options_.monitorStep * timing.moveSpeed))
+                        {
+                            const std::optional<Plan> p = callPlanner(ReplanReason::BrakingOffGrid, ts, c->time, *off, true);
+                            if (p)
+                            {
+                                lastStart = off->t;
+                                active = {a};
+                                active.insert(active.end(), p->waypoints.begin(), p->waypoints.end());
+                                b = *off;
+                                continue;
+                            }
+                        }
+                    }
                     const ReplanReason why = stop ? ReplanReason::BrakingStop
                                                   : inAction ? ReplanReason::ActionUnsafe : ReplanReason::ConflictAhead;
-                    const std::optional<Plan> p = callPlanner(why, ts, c->time, grid.cellAt({end.x, end.y}), end.yaw, end.t);
+                    const std::optional<Plan> p = callPlanner(why, ts, c->time, end);
                     lastStart = end.t;
                     active.resize(1);
                     active.push_back(end);

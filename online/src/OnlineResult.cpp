@@ -21,6 +21,8 @@ namespace ompl_aatsipp::online
                 return "wait_unsafe";
             case ReplanReason::Retry:
                 return "retry";
+            case ReplanReason::BrakingOffGrid:
+                return "braking_off_grid";
         }
         return "initial";
     }

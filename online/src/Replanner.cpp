@@ -1,5 +1,6 @@
 #include "online/Replanner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -9,6 +10,8 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "ompl_aatsipp/AATSIPP.h"
+#include "ompl_aatsipp/MotionTiming.h"
+#include "ompl_aatsipp/detail/Geometry.h"
 #include "ompl_aatsipp/FclValidityChecker.h"
 #include "ompl_aatsipp/ScenarioSetup.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
@@ -20,6 +23,8 @@ namespace ompl_aatsipp::online
 {
     namespace
     {
+        constexpr double kPi = 3.14159265358979323846;
+
         std::string statusName(const ob::PlannerStatus &status, bool exhausted)
         {
             switch (ob::PlannerStatus::StatusType(status))
@@ -157,6 +162,77 @@ namespace ompl_aatsipp::online
         session_ = std::move(s);
     }
 
+    std::optional<std::string> Replanner::verify(const Prediction &prediction, const Plan &plan, double t0, double inflate,
+                                                 bool offGridStart) const
+    {
+        // Verified in the frame of its start, obstacles in groups that start apart.
+        const std::size_t n = prediction.obstacles().size();
+        std::vector<std::vector<std::size_t>> groups;
+        std::vector<Point2> at(n);
+        for (std::size_t i = 0; i < n; ++i)
+            at[i] = prediction.position(i, t0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double ri = prediction.obstacles()[i].radius;
+            bool placed = false;
+            for (std::vector<std::size_t> &g : groups)
+            {
+                bool apart = true;
+                for (std::size_t j : g)
+                    if (std::hypot(at[i].x - at[j].x, at[i].y - at[j].y) < ri + prediction.obstacles()[j].radius - 1e-9)
+                    {
+                        apart = false;
+                        break;
+                    }
+                if (apart)
+                {
+                    g.push_back(i);
+                    placed = true;
+                    break;
+                }
+            }
+            if (!placed)
+                groups.push_back({i});
+        }
+        if (groups.empty())
+            groups.emplace_back();
+        VerifierOptions vo;
+        vo.acceleration = options_.acceleration;
+        vo.instantaneousTurns = !known_->settings.planForTurns;
+        vo.inflate = inflate;
+        const Plan shifted = shiftPlan(plan, t0);
+        Scenario robot;
+        robot.grid = known_->grid;
+        robot.robot = known_->robot;
+        robot.settings = known_->settings;
+        const TimedPose &first = plan.waypoints.front();
+        robot.robot.start = known_->grid.cellAt({first.x, first.y});
+        robot.robot.startHeading = first.yaw;
+        try
+        {
+            for (const std::vector<std::size_t> &g : groups)
+            {
+                Scenario s = predictionFrom(robot, prediction, g, t0);
+                const VerificationReport v = verifyPlan(s, shifted, vo);
+                for (const std::string &violation : v.violations)
+                {
+                    // A plan from a point off the grid starts off its start cell's centre by construction;
+                    // verifyPlan names that first, and everything else it finds still counts.
+                    if (offGridStart && violation.rfind("waypoint 0 (", 0) == 0 && violation.find(", not at the start cell ") != std::string::npos)
+                        continue;
+                    return violation;
+                }
+                if (!v.valid && v.violations.empty())
+                    return std::string("invalid");
+            }
+        }
+        catch (const std::exception &e)
+        {
+            return std::string("not checked: ") + e.what();
+        }
+        return std::nullopt;
+    }
+
     PlanAttempt Replanner::plan(const Prediction &prediction, Cell start, double heading, double t0) const
     {
         PlanAttempt out;
@@ -234,65 +310,102 @@ namespace ompl_aatsipp::online
         out.plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
         out.waived = planner.getWaivedObstacles();
 
-        // Verified in the frame of its start, obstacles in groups that start apart.
         const auto vbegin = std::chrono::steady_clock::now();
-        const std::size_t n = prediction.obstacles().size();
-        std::vector<std::vector<std::size_t>> groups;
-        std::vector<Point2> at(n);
-        for (std::size_t i = 0; i < n; ++i)
-            at[i] = prediction.position(i, t0);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const double ri = prediction.obstacles()[i].radius;
-            bool placed = false;
-            for (std::vector<std::size_t> &g : groups)
-            {
-                bool apart = true;
-                for (std::size_t j : g)
-                    if (std::hypot(at[i].x - at[j].x, at[i].y - at[j].y) < ri + prediction.obstacles()[j].radius - 1e-9)
-                    {
-                        apart = false;
-                        break;
-                    }
-                if (apart)
-                {
-                    g.push_back(i);
-                    placed = true;
-                    break;
-                }
-            }
-            if (!placed)
-                groups.push_back({i});
-        }
-        if (groups.empty())
-            groups.emplace_back();
-        VerifierOptions vo;
-        vo.acceleration = options_.acceleration;
-        vo.instantaneousTurns = !scenario->settings.planForTurns;
-        // Waived obstacles are held to contact only; the rest to the plan's inflation.
-        vo.inflate = out.waived.empty() ? out.inflate : 0.0;
-        const Plan shifted = shiftPlan(*out.plan, t0);
-        out.verified = true;
-        try
-        {
-            for (const std::vector<std::size_t> &g : groups)
-            {
-                Scenario s = predictionFrom(*scenario, prediction, g, t0);
-                const VerificationReport v = verifyPlan(s, shifted, vo);
-                if (!v.valid)
-                {
-                    out.verified = false;
-                    out.verification = v.violations.empty() ? "invalid" : v.violations.front();
-                    break;
-                }
-            }
-        }
-        catch (const std::exception &e)
-        {
-            out.verified = false;
-            out.verification = std::string("not checked: ") + e.what();
-        }
+        const std::optional<std::string> bad = verify(prediction, *out.plan, t0, out.waived.empty() ? out.inflate : 0.0, false);
+        out.verified = !bad;
+        out.verification = bad ? *bad : std::string();
         out.verifyTime = seconds(vbegin);
+        return out;
+    }
+
+    PlanAttempt Replanner::planFrom(const Prediction &prediction, Point2 p, double heading, double t0) const
+    {
+        const Grid &grid = known_->grid;
+        const RobotSpec &robot = known_->robot;
+        const MotionTiming timing{robot.moveSpeed, robot.rotationSpeed, options_.acceleration};
+        // The nearest free centres around p that the robot reaches in a straight line without
+        // touching a blocked cell; four at most (those of the cell p is in and its neighbours).
+        const Cell here = grid.cellAt(p);
+        struct Candidate
+        {
+            double length = 0.0;  // m from p to the centre
+            Cell cell;
+            double dir = 0.0, turnEnd = 0.0, arrival = 0.0, bound = 0.0;
+        };
+        std::vector<Candidate> candidates;
+        for (int dr = -1; dr <= 1; ++dr)
+            for (int dc = -1; dc <= 1; ++dc)
+            {
+                const Cell c{here.col + dc, here.row + dr};
+                if (grid.isBlocked(c))
+                    continue;
+                const Point2 q = grid.center(c);
+                if (detail::sweptDiskHitsBlocked(grid, p, q, robot.radius - 1e-6))
+                    continue;
+                candidates.push_back({std::hypot(q.x - p.x, q.y - p.y), c});
+            }
+        const auto byDistance = [](const Candidate &u, const Candidate &v) {
+            return u.length < v.length || (u.length == v.length && (u.cell.row < v.cell.row || (u.cell.row == v.cell.row && u.cell.col < v.cell.col)));
+        };
+        std::sort(candidates.begin(), candidates.end(), byDistance);
+        if (candidates.size() > 4)
+            candidates.resize(4);
+        // Each candidate's arrival is at least its arrival at the centre plus a straight rest-to-rest
+        // move from there to the goal (rest-to-rest moves only get longer when split): tried in the
+        // order of that bound, and no further once it is no earlier than the best verified arrival.
+        const Point2 goal = known_->goalPoint();
+        for (Candidate &c : candidates)
+        {
+            const Point2 q = grid.center(c.cell);
+            c.dir = c.length > 1e-9 ? std::atan2(q.y - p.y, q.x - p.x) : heading;
+            if (c.dir >= kPi)
+                c.dir -= 2.0 * kPi;  // OMPL's SO(2) holds [-pi, pi)
+            const double turn = angularDistance(heading, c.dir);
+            c.turnEnd = t0 + (turn > 1e-9 ? timing.turnDuration(turn) : 0.0);
+            c.arrival = c.turnEnd + (c.length > 1e-9 ? timing.moveDuration(c.length) : 0.0);
+            c.bound = c.arrival + timing.moveDuration(std::hypot(goal.x - q.x, goal.y - q.y));
+        }
+        std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate &u, const Candidate &v) { return u.bound < v.bound; });
+
+        PlanAttempt best, last;
+        double latency = 0.0, cpu = 0.0, verifyTime = 0.0;
+        last.status = "no free cell centre within reach of (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")";
+        for (const Candidate &c : candidates)
+        {
+            if (best.plan && c.bound >= best.plan->cost())
+                break;
+            const double dir = c.dir, t1 = c.turnEnd;
+            PlanAttempt a = plan(prediction, c.cell, dir, c.arrival);
+            latency += a.latency;
+            cpu += a.cpuLatency;
+            verifyTime += a.verifyTime;
+            if (a.plan)
+            {
+                std::vector<TimedPose> composed = {{t0, p.x, p.y, heading}};
+                if (t1 > t0)
+                    composed.push_back({t1, p.x, p.y, dir});
+                composed.insert(composed.end(), a.plan->waypoints.begin(), a.plan->waypoints.end());
+                a.plan->waypoints = std::move(composed);
+                const auto vbegin = std::chrono::steady_clock::now();
+                const std::optional<std::string> bad = verify(prediction, *a.plan, t0, a.waived.empty() ? a.inflate : 0.0, true);
+                verifyTime += seconds(vbegin);
+                a.verified = !bad;
+                a.verification = bad ? *bad : std::string();
+            }
+            if (a.plan && a.verified && (!best.plan || a.plan->cost() < best.plan->cost()))
+                best = std::move(a);
+            else if (!best.plan)
+                last = std::move(a);
+        }
+        PlanAttempt out = best.plan ? std::move(best) : std::move(last);
+        if (out.plan && !out.verified)
+        {
+            out.status = "no composed plan verified: " + out.verification;
+            out.plan.reset();
+        }
+        out.latency = latency;
+        out.cpuLatency = cpu;
+        out.verifyTime = verifyTime;
         return out;
     }
 }

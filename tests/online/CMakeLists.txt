@@ -3,3 +3,4 @@ add_aatsipp_test(test_online_world_sensor SOURCES test_WorldSensor.cpp LIBS ompl
 add_aatsipp_test(test_online_predictor SOURCES test_Predictor.cpp LIBS ompl_aatsipp::online)
 add_aatsipp_test(test_online_executor SOURCES test_OnlineExecutor.cpp LIBS ompl_aatsipp::online)
 add_aatsipp_test(test_online_incremental_update SOURCES test_IncrementalUpdate.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+add_aatsipp_test(test_online_replanner SOURCES test_Replanner.cpp LIBS ompl_aatsipp::online)

@@ -1,0 +1,96 @@
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include "OnlineFixtures.h"
+#include "online/Replanner.h"
+#include "ompl_aatsipp/MotionTiming.h"
+#include "ompl_aatsipp/PlanVerifier.h"
+
+using namespace ompl_aatsipp;
+using namespace ompl_aatsipp::online;
+
+namespace
+{
+    constexpr double kA = 5.0;  // m/s^2
+
+    ReplannerOptions options()
+    {
+        ReplannerOptions o;
+        o.acceleration = kA;
+        o.trackingMargin = 1e-3;
+        o.hysteresis = 0.0;
+        return o;
+    }
+
+    /** The room of crossingRoom() with the crosser replaced by `obstacle`. */
+    std::shared_ptr<const Scenario> roomWith(const DynamicObstacle &obstacle)
+    {
+        Scenario s = test::crossingRoom();
+        s.obstacles = {obstacle};
+        return std::make_shared<const Scenario>(s);
+    }
+
+    Prediction exactly(const Scenario &s) { return Prediction(0.0, s.obstacles, {}, 0.0, 0.0, 1.0); }
+
+    class ReplannerTest : public ::testing::Test
+    {
+    protected:
+        void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+    };
+}
+
+TEST_F(ReplannerTest, APlanFromAPointOffTheGridGoesThroughANearbyCentreAndVerifies)
+{
+    // The crosser rests at the bottom long before: the robot, at rest at (2.3, 2.6), goes on freely.
+    const auto known = std::make_shared<const Scenario>(test::crossingRoom());
+    const Replanner replanner(known, options());
+    const double t0 = 6.0;
+    const PlanAttempt a = replanner.planFrom(exactly(*known), {2.3, 2.6}, 0.0, t0);
+    ASSERT_TRUE(a.plan) << a.status;
+    EXPECT_TRUE(a.verified) << a.verification;
+    const std::vector<TimedPose> &w = a.plan->waypoints;
+    ASSERT_GE(w.size(), 3u);
+    EXPECT_DOUBLE_EQ(w.front().t, t0);
+    EXPECT_DOUBLE_EQ(w.front().x, 2.3);
+    EXPECT_DOUBLE_EQ(w.front().y, 2.6);
+    EXPECT_DOUBLE_EQ(w.front().yaw, 0.0);
+    // The nearest centre (2.5, 2.5) first, reached by a turn and a straight rest-to-rest move.
+    const MotionTiming timing{known->robot.moveSpeed, known->robot.rotationSpeed, kA};
+    const double dir = std::atan2(-0.1, 0.2), length = std::hypot(0.2, 0.1);
+    EXPECT_NEAR(w[1].t, t0 + timing.turnDuration(std::abs(dir)), 1e-9);
+    EXPECT_NEAR(w[1].yaw, dir, 1e-9);
+    EXPECT_NEAR(w[2].x, 2.5, 1e-9);
+    EXPECT_NEAR(w[2].y, 2.5, 1e-9);
+    EXPECT_NEAR(w[2].t, w[1].t + timing.moveDuration(length), 1e-9);
+    const Point2 goal = known->goalPoint();
+    EXPECT_NEAR(w.back().x, goal.x, 1e-9);
+    EXPECT_NEAR(w.back().y, goal.y, 1e-9);
+    // From the centre on, the plan is the one plan() makes from there at that time.
+    const PlanAttempt fromCentre = replanner.plan(exactly(*known), {2, 2}, dir, w[2].t);
+    ASSERT_TRUE(fromCentre.plan);
+    EXPECT_NEAR(a.plan->cost(), fromCentre.plan->cost(), 1e-9);
+}
+
+TEST_F(ReplannerTest, AnOffGridStartWhoseWayToEveryCentreMeetsAnObstacleGetsNoPlan)
+{
+    // An obstacle sweeps down through the robot's point 0.34 s after it stops there, then rests
+    // far below: from any centre the rest of the way is free, but no turn or move away from the
+    // point is quick enough, so every composed plan fails verification.
+    DynamicObstacle sweeper;
+    sweeper.id = "sweeper";
+    sweeper.radius = 0.4;
+    const double t0 = 1.0;
+    sweeper.waypoints = {{0.0, 2.3, 4.2, 0.0}, {t0, 2.3, 4.2, 0.0}, {t0 + 0.74, 2.3, 0.5, 0.0}};
+    const auto known = roomWith(sweeper);
+    const Replanner replanner(known, options());
+    const PlanAttempt a = replanner.planFrom(exactly(*known), {2.3, 2.5}, 0.0, t0);
+    EXPECT_FALSE(a.plan);
+    EXPECT_FALSE(a.status.empty());
+    // Its way on from the centre behind it, once the sweeper has passed, is free: only the move
+    // there was refused.
+    const PlanAttempt behind = replanner.plan(exactly(*known), {1, 2}, 0.0, t0 + 2.5);
+    EXPECT_TRUE(behind.plan) << behind.status;
+}
