@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "online/Prediction.h"
+#include "ompl_aatsipp/AATSIPP.h"
 #include "ompl_aatsipp/PlanVerifier.h"
 #include "ompl_aatsipp/Scenario.h"
 
@@ -29,6 +30,8 @@ namespace ompl_aatsipp::online
         /// the data is built afresh once this many times the number of obstacles have been
         /// replaced (replaced trajectories stay in it, inert); >= 0
         std::size_t rebuildAfter = 4;
+        /// how AATSIPP searches (AATSIPP::setTuning): the search's code-level options
+        SearchTuning tuning;
     };
 
     /** @brief One planner call's answer. */

@@ -191,6 +191,7 @@ int main(int argc, char **argv)
     PredictorOptions predictorDefaults;
     double hysteresis = OnlineOptions{}.replanHysteresis;
     bool incremental = false;
+    SearchTuning tuning;
     app.add_option("--map", map, "map: AA-SIPP-m .xml, MovingAI .map or ROS map_server .yaml")->capture_default_str();
     app.add_option("--obstacles", gen.numObstacles, "dynamic obstacles")->capture_default_str();
     app.add_option("--tasks", gen.numTasks, "robot tasks")->capture_default_str();
@@ -203,6 +204,13 @@ int main(int argc, char **argv)
     app.add_option("--rate-uncertainty", predictorDefaults.rateUncertainty, "PredictorOptions::rateUncertainty")->capture_default_str();
     app.add_option("--horizon", predictorDefaults.horizon, "PredictorOptions::horizon, s")->capture_default_str();
     app.add_option("--hysteresis", hysteresis, "OnlineOptions::replanHysteresis, m")->capture_default_str();
+    app.add_option("--hold-time", predictorDefaults.holdTime, "PredictorOptions::holdTime, s")->capture_default_str();
+    app.add_option("--relative-tolerance-after", tuning.relativeToleranceAfter,
+                   "SearchTuning::relativeToleranceAfter of the robot's planner, expansions")->capture_default_str();
+    app.add_option("--relative-arrival-tolerance", tuning.relativeArrivalTolerance,
+                   "SearchTuning::relativeArrivalTolerance of the robot's planner, 0 to 1")->capture_default_str();
+    bool noOffGrid = false;
+    app.add_flag("--no-off-grid-stop", noOffGrid, "OnlineOptions::brakeOffGrid off: carry a translation with no cell centre to stop at to its end");
     app.add_flag("--incremental", incremental,
                  "one planner per run, updated with the predictions that changed (default: a new planner per call)");
     app.add_option("--output", outDir, "folder for runs.csv and tables.md")->capture_default_str();
@@ -230,7 +238,9 @@ int main(int argc, char **argv)
         key << "map=" << map << " obstacles=" << gen.numObstacles << " tasks=" << gen.numTasks << " set-seed=" << gen.seed
             << " seeds=" << seeds << " max-duration=" << bench::exact(maxDuration) << " rate-uncertainty="
             << bench::exact(predictorDefaults.rateUncertainty) << " horizon=" << bench::exact(predictorDefaults.horizon)
-            << " hysteresis=" << bench::exact(hysteresis) << " incremental=" << incremental << " a-max=";
+            << " hysteresis=" << bench::exact(hysteresis) << " hold-time=" << bench::exact(predictorDefaults.holdTime)
+            << " relative-tolerance-after=" << tuning.relativeToleranceAfter << " relative-arrival-tolerance="
+            << bench::exact(tuning.relativeArrivalTolerance) << " off-grid-stop=" << !noOffGrid << " incremental=" << incremental << " a-max=";
         for (double a : aMaxes)
             key << bench::exact(a) << ';';
         key << " disturbance=";
@@ -308,12 +318,15 @@ int main(int argc, char **argv)
                 oo.maxDuration = maxDuration;
                 oo.replanHysteresis = hysteresis;
                 oo.incrementalUpdate = incremental;
+                oo.searchTuning = tuning;
+                oo.brakeOffGrid = !noOffGrid;
                 const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
                 World world(scenarios[i], conditions.world);
                 const SensorOptions &so = conditions.sensor;
                 PredictorOptions po = conditions.predictor;
                 po.rateUncertainty = predictorDefaults.rateUncertainty;
                 po.horizon = predictorDefaults.horizon;
+                po.holdTime = predictorDefaults.holdTime;
                 Sensor sensor(world, so);
                 Predictor predictor(scenarios[i]->obstacles, po);
                 const OnlineResult res = OnlineExecutor(scenarios[i], oo).run(world, sensor, predictor);

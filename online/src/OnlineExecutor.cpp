@@ -20,6 +20,7 @@ namespace ompl_aatsipp::online
     namespace
     {
         constexpr double kTimeSlack = 1e-9;  // s
+        constexpr double kMoveSlack = 1e-6;  // s added to a move the executor times itself
         constexpr double kRestSpeed = 0.05;  // m/s: slower counts as at rest when a collision is classified
 
         bool samePlace(const TimedPose &a, const TimedPose &b)
@@ -164,13 +165,16 @@ namespace ompl_aatsipp::online
             const double full = timing.moveSpeed * timing.moveSpeed / timing.acceleration;
             if (L < full)
                 return std::nullopt;  // a -> b never cruises: any shorter move is another reference
-            // A cruising move of length l begins to brake at a.t + l / v; one just longer than both
-            // ramps, so that rounding does not make its cruise vanish.
-            const double l = std::max(full * (1.0 + 1e-6), timing.moveSpeed * (t - a.t)) + 1e-6;
+            // A cruising move of length l begins to brake at a.t + l / v; one at least 1 cm longer
+            // than both ramps, since the reference's cruise speed (the root of a discriminant that
+            // vanishes without a cruise) loses precision as the cruise vanishes.
+            const double l = std::max(full + 0.01, timing.moveSpeed * (t - a.t) + 1e-6);
             if (l > L - minSaving)
                 return std::nullopt;
             const double f = l / L;
-            return TimedPose{a.t + timing.moveDuration(l), a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw};
+            // 1 us longer than the profile needs: the reference's cruise speed stays below v_max when the
+            // robot starts a rounding error off its plan (a duration just long enough puts it a hair above).
+            return TimedPose{a.t + timing.moveDuration(l) + kMoveSlack, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw};
         }
 
         /** Each trajectory from time t on: its pose at t, then its waypoints after t. */
@@ -259,6 +263,7 @@ namespace ompl_aatsipp::online
         ro.timeLimit = options_.planningTimeLimit;
         ro.hysteresis = options_.replanHysteresis;
         ro.incremental = options_.incrementalUpdate;
+        ro.tuning = options_.searchTuning;
         const Replanner replanner(known_, ro);
         const control::Tracker tracker(options_.tracker, options_.integrator);
         const double period = sensor.period();

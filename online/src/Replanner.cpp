@@ -155,6 +155,7 @@ namespace ompl_aatsipp::online
         s->planner = std::make_unique<AATSIPP>(s->si);
         s->planner->applySettings(scenario->settings);
         s->planner->setAcceleration(options_.acceleration);
+        s->planner->setTuning(options_.tuning);
         s->planner->setInflate(options_.trackingMargin + prediction.maxMargin() + options_.hysteresis);
         s->planner->setProblemDefinition(s->pdef);
         s->planner->setup();
@@ -362,7 +363,9 @@ namespace ompl_aatsipp::online
                 c.dir -= 2.0 * kPi;  // OMPL's SO(2) holds [-pi, pi)
             const double turn = angularDistance(heading, c.dir);
             c.turnEnd = t0 + (turn > 1e-9 ? timing.turnDuration(turn) : 0.0);
-            c.arrival = c.turnEnd + (c.length > 1e-9 ? timing.moveDuration(c.length) : 0.0);
+            // 1 us longer than the profile needs, so that the reference's cruise speed stays below
+            // v_max when the robot starts a rounding error off p.
+            c.arrival = c.turnEnd + (c.length > 1e-9 ? timing.moveDuration(c.length) + 1e-6 : 0.0);
             c.bound = c.arrival + timing.moveDuration(std::hypot(goal.x - q.x, goal.y - q.y));
         }
         std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate &u, const Candidate &v) { return u.bound < v.bound; });

@@ -64,7 +64,8 @@ TEST_F(ReplannerTest, APlanFromAPointOffTheGridGoesThroughANearbyCentreAndVerifi
     EXPECT_NEAR(w[1].yaw, dir, 1e-9);
     EXPECT_NEAR(w[2].x, 2.5, 1e-9);
     EXPECT_NEAR(w[2].y, 2.5, 1e-9);
-    EXPECT_NEAR(w[2].t, w[1].t + timing.moveDuration(length), 1e-9);
+    EXPECT_GE(w[2].t, w[1].t + timing.moveDuration(length));
+    EXPECT_NEAR(w[2].t, w[1].t + timing.moveDuration(length), 1e-5);
     const Point2 goal = known->goalPoint();
     EXPECT_NEAR(w.back().x, goal.x, 1e-9);
     EXPECT_NEAR(w.back().y, goal.y, 1e-9);
