@@ -217,3 +217,53 @@ TEST_F(OnlineExecutorTest, OnePlannerUpdatedIncrementallyPlansAsANewPlannerPerCa
             EXPECT_TRUE(test::sameWaypoints(a.result.executed.waypoints, b.result.executed.waypoints)) << d << " seed " << seed;
         }
 }
+
+TEST_F(OnlineExecutorTest, AMoveThatPassesNoCellCentreBrakesToRestOffTheGridAndGoesOnFromThere)
+{
+    // The robot's one move, (0.5, 2.5) to (7.5, 4.5), passes no cell centre; an obstacle crosses
+    // it from the top well before the robot in the known schedule, and late under a delay.
+    Scenario s = test::crossingRoom();
+    s.robot.goal = {7, 0};
+    s.obstacles[0].waypoints = {{0.0, 4.0, 4.5, -1.5707963267948966}, {4.0, 4.0, 0.5, -1.5707963267948966}};
+    const auto known = std::make_shared<const Scenario>(s);
+    const Grid &grid = known->grid;
+    std::uint64_t seed = 0;
+    LoopRun r;
+    for (std::uint64_t k = 1; k <= 40 && seed == 0; ++k)
+    {
+        r = runLoop(known, "delay:3", k);
+        for (const ReplanRecord &p : r.result.plans)
+            if (p.reason == ReplanReason::BrakingOffGrid && p.solved)
+                seed = k;
+    }
+    ASSERT_NE(seed, 0u) << "no delay of the first 40 seeds makes the robot brake off the grid";
+    ASSERT_TRUE(r.result.arrived);
+    EXPECT_TRUE(r.result.success) << r.result.execution.collision->collisions.size() << " collisions";
+    EXPECT_TRUE(r.result.allVerified());
+    EXPECT_TRUE(r.result.execution.limits.referenceWithinLimits);
+    EXPECT_TRUE(r.result.execution.limits.executedWithinLimits);
+    // The robot came to rest at a point of its first line that is no cell centre, where the plan
+    // made for it starts.
+    const ReplanRecord *off = nullptr;
+    for (const ReplanRecord &p : r.result.plans)
+        if (p.reason == ReplanReason::BrakingOffGrid && p.solved)
+            off = &p;
+    const TimedPose *stop = nullptr;
+    for (const TimedPose &w : r.result.executed.waypoints)
+        if (std::abs(w.t - off->startTime) < 1e-9)
+            stop = &w;
+    ASSERT_NE(stop, nullptr) << "no executed waypoint at the off-grid plan's start " << off->startTime;
+    EXPECT_FALSE(grid.cellCenteredAt({stop->x, stop->y}));
+    EXPECT_NEAR((stop->y - 2.5) * 7.0, (stop->x - 0.5) * 2.0, 1e-6) << "off the first move's line";
+    EXPECT_GT(stop->x, 0.5);
+    EXPECT_LT(stop->x, 7.5);
+
+    // Without it, the same run carries the move on to the end of the line.
+    OnlineOptions carried = loopOptions();
+    carried.brakeOffGrid = false;
+    const LoopRun c = runLoop(known, "delay:3", seed, PredictorOptions{}, carried);
+    for (const ReplanRecord &p : c.result.plans)
+        EXPECT_NE(p.reason, ReplanReason::BrakingOffGrid);
+    for (const TimedPose &w : c.result.executed.waypoints)
+        EXPECT_TRUE(grid.cellCenteredAt({w.x, w.y})) << "at (" << w.x << ", " << w.y << ") at t = " << w.t;
+}
