@@ -27,7 +27,8 @@ namespace ompl_aatsipp::online
         /// m planned beyond the prediction's margin (ReplannerOptions::hysteresis): predictions that
         /// move by less trigger no replan; >= 0
         double replanHysteresis = 0.05;
-        SearchTuning searchTuning;       ///< ReplannerOptions::tuning: how the planner searches
+        SearchTuning searchTuning = ReplannerOptions::onlineTuning();  ///< ReplannerOptions::tuning: how the planner searches
+        bool offGridEarliest = false;    ///< ReplannerOptions::offGridEarliest
         bool incrementalUpdate = false;  ///< ReplannerOptions::incremental: one planner, updated with the changed predictions
         double monitorStep = 0.05;       ///< s between the points where the plan's predicted clearance is checked; > 0
         double maxDuration = 600.0;      ///< s of simulated time before the robot gives up; > 0

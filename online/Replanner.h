@@ -30,8 +30,21 @@ namespace ompl_aatsipp::online
         /// the data is built afresh once this many times the number of obstacles have been
         /// replaced (replaced trajectories stay in it, inert); >= 0
         std::size_t rebuildAfter = 4;
-        /// how AATSIPP searches (AATSIPP::setTuning): the search's code-level options
-        SearchTuning tuning;
+        /// how AATSIPP searches (AATSIPP::setTuning); the relative arrival bound applies after 200
+        /// expansions instead of 1000: most replans end several times sooner, arriving as early
+        SearchTuning tuning = onlineTuning();
+        /// planFrom(): true, every candidate centre whose lower bound on the arrival is earlier than
+        /// the best verified plan's arrival is searched; false (default), the first candidate in the
+        /// order of that bound whose plan verifies is taken: one search instead of up to four
+        bool offGridEarliest = false;
+
+        /** @brief SearchTuning's defaults, relativeToleranceAfter 200. */
+        static SearchTuning onlineTuning()
+        {
+            SearchTuning t;
+            t.relativeToleranceAfter = 200;
+            return t;
+        }
     };
 
     /** @brief One planner call's answer. */
@@ -79,9 +92,11 @@ namespace ompl_aatsipp::online
         /**
          * @brief A plan from a point p off the cell centres, the robot at rest there with `heading`
          * at time t0: a turn in place, a straight rest-to-rest move to one of the free cell
-         * centres nearest p, then plan() from that centre at its arrival time. Every candidate
-         * centre is tried; the answer is the verified plan that arrives first, the whole composed
-         * plan verified against `prediction`; no plan when none verifies (its status says why).
+         * centres nearest p, then plan() from that centre at its arrival time. The candidates are
+         * tried in the order of a lower bound on their arrival; the answer is the first whose
+         * plan verifies (ReplannerOptions::offGridEarliest: the earliest verified arrival), the
+         * whole composed plan verified against `prediction`; no plan when none verifies (its
+         * status says why).
          * Latencies are the sums over the candidates.
          */
         PlanAttempt planFrom(const Prediction &prediction, Point2 p, double heading, double t0) const;

@@ -191,7 +191,8 @@ int main(int argc, char **argv)
     PredictorOptions predictorDefaults;
     double hysteresis = OnlineOptions{}.replanHysteresis;
     bool incremental = false;
-    SearchTuning tuning;
+    SearchTuning tuning = ReplannerOptions::onlineTuning();
+    bool offGridEarliest = false;
     app.add_option("--map", map, "map: AA-SIPP-m .xml, MovingAI .map or ROS map_server .yaml")->capture_default_str();
     app.add_option("--obstacles", gen.numObstacles, "dynamic obstacles")->capture_default_str();
     app.add_option("--tasks", gen.numTasks, "robot tasks")->capture_default_str();
@@ -209,6 +210,8 @@ int main(int argc, char **argv)
                    "SearchTuning::relativeToleranceAfter of the robot's planner, expansions")->capture_default_str();
     app.add_option("--relative-arrival-tolerance", tuning.relativeArrivalTolerance,
                    "SearchTuning::relativeArrivalTolerance of the robot's planner, 0 to 1")->capture_default_str();
+    app.add_flag("--off-grid-earliest", offGridEarliest,
+                 "an off-grid stop searches every candidate centre that may arrive earlier (default: the first verified)");
     bool noOffGrid = false;
     app.add_flag("--no-off-grid-stop", noOffGrid, "OnlineOptions::brakeOffGrid off: carry a translation with no cell centre to stop at to its end");
     app.add_flag("--incremental", incremental,
@@ -240,7 +243,7 @@ int main(int argc, char **argv)
             << bench::exact(predictorDefaults.rateUncertainty) << " horizon=" << bench::exact(predictorDefaults.horizon)
             << " hysteresis=" << bench::exact(hysteresis) << " hold-time=" << bench::exact(predictorDefaults.holdTime)
             << " relative-tolerance-after=" << tuning.relativeToleranceAfter << " relative-arrival-tolerance="
-            << bench::exact(tuning.relativeArrivalTolerance) << " off-grid-stop=" << !noOffGrid << " incremental=" << incremental << " a-max=";
+            << bench::exact(tuning.relativeArrivalTolerance) << " off-grid-stop=" << !noOffGrid << " off-grid-earliest=" << offGridEarliest << " incremental=" << incremental << " a-max=";
         for (double a : aMaxes)
             key << bench::exact(a) << ';';
         key << " disturbance=";
@@ -320,6 +323,7 @@ int main(int argc, char **argv)
                 oo.incrementalUpdate = incremental;
                 oo.searchTuning = tuning;
                 oo.brakeOffGrid = !noOffGrid;
+                oo.offGridEarliest = offGridEarliest;
                 const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
                 World world(scenarios[i], conditions.world);
                 const SensorOptions &so = conditions.sensor;

@@ -264,6 +264,7 @@ namespace ompl_aatsipp::online
         ro.hysteresis = options_.replanHysteresis;
         ro.incremental = options_.incrementalUpdate;
         ro.tuning = options_.searchTuning;
+        ro.offGridEarliest = options_.offGridEarliest;
         const Replanner replanner(known_, ro);
         const control::Tracker tracker(options_.tracker, options_.integrator);
         const double period = sensor.period();

@@ -375,7 +375,7 @@ namespace ompl_aatsipp::online
         last.status = "no free cell centre within reach of (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")";
         for (const Candidate &c : candidates)
         {
-            if (best.plan && c.bound >= best.plan->cost())
+            if (best.plan && (!options_.offGridEarliest || c.bound >= best.plan->cost()))
                 break;
             const double dir = c.dir, t1 = c.turnEnd;
             PlanAttempt a = plan(prediction, c.cell, dir, c.arrival);
