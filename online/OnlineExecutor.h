@@ -50,14 +50,15 @@ namespace ompl_aatsipp::online
      * predicted obstacle, less the radii and the tracking margin, must stay at least the
      * prediction's margin at that lookahead (over the horizon for every obstacle; over the whole
      * plan, for contact beyond the horizon, for the obstacles whose prediction just changed).
-     * When it does not, a new plan starts from a state the robot will really be in, at rest at a
-     * cell centre: while waiting, its cell at once; during a translation, the first cell centre
+     * When it does not, a new plan starts from a state the robot will really be in, at rest:
+     * while waiting, its cell at once; during a translation, the first cell centre
      * on its line it can still brake for (the shorter rest-to-rest move commands the same until
-     * its deceleration); otherwise the end of the current action (every tracking-aware action
-     * ends at rest). The planner cannot start off a cell centre, so a turn or a translation that
-     * passes no cell centre is carried to its end. When no plan is found the robot waits at its
-     * cell and tries again a sensor period
-     * later. Every plan is verified against the prediction it was made for.
+     * its deceleration); during a translation with no such centre, the point on its line where it
+     * can still come to rest, the new plan going on from there through a nearby cell centre
+     * (Replanner::planFrom, brakeOffGrid); otherwise the end of the current action (every
+     * tracking-aware action ends at rest). When no plan is found the robot waits where it is and
+     * tries again a sensor period later. Every plan is verified against the prediction it was
+     * made for.
      */
     class OnlineExecutor
     {
