@@ -37,6 +37,11 @@ namespace ompl_aatsipp::online
         /// the best verified plan's arrival is searched; false (default), the first candidate in the
         /// order of that bound whose plan verifies is taken: one search instead of up to four
         bool offGridEarliest = false;
+        /// plan(): when predicted obstacles are within the inflation of the start at the start time
+        /// (the planner would keep only contact with them for the whole plan), the robot first waits
+        /// until they are beyond it, if that is within the prediction's horizon, and the plan from
+        /// then keeps the inflation from them; false: plan at once with the waiver
+        bool waitOutStartWaiver = true;
 
         /** @brief SearchTuning's defaults, relativeToleranceAfter 200. */
         static SearchTuning onlineTuning()
@@ -86,7 +91,9 @@ namespace ompl_aatsipp::online
         const ReplannerOptions &options() const { return options_; }
         /**
          * @brief A plan from (start, heading) at rest at time t0 to the goal, against `prediction`
-         * (whose obstacles must be the same, in the same order, from call to call).
+         * (whose obstacles must be the same, in the same order, from call to call). See
+         * ReplannerOptions::waitOutStartWaiver for obstacles already near the start; such a plan
+         * begins with a wait, verified with contact only for them.
          */
         PlanAttempt plan(const Prediction &prediction, Cell start, double heading, double t0) const;
         /**
@@ -110,7 +117,9 @@ namespace ompl_aatsipp::online
          * is valid; `offGridStart`: the plan may start off its start cell's centre.
          */
         std::optional<std::string> verify(const Prediction &prediction, const Plan &plan, double t0, double inflate,
-                                          bool offGridStart) const;
+                                          bool offGridStart, const std::vector<std::size_t> &contactOnly = {}) const;
+        /** One AAt-SIPP query from the centre of `start` at t0, with the margin ladder, verified. */
+        PlanAttempt search(const Prediction &prediction, Cell start, double heading, double t0) const;
 
         std::shared_ptr<const Scenario> known_;
         ReplannerOptions options_;

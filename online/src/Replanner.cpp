@@ -24,6 +24,7 @@ namespace ompl_aatsipp::online
     namespace
     {
         constexpr double kPi = 3.14159265358979323846;
+        constexpr double kStartWaitStep = 0.05;  // s between the times a start is checked for leaving obstacles
 
         std::string statusName(const ob::PlannerStatus &status, bool exhausted)
         {
@@ -164,7 +165,7 @@ namespace ompl_aatsipp::online
     }
 
     std::optional<std::string> Replanner::verify(const Prediction &prediction, const Plan &plan, double t0, double inflate,
-                                                 bool offGridStart) const
+                                                 bool offGridStart, const std::vector<std::size_t> &contactOnly) const
     {
         // Verified in the frame of its start, obstacles in groups that start apart.
         const std::size_t n = prediction.obstacles().size();
@@ -213,18 +214,31 @@ namespace ompl_aatsipp::online
         {
             for (const std::vector<std::size_t> &g : groups)
             {
-                Scenario s = predictionFrom(robot, prediction, g, t0);
-                const VerificationReport v = verifyPlan(s, shifted, vo);
-                for (const std::string &violation : v.violations)
+                std::vector<std::size_t> kept, contact;
+                for (std::size_t i : g)
+                    (std::binary_search(contactOnly.begin(), contactOnly.end(), i) ? contact : kept).push_back(i);
+                for (const bool atContact : {false, true})
                 {
-                    // A plan from a point off the grid starts off its start cell's centre by construction;
-                    // verifyPlan names that first, and everything else it finds still counts.
-                    if (offGridStart && violation.rfind("waypoint 0 (", 0) == 0 && violation.find(", not at the start cell ") != std::string::npos)
+                    const std::vector<std::size_t> &which = atContact ? contact : kept;
+                    if (which.empty() && (atContact || !contact.empty()))
                         continue;
-                    return violation;
+                    VerifierOptions o = vo;
+                    if (atContact)
+                        o.inflate = 0.0;
+                    Scenario s = predictionFrom(robot, prediction, which, t0);
+                    const VerificationReport v = verifyPlan(s, shifted, o);
+                    for (const std::string &violation : v.violations)
+                    {
+                        // A plan from a point off the grid starts off its start cell's centre by construction;
+                        // verifyPlan names that first, and everything else it finds still counts.
+                        if (offGridStart && violation.rfind("waypoint 0 (", 0) == 0 &&
+                            violation.find(", not at the start cell ") != std::string::npos)
+                            continue;
+                        return violation;
+                    }
+                    if (!v.valid && v.violations.empty())
+                        return std::string("invalid");
                 }
-                if (!v.valid && v.violations.empty())
-                    return std::string("invalid");
             }
         }
         catch (const std::exception &e)
@@ -235,6 +249,62 @@ namespace ompl_aatsipp::online
     }
 
     PlanAttempt Replanner::plan(const Prediction &prediction, Cell start, double heading, double t0) const
+    {
+        if (!options_.waitOutStartWaiver)
+            return search(prediction, start, heading, t0);
+        // Obstacles within the plan's inflation of the start would be waived (kept at contact only)
+        // for the whole plan: first wait until they are beyond it, when that is within the horizon.
+        const double inflate = options_.trackingMargin + prediction.maxMargin() + options_.hysteresis;
+        const Point2 p = known_->grid.center(start);
+        const auto within = [&](double t) {
+            std::vector<std::size_t> out;
+            for (std::size_t i = 0; i < prediction.obstacles().size(); ++i)
+            {
+                const Point2 o = prediction.position(i, t);
+                if (std::hypot(o.x - p.x, o.y - p.y) - prediction.obstacles()[i].radius - known_->robot.radius < inflate - 1e-9)
+                    out.push_back(i);
+            }
+            return out;
+        };
+        const std::vector<std::size_t> near = within(t0);
+        if (near.empty())
+            return search(prediction, start, heading, t0);
+        std::optional<double> clear;
+        for (int k = 1; k <= static_cast<int>(std::ceil(prediction.horizon() / kStartWaitStep)) && !clear; ++k)
+            if (within(t0 + k * kStartWaitStep).empty())
+                clear = t0 + k * kStartWaitStep;
+        PlanAttempt later;
+        if (clear)
+        {
+            later = search(prediction, start, heading, *clear);
+            if (later.plan)
+            {
+                later.plan->waypoints.insert(later.plan->waypoints.begin(), TimedPose{t0, p.x, p.y, heading});
+                std::vector<std::size_t> contact = later.waived;
+                contact.insert(contact.end(), near.begin(), near.end());
+                std::sort(contact.begin(), contact.end());
+                contact.erase(std::unique(contact.begin(), contact.end()), contact.end());
+                const auto vbegin = std::chrono::steady_clock::now();
+                const std::optional<std::string> bad =
+                    verify(prediction, *later.plan, t0, later.waived.empty() ? later.inflate : 0.0, false, contact);
+                later.verifyTime += seconds(vbegin);
+                if (!bad)
+                {
+                    later.verified = true;
+                    later.verification.clear();
+                    later.waived = contact;
+                    return later;
+                }
+            }
+        }
+        PlanAttempt now = search(prediction, start, heading, t0);
+        now.latency += later.latency;
+        now.cpuLatency += later.cpuLatency;
+        now.verifyTime += later.verifyTime;
+        return now;
+    }
+
+    PlanAttempt Replanner::search(const Prediction &prediction, Cell start, double heading, double t0) const
     {
         PlanAttempt out;
         out.inflate = options_.trackingMargin + prediction.maxMargin() + options_.hysteresis;

@@ -95,3 +95,44 @@ TEST_F(ReplannerTest, AnOffGridStartWhoseWayToEveryCentreMeetsAnObstacleGetsNoPl
     const PlanAttempt behind = replanner.plan(exactly(*known), {1, 2}, 0.0, t0 + 2.5);
     EXPECT_TRUE(behind.plan) << behind.status;
 }
+
+TEST_F(ReplannerTest, AnObstacleWithinTheInflationOfTheStartIsWaitedOutNotWaivedForTheWholePlan)
+{
+    // An obstacle next to the start, within the plan's inflation (0.201 m) of it at t = 0, drives
+    // off along the robot's row and up out of the way.
+    DynamicObstacle leaver;
+    leaver.id = "leaver";
+    leaver.radius = 0.5;
+    leaver.waypoints = {{0.0, 1.5, 2.5, 0.0}, {3.0, 4.5, 2.5, 0.0}, {5.0, 4.5, 4.5, 1.5707963267948966}};
+    const auto known = roomWith(leaver);
+    const Prediction prediction(0.0, known->obstacles, {}, 0.2, 0.0, 2.0);
+    const double inflate = 0.201;
+    VerifierOptions vo;
+    vo.acceleration = kA;
+    vo.inflate = inflate;
+
+    const PlanAttempt a = Replanner(known, options()).plan(prediction, known->robot.start, 0.0, 0.0);
+    ASSERT_TRUE(a.plan) << a.status;
+    EXPECT_TRUE(a.verified) << a.verification;
+    EXPECT_NEAR(a.inflate, inflate, 1e-12);
+    ASSERT_GE(a.plan->waypoints.size(), 3u);
+    const TimedPose &first = a.plan->waypoints[0], &second = a.plan->waypoints[1];
+    EXPECT_DOUBLE_EQ(first.t, 0.0);
+    EXPECT_DOUBLE_EQ(second.x, first.x);
+    EXPECT_DOUBLE_EQ(second.y, first.y);
+    EXPECT_GE(second.t, 0.1) << "the leaver is within the inflation of the start until t = 0.1 s";
+    ASSERT_EQ(a.waived.size(), 1u);  // at contact during the wait
+    // From the end of the wait on, the plan keeps the whole inflation from the leaver.
+    Plan rest;
+    rest.waypoints.assign(a.plan->waypoints.begin() + 1, a.plan->waypoints.end());
+    const VerificationReport after = verifyPlan(predictionFrom(*known, prediction, {0}, second.t), shiftPlan(rest, second.t), vo);
+    EXPECT_TRUE(after.valid) << (after.violations.empty() ? "" : after.violations.front());
+
+    // Planned at once, the plan keeps only contact with it.
+    ReplannerOptions atOnce = options();
+    atOnce.waitOutStartWaiver = false;
+    const PlanAttempt b = Replanner(known, atOnce).plan(prediction, known->robot.start, 0.0, 0.0);
+    ASSERT_TRUE(b.plan) << b.status;
+    ASSERT_EQ(b.waived.size(), 1u);
+    EXPECT_FALSE(verifyPlan(predictionFrom(*known, prediction, {0}, 0.0), *b.plan, vo).valid);
+}
