@@ -68,7 +68,8 @@ namespace ompl_aatsipp::online
 
     /**
      * @brief Plans for the robot against a Prediction with AATSIPP through the OMPL API, from a pose
-     * at rest at a cell centre at any time, and verifies every plan against that prediction.
+     * at rest at a cell centre at any time (or off the grid, through a nearby centre: planFrom()),
+     * and verifies every plan against that prediction.
      * One planner serves every call (see ReplannerOptions::incremental); not thread-safe.
      *
      * The planner sees the predicted trajectories as the scenario's obstacles and keeps the
