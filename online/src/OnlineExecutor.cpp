@@ -291,6 +291,7 @@ namespace ompl_aatsipp::online
         double planMargin = std::numeric_limits<double>::infinity();  // the prediction's margin the plan keeps
         bool needPlan = false;
         std::optional<double> lastStart;  // start time of the last replan
+        std::optional<double> offGridFailed;  // end time of the action an off-grid stop was last refused for
         const MotionTiming timing{known.robot.moveSpeed, known.robot.rotationSpeed, options_.tracker.aMax};
         std::string conflictObstacle;
         // From a cell centre with AATSIPP, from a point off the grid through a nearby centre.
@@ -430,12 +431,11 @@ namespace ompl_aatsipp::online
                     const std::optional<TimedPose> stop = brakingStop(a, b, ts, grid, timing);
                     const bool inAction = c->time <= b.t + kTimeSlack;
                     const TimedPose end = stop ? *stop : b;
-                    if (!stop && inAction && lastStart && std::abs(*lastStart - b.t) < kTimeSlack)
-                        continue;  // already replanned from this action's end, which cannot be changed
-                    if (!stop && inAction && options_.brakeOffGrid)
+                    if (!stop && inAction && options_.brakeOffGrid && !(offGridFailed && std::abs(*offGridFailed - b.t) < kTimeSlack))
                     {
                         // No cell centre to stop at: brake to rest on the line, and go on from there
-                        // through a nearby centre when such a plan verifies.
+                        // through a nearby centre when such a plan verifies (also after a replan from
+                        // the action's end: braking shortens the action). One failed try per action.
                         if (const std::optional<TimedPose> off = offGridStop(a, b, ts, timing, options_.monitorStep * timing.moveSpeed))
                         {
                             const std::optional<Plan> p = callPlanner(ReplanReason::BrakingOffGrid, ts, c->time, *off, true);
@@ -447,8 +447,11 @@ namespace ompl_aatsipp::online
                                 b = *off;
                                 continue;
                             }
+                            offGridFailed = b.t;
                         }
                     }
+                    if (!stop && inAction && lastStart && std::abs(*lastStart - b.t) < kTimeSlack)
+                        continue;  // already replanned from this action's end, which cannot be changed
                     const ReplanReason why = stop ? ReplanReason::BrakingStop
                                                   : inAction ? ReplanReason::ActionUnsafe : ReplanReason::ConflictAhead;
                     const std::optional<Plan> p = callPlanner(why, ts, c->time, end);
