@@ -1,6 +1,7 @@
 #ifndef OMPL_AATSIPP_PLAN_VERIFIER_H
 #define OMPL_AATSIPP_PLAN_VERIFIER_H
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ namespace ompl_aatsipp
         double timeTolerance = 1e-6;     ///< s, slack on durations versus speeds
         double distanceTolerance = 1e-6; ///< m, slack on positions and clearances
         double headingTolerance = 1e-6;  ///< rad, slack on headings (start, goal, along a translation)
+        /// m; set: the plan starts at this point instead of the start cell's centre (a robot that
+        /// came to rest off the grid); every other check is the same
+        std::optional<Point2> startPoint;
     };
 
     /** @brief Verdict on a plan, with every violation found and the tightest clearance. */

@@ -127,12 +127,14 @@ namespace ompl_aatsipp
                 return ok;
             }
 
-            void checkPose(std::size_t k, Cell cell, const char *what, std::optional<double> heading)
+            void checkPose(std::size_t k, Cell cell, const char *what, std::optional<double> heading,
+                           std::optional<Point2> point = std::nullopt)
             {
-                const Point2 want = sc_.grid.center(cell);
+                const Point2 want = point ? *point : sc_.grid.center(cell);
                 const std::string name = "waypoint " + std::to_string(k) + " (t " + str(w_[k].t) + " s)";
                 if (detail::norm(detail::sub(pos(k), want)) > opt_.distanceTolerance)
-                    fail(name + ": at " + str(pos(k)) + ", not at the " + what + " cell " + str(cell) + " centre " + str(want));
+                    fail(name + ": at " + str(pos(k)) + ", not at the " + what +
+                         (point ? " point " + str(want) : " cell " + str(cell) + " centre " + str(want)));
                 if (heading && angularDistance(w_[k].yaw, *heading) > opt_.headingTolerance)
                     fail(name + ": heading " + str(w_[k].yaw) + " rad, the " + what + " heading is " + str(*heading) + " rad");
             }
@@ -141,7 +143,7 @@ namespace ompl_aatsipp
             {
                 if (std::abs(w_[0].t) > opt_.timeTolerance)
                     fail("waypoint 0: starts at t = " + str(w_[0].t) + " s, the plan must start at t = 0");
-                checkPose(0, sc_.robot.start, "start", sc_.robot.startHeading);
+                checkPose(0, sc_.robot.start, "start", sc_.robot.startHeading, opt_.startPoint);
                 checkPose(w_.size() - 1, sc_.robot.goal, "goal", sc_.robot.goalHeading);
             }
 

@@ -202,6 +202,8 @@ namespace ompl_aatsipp::online
         vo.acceleration = options_.acceleration;
         vo.instantaneousTurns = !known_->settings.planForTurns;
         vo.inflate = inflate;
+        if (offGridStart)  // from where the robot came to rest: every other check still counts
+            vo.startPoint = Point2{plan.waypoints.front().x, plan.waypoints.front().y};
         const Plan shifted = shiftPlan(plan, t0);
         Scenario robot;
         robot.grid = known_->grid;
@@ -228,14 +230,7 @@ namespace ompl_aatsipp::online
                     Scenario s = predictionFrom(robot, prediction, which, t0);
                     const VerificationReport v = verifyPlan(s, shifted, o);
                     for (const std::string &violation : v.violations)
-                    {
-                        // A plan from a point off the grid starts off its start cell's centre by construction;
-                        // verifyPlan names that first, and everything else it finds still counts.
-                        if (offGridStart && violation.rfind("waypoint 0 (", 0) == 0 &&
-                            violation.find(", not at the start cell ") != std::string::npos)
-                            continue;
                         return violation;
-                    }
                     if (!v.valid && v.violations.empty())
                         return std::string("invalid");
                 }

@@ -81,6 +81,23 @@ TEST(PlanVerifier, NamesAWrongStart)
     EXPECT_TRUE(hasViolation(r, {"waypoint 0", "heading 0.3 rad, the start heading is 0 rad"}));
 }
 
+TEST(PlanVerifier, AStartPointOffTheGridReplacesTheStartCellsCentre)
+{
+    // The robot came to rest at (0.9, 0.5), off its start cell's centre, and goes on from there.
+    const Plan plan{{{0.0, 0.9, 0.5, 0.0}, {4.6, 5.5, 0.5, 0.0}}};
+    EXPECT_TRUE(hasViolation(verifyPlan(bottomRow(), plan), {"waypoint 0", "not at the start cell"}));
+    VerifierOptions o;
+    o.startPoint = Point2{0.9, 0.5};
+    const VerificationReport r = verifyPlan(bottomRow(), plan, o);
+    EXPECT_TRUE(r.valid) << (r.violations.empty() ? "" : r.violations.front());
+    // Elsewhere is still wrong, and the other checks still apply: a move too fast for the robot.
+    o.startPoint = Point2{1.2, 0.5};
+    EXPECT_TRUE(hasViolation(verifyPlan(bottomRow(), plan, o), {"waypoint 0", "not at the start point (1.2, 0.5) m"}));
+    o.startPoint = Point2{0.9, 0.5};
+    const Plan fast{{{0.0, 0.9, 0.5, 0.0}, {2.0, 5.5, 0.5, 0.0}}};
+    EXPECT_FALSE(verifyPlan(bottomRow(), fast, o).valid);
+}
+
 TEST(PlanVerifier, NamesAWrongGoal)
 {
     Scenario s = bottomRow();
