@@ -199,6 +199,14 @@ if(TARGET aatsipp)
   aatsipp_exit_test(cli_render_draws_a_wait_of_1e9_s 0 "success: +yes.*wrote [^\n]*animation.html"
     render ${plans}/long_wait.scenario.json --plan ${plans}/wait_1e9_s.plan.json --output ${out}/render_wait_1e9)
 
+  # An obstacle parks on the goal for 1e8 s: the closed loop's work follows the plan's pieces
+  # (the monitor skips stretches where nothing approaches), and the robot gives up at the
+  # default 600 s of simulated time instead of waiting it out reading by reading.
+  aatsipp_exit_test(cli_run_online_gives_up_on_a_goal_parked_for_1e8_s 1
+    "plan: +found, arrival 100000001.[0-9]+ s.*arrival: +not arrived at 600.000 s.*collisions: +0 with the true motion.*success: +no"
+    run ${plans}/parked_on_goal.scenario.json --online --disturbance delay:1 --output ${out}/parked_on_goal)
+  set_tests_properties(cli_run_online_gives_up_on_a_goal_parked_for_1e8_s PROPERTIES TIMEOUT 120)
+
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
   add_test(NAME cli_exit_codes_plan_the_demo COMMAND aatsipp plan ${demo} -o ${out}/demo.plan.json)
