@@ -324,7 +324,6 @@ namespace ompl_aatsipp::online
         ro.offGridEarliest = options_.offGridEarliest;
         const Replanner replanner(known_, ro);
         const control::Tracker tracker(options_.tracker, options_.integrator);
-        const double period = sensor.period();
         const double robotRadius = known.robot.radius;
 
         OnlineResult result;
@@ -435,8 +434,10 @@ namespace ompl_aatsipp::online
                 }
                 else
                 {
+                    // Until the next reading (its tick time, so that waits do not drift from the
+                    // sensor's clock by rounding).
                     TimedPose wait = here;
-                    wait.t = here.t + period;
+                    wait.t = std::max(sensor.tickTime(tick), here.t + kTimeSlack);
                     active = {here, wait};
                 }
             }

@@ -207,6 +207,13 @@ if(TARGET aatsipp)
     run ${plans}/parked_on_goal.scenario.json --online --disturbance delay:1 --output ${out}/parked_on_goal)
   set_tests_properties(cli_run_online_gives_up_on_a_goal_parked_for_1e8_s PROPERTIES TIMEOUT 120)
 
+  # A robot in a dead end that an obstacle drives into and holds for 150 s: no plan exists at
+  # first, the robot tries again at every reading until the obstacle leaves, then arrives; the
+  # contact is named unavoidable, and the animation page takes the record of every call.
+  aatsipp_exit_test(cli_run_online_retries_until_a_dead_end_is_free 3
+    "plan: +none.*arrival: +arrived at 15[0-9.]+ s.*depth 1.0000 m: unavoidable.*wrote [^\n]*animation.html"
+    run ${plans}/run_over_in_a_dead_end.scenario.json --online --disturbance delay:1 --output ${out}/dead_end)
+
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
   add_test(NAME cli_exit_codes_plan_the_demo COMMAND aatsipp plan ${demo} -o ${out}/demo.plan.json)
