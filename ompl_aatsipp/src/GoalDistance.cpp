@@ -101,7 +101,8 @@ namespace ompl_aatsipp::detail
         // distance is exact.
         while (!open_.empty())
         {
-            const auto [key, c] = open_.top();
+            const double key = open_.top().first;
+            const std::uint32_t c = open_.top().second;  // a plain variable: the lambdas below capture it
             open_.pop();
             if (state_[c] == 2 || key > dist_[c] + estimate(c, start_) + 1e-9)
                 continue;  // an outdated entry
