@@ -41,10 +41,14 @@ namespace ompl_aatsipp::control
         constexpr double kSettleTimeConstants = 30.0;
 
         // How many equal pieces of at most `step` cover `length`; the tolerance keeps 0.3 / 0.1
-        // at 3 pieces instead of 4.
+        // at 3 pieces instead of 4. Counts beyond 2^53 (a stretch of 1e29 s) are held there: no
+        // loop gets that far (the step budget and the fast-forward end it), and the conversion
+        // stays defined.
         std::size_t pieces(double length, double step)
         {
-            return static_cast<std::size_t>(std::max(1.0, std::ceil(length / step - 1e-9)));
+            constexpr double kMostPieces = 9007199254740992.0;  // 2^53
+            const double n = std::ceil(length / step - 1e-9);
+            return static_cast<std::size_t>(n >= 1.0 ? std::min(n, kMostPieces) : 1.0);
         }
 
         double command(double gainVelocity, double gainPosition, bool feedForward, double position,
