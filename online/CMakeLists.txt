@@ -10,6 +10,7 @@ add_library(ompl_aatsipp_online
   src/Replanner.cpp
   src/OnlineResult.cpp
   src/OnlineExecutor.cpp
+  src/PlanMonitor.cpp
   src/ResultJson.cpp
 )
 add_library(ompl_aatsipp::online ALIAS ompl_aatsipp_online)
