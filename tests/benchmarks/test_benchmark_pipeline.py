@@ -8,12 +8,11 @@ OMPL's plots of these logs are benchmark_statistics_plots (test_benchmark_plots.
 Arena on this database is plannerarena_serves_benchmark_db (test_plannerarena.py).
 """
 import argparse
-import shutil
 import sqlite3
 import sys
 from pathlib import Path
 
-from check_harness import check, failures, find_statistics, run
+from check_harness import build_database, check, failures, find_statistics, run_benchmark
 
 TASKS = 2
 OBSTACLES = 16
@@ -38,21 +37,13 @@ def main():
         return 1
 
     work = Path(args.work_dir)
-    shutil.rmtree(work, ignore_errors=True)
-    logs_dir = work / "logs"
     # Short time limit: the stock planners use all of it when they fail; AAt-SIPP needs milliseconds.
-    r = run([args.benchmark, "--tasks", TASKS, "--obstacles", OBSTACLES, "--runs", RUNS, "--time-limit", 0.5,
-             "--planners", ",".join(PLANNERS), "--output", logs_dir])
-    print(r.stdout)
-    check(r.returncode == 0, "benchmark exits 0 (stderr: %s)" % r.stderr.strip()[-500:])
-    logs = sorted(logs_dir.glob("task_*.log"))
-    check(len(logs) == TASKS, "one .log per task (%d found)" % len(logs))
+    _, logs = run_benchmark(args.benchmark, work, TASKS, OBSTACLES, RUNS, 0.5, PLANNERS)
     if failures:
         return 1
 
     db = work / "benchmark.db"
-    r = run([statistics] + logs + ["-d", db])
-    check(r.returncode == 0 and db.exists(), "ompl_benchmark_statistics builds the database (%s)" % r.stderr.strip()[-500:])
+    build_database(statistics, logs, db)
     if failures:
         return 1
 

@@ -9,12 +9,11 @@ earlier than the straight line at the robot's speed allows, and ST-RRT*'s first 
 within the run's time; every ST-RRT* solution must pass verifyPlan, resting at the goal included.
 """
 import argparse
-import shutil
 import sqlite3
 import sys
 from pathlib import Path
 
-from check_harness import check, failures, find_statistics, run
+from check_harness import build_database, check, failures, find_statistics, run_benchmark
 
 TASKS = 3
 OBSTACLES = 16
@@ -33,15 +32,8 @@ def main():
     if statistics is None:
         return 1
     work = Path(args.work_dir)
-    shutil.rmtree(work, ignore_errors=True)
-    logs_dir = work / "logs"
-    r = run([args.benchmark, "--tasks", TASKS, "--obstacles", OBSTACLES, "--runs", 1, "--time-limit", TIME_LIMIT,
-             "--planners", ",".join(PLANNERS), "--output", logs_dir])
-    print(r.stdout)
-    check(r.returncode == 0, "benchmark exits 0 (stderr: %s)" % r.stderr.strip()[-500:])
+    r, logs = run_benchmark(args.benchmark, work, TASKS, OBSTACLES, 1, TIME_LIMIT, PLANNERS)
     check(any(line.startswith("ST-RRT*") for line in r.stdout.splitlines()), "summary has a ST-RRT* line")
-    logs = sorted(logs_dir.glob("task_*.log"))
-    check(len(logs) == TASKS, "one .log per task (%d found)" % len(logs))
     if failures:
         return 1
     for log in logs:
@@ -50,8 +42,7 @@ def main():
         check("\ngeometric_ST-RRT*\n" in text and "\ngeometric_AATSIPP\n" in text, "%s: both planners' blocks" % log.name)
 
     db = work / "benchmark.db"
-    r = run([statistics] + logs + ["-d", db])
-    check(r.returncode == 0 and db.exists(), "ompl_benchmark_statistics builds the database (%s)" % r.stderr.strip()[-500:])
+    build_database(statistics, logs, db)
     if failures:
         return 1
     con = sqlite3.connect(str(db))
