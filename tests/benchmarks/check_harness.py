@@ -1,6 +1,7 @@
 """What the benchmark pipeline's test scripts share: checks that are counted, not fatal, a command
 runner that echoes the command, the lookup of OMPL's ompl_benchmark_statistics, a benchmark run
 into a fresh folder and the database built from its logs."""
+import argparse
 import shutil
 import subprocess
 
@@ -46,3 +47,12 @@ def build_database(statistics, logs, db):
     """ompl_benchmark_statistics LOGS -d DB, checked."""
     r = run([statistics] + logs + ["-d", db])
     check(r.returncode == 0 and db.exists(), "ompl_benchmark_statistics builds the database (%s)" % r.stderr.strip()[-500:])
+
+
+def benchmark_parser(description, benchmark_help):
+    """The options of a script that runs ompl_aatsipp_benchmark: --benchmark, --statistics, --work-dir."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--benchmark", required=True, help=benchmark_help)
+    parser.add_argument("--statistics", default="ompl_benchmark_statistics", help="OMPL's ompl_benchmark_statistics")
+    parser.add_argument("--work-dir", required=True, help="scratch folder (emptied first)")
+    return parser

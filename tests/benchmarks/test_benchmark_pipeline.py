@@ -7,12 +7,11 @@ row per task and planner, and the columns the benchmark adds (expansions, verifi
 OMPL's plots of these logs are benchmark_statistics_plots (test_benchmark_plots.py), Planner
 Arena on this database is plannerarena_serves_benchmark_db (test_plannerarena.py).
 """
-import argparse
 import sqlite3
 import sys
 from pathlib import Path
 
-from check_harness import build_database, check, failures, find_statistics, run_benchmark
+from check_harness import benchmark_parser, build_database, check, failures, find_statistics, run_benchmark
 
 TASKS = 2
 OBSTACLES = 16
@@ -25,10 +24,7 @@ REQUIRED_COLUMNS = ["time", "memory", "solved", "status", "correct_solution", "b
                     "graph_states", "search_exhausted"]
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--benchmark", required=True, help="ompl_aatsipp_benchmark executable")
-    parser.add_argument("--statistics", default="ompl_benchmark_statistics", help="OMPL's ompl_benchmark_statistics")
-    parser.add_argument("--work-dir", required=True, help="scratch folder (emptied first)")
+    parser = benchmark_parser(__doc__, "ompl_aatsipp_benchmark executable")
     parser.add_argument("--ompl-version", required=True, help="major.minor.patch of the OMPL the benchmark was built against")
     args = parser.parse_args()
 

@@ -8,12 +8,11 @@ AAt-SIPP's, and that the verdicts are consistent: a verified path was solved, ha
 earlier than the straight line at the robot's speed allows, and ST-RRT*'s first solution came
 within the run's time; every ST-RRT* solution must pass verifyPlan, resting at the goal included.
 """
-import argparse
 import sqlite3
 import sys
 from pathlib import Path
 
-from check_harness import build_database, check, failures, find_statistics, run_benchmark
+from check_harness import benchmark_parser, build_database, check, failures, find_statistics, run_benchmark
 
 TASKS = 3
 OBSTACLES = 16
@@ -22,10 +21,7 @@ PLANNERS = ["AATSIPP", "ST-RRT*"]
 SPEED = 1.0  # m/s, the warehouse robot's moveSpeed
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--benchmark", required=True, help="ompl_aatsipp_benchmark executable built with ST-RRT*")
-    parser.add_argument("--statistics", default="ompl_benchmark_statistics", help="OMPL's ompl_benchmark_statistics")
-    parser.add_argument("--work-dir", required=True, help="scratch folder (emptied first)")
+    parser = benchmark_parser(__doc__, "ompl_aatsipp_benchmark executable built with ST-RRT*")
     args = parser.parse_args()
 
     statistics = find_statistics(args.statistics)
