@@ -49,7 +49,11 @@ namespace ompl_aatsipp::online
         double obstacleDelay(std::size_t i) const { return delays_[i]; }
         double obstacleSpeedFactor(std::size_t i) const { return factors_[i]; }
 
-        /** @brief Where the robot really starts (its start cell's centre, off by the noise draw). */
+        /**
+         * @brief Where the robot really starts: its start cell's centre, off by the noise draw (uniform
+         * in the disk of the bound, pulled back along its direction to where the robot's disk touches
+         * a wall or an obstacle's position at t = 0 when it would overlap one).
+         */
         Point2 robotStart() const { return robotStart_; }
         /** @brief The robot's true state (flat outputs x, y, yaw) and its time. */
         const control::MotionState &robotState() const { return robotState_; }

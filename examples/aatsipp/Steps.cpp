@@ -31,7 +31,9 @@ namespace aatsipp_cli
             std::printf("cost:        %.6f s (arrival time), %zu waypoints\n", o.plan->cost(), o.plan->waypoints.size());
         else if (o.searchExhausted)
             std::printf("no path exists for this query\n");
-        std::printf("expansions:  %llu\ngenerated:   %llu\ntime:        %.3f ms\n", o.expansions, o.generated, o.solveSeconds * 1e3);
+        std::printf("expansions:  %llu\ngenerated:   %llu\n", o.expansions, o.generated);
+        std::printf("time:        %.3f ms (setup %.3f ms: the obstacle index and the search's arrays; solve %.3f ms)\n",
+                    (o.setupSeconds + o.solveSeconds) * 1e3, o.setupSeconds * 1e3, o.solveSeconds * 1e3);
         return o;
     }
 
@@ -105,7 +107,7 @@ namespace aatsipp_cli
         if (o.plan)
             m.cost = o.plan->cost();
         m.expansions = o.expansions;
-        m.planningTime = o.solveSeconds;
+        m.planningTime = o.setupSeconds + o.solveSeconds;
         return m;
     }
 

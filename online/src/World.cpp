@@ -5,6 +5,7 @@
 #include <string>
 
 #include "control/Tracker.h"
+#include "ompl_aatsipp/detail/Geometry.h"
 #include "Random.h"
 
 namespace ompl_aatsipp::online
@@ -15,6 +16,54 @@ namespace ompl_aatsipp::online
         // lags its reference, and settles onto the goal (poles -4, -5: to ~1e-5 m) instead of
         // parking where the schedule's last time found it.
         constexpr double kSettleTime = 3.0;
+
+        /** True if the robot's disk at p overlaps a blocked cell or an obstacle at time 0 (touching is allowed). */
+        bool overlapsAtStart(const Scenario &s, Point2 p)
+        {
+            if (ompl_aatsipp::detail::sweptDiskHitsBlocked(s.grid, p, p, s.robot.radius))
+                return true;
+            for (const DynamicObstacle &o : s.obstacles)
+            {
+                if (o.waypoints.empty())
+                    continue;
+                const TimedPose q = o.at(0.0);
+                if (std::hypot(q.x - p.x, q.y - p.y) < s.robot.radius + o.radius)
+                    return true;
+            }
+            return false;
+        }
+
+        /**
+         * The noisy start: start + f (dx, dy) for the largest f in [0, 1] such that the robot's disk
+         * overlaps nothing on the way from the start (a robot cannot stand inside a wall or an
+         * obstacle, so a draw that would is pulled back along its direction to where it touches).
+         */
+        Point2 physicalStart(const Scenario &s, Point2 start, double dx, double dy)
+        {
+            const auto at = [&](double f) { return Point2{start.x + f * dx, start.y + f * dy}; };
+            constexpr int kSteps = 64;  // the overlaps are convex, 0.8 mm apart at the 5 cm bound
+            double lo = 0.0, hi = 1.0;
+            bool blocked = false;
+            for (int k = 1; k <= kSteps && !blocked; ++k)
+            {
+                const double f = static_cast<double>(k) / kSteps;
+                if (overlapsAtStart(s, at(f)))
+                {
+                    hi = f;
+                    blocked = true;
+                }
+                else
+                    lo = f;
+            }
+            if (!blocked)
+                return at(1.0);
+            for (int i = 0; i < 40; ++i)
+            {
+                const double mid = 0.5 * (lo + hi);
+                (overlapsAtStart(s, at(mid)) ? hi : lo) = mid;
+            }
+            return at(lo);
+        }
     }
 
     World::World(std::shared_ptr<const Scenario> known, const WorldOptions &options) : options_(options)
@@ -85,7 +134,8 @@ namespace ompl_aatsipp::online
         {
             double dx = 0.0, dy = 0.0;
             rng.inDisk(d.value, dx, dy);
-            robotStart_ = {start.x + dx, start.y + dy};
+            robotStart_ = overlapsAtStart(*truth, start) ? Point2{start.x + dx, start.y + dy}
+                                                         : physicalStart(*truth, start, dx, dy);
         }
         robotState_.position = {robotStart_.x, robotStart_.y, truth->robot.startHeading};
         truth_ = std::move(truth);

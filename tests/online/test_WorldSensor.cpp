@@ -80,6 +80,36 @@ TEST(OnlineWorld, NoiseMovesTheRobotsStartWithinTheBound)
     EXPECT_DOUBLE_EQ(w.robotState().position.x(), w.robotStart().x);
 }
 
+TEST(OnlineWorld, NoiseNeverPutsTheRobotIntoAWallOrAnObstacle)
+{
+    // A robot of radius 0.5 m at the left border, an obstacle parked in the cell below it:
+    // both touch it at its start cell's centre, so a draw towards either is pulled back to it.
+    Scenario s = test::crossingRoom();
+    s.robot.radius = 0.5;
+    const Point2 start = s.startPoint();
+    DynamicObstacle parked;
+    parked.id = "parked";
+    parked.radius = 0.5;
+    parked.waypoints = {{0.0, start.x, start.y - 1.0, 0.0}};
+    s.obstacles = {parked};
+    const auto scenario = std::make_shared<const Scenario>(s);
+    int kept = 0, pulledBack = 0;
+    for (std::uint64_t seed = 1; seed <= 60; ++seed)
+    {
+        const Point2 p = World(scenario, with("noise:0.05", seed)).robotStart();
+        const double off = std::hypot(p.x - start.x, p.y - start.y);
+        EXPECT_LE(off, 0.05) << "seed " << seed;
+        EXPECT_GE(p.x - 0.5, -1e-8) << "seed " << seed;  // the disk inside the grid's left border (x = 0)
+        EXPECT_GE(std::hypot(p.x - start.x, p.y - (start.y - 1.0)), 1.0 - 1e-8) << "seed " << seed;
+        if (p.x > start.x + 1e-6 && p.y > start.y + 1e-6)
+            ++kept;  // drawn away from both: the draw itself
+        if (off < 1e-6)
+            ++pulledBack;
+    }
+    EXPECT_GT(kept, 5);
+    EXPECT_GT(pulledBack, 20);  // about three draws in four point towards the border or the obstacle
+}
+
 TEST(OnlineWorld, AdvanceRobotRefusesAGapInTime)
 {
     World w(room(), with("none", 1));
