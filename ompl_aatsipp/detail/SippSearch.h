@@ -176,6 +176,8 @@ namespace ompl_aatsipp::detail
         bool moveClear(std::uint32_t cell, std::size_t move);
         bool lineOfSight(std::uint32_t a, std::uint32_t b);
         void generate(int fromId, Cell to);
+        /** The any-angle move from node `id` at cell `from` straight into the goal, when within kGoalShotReach and in sight. */
+        void shootAtGoal(int id, Cell from);
         void evaluate(const Candidate &c);
         void addSuccessor(std::uint32_t cell, std::uint32_t interval, double heading, double g, double depart, int parent,
                           bool lastInterval);
@@ -196,6 +198,7 @@ namespace ompl_aatsipp::detail
         static double moveHeading(Cell from, Cell to, Point2 a, Point2 b);
         static constexpr int kHeadingReach = 15;
         std::vector<std::int8_t> moveClear_;                 // per cell and move: -1 unknown, 0 blocked, 1 clear
+        static constexpr int kGoalShotReach = 2;  // cells each way from which the goal is tried directly (shootAtGoal)
         static constexpr int kSightReach = 3;  // shortcuts spanning at most this many cells each way: nearSight_
         static constexpr std::size_t kSightOffsets = kSightReach * (2 * kSightReach + 2);  // offsets to a higher cell index
         static_assert(2 * kSightOffsets <= 64, "two bits an offset in one word a cell");

@@ -294,10 +294,33 @@ namespace ompl_aatsipp::detail
                         generate(parent, to);
                 }
             }
+            if (options_.anyAngle)
+                shootAtGoal(top.id, p);
         }
         result.expansions = expansions;
         return fail(SearchOutcome::NoPath, "no path: the search space was exhausted after " + std::to_string(expansions) +
                                                " expansions");
+    }
+
+    void SippSearch::shootAtGoal(int id, Cell from)
+    {
+        // A shortcut reaches a cell only through a state at its neighbour. When every neighbour of
+        // the goal is taken for good (obstacles parked beside it) while a straight move into it
+        // from a little farther stays clear, no state leads there: the goal is reached from
+        // within kGoalShotReach cells directly, as a move of the any-angle search.
+        const Cell g = grid_.cellOf(goalCell_);
+        const int dc = g.col - from.col, dr = g.row - from.row;
+        if (std::max(std::abs(dc), std::abs(dr)) > kGoalShotReach || (dc == 0 && dr == 0))
+            return;
+        for (const auto &m : moves_)
+            if (m.first == dc && m.second == dr)
+                return;  // a neighbour move, generated already
+        if (lineOfSight(nodes_[id].cell, goalCell_))
+            generate(id, g);
+        // And from the parent, as the shortcuts to the neighbours are made.
+        const int parent = nodes_[id].parent;
+        if (parent >= 0 && nodes_[parent].cell != goalCell_ && lineOfSight(nodes_[parent].cell, goalCell_))
+            generate(parent, g);
     }
 
     void SippSearch::generate(int fromId, Cell to)

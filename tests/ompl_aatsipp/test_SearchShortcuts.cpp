@@ -827,3 +827,32 @@ TEST(SearchShortcuts, PlanArrivesWhenTheGoalBecomesFreeForGood)
         EXPECT_LT(r.expansions, 12u) << "any-angle " << anyAngle;
     }
 }
+
+TEST(SearchShortcuts, AnyAngleReachesAGoalWhoseNeighboursAreTakenForGood)
+{
+    // Two obstacles parked diagonally beside the goal (3, 3): each touches two of its four
+    // neighbours, so with a margin no state can rest or pass there, yet the diagonal moves into the
+    // goal from (2, 4) and (4, 2) keep 0.41 m from both. Grid moves cannot reach the goal; the
+    // any-angle search moves into it straight from a cell within two steps, or from that one's parent.
+    Scenario s = test::openRoom(7, 7, 0.5);
+    s.robot.start = {0, 6};
+    s.robot.goal = {3, 3};
+    const Point2 g = s.grid.center(s.robot.goal);
+    s.obstacles.push_back(test::obstacle("upper left", 0.5, {{0.0, g.x - 1.0, g.y + 1.0, 0.0}}));
+    s.obstacles.push_back(test::obstacle("lower right", 0.5, {{0.0, g.x + 1.0, g.y - 1.0, 0.0}}));
+    SafeIntervalTable table(s, 0.5, 1.0, 0.1);
+    for (const Cell n : {Cell{2, 3}, Cell{4, 3}, Cell{3, 2}, Cell{3, 4}})
+        ASSERT_TRUE(table.cellIntervals(n).empty()) << n.col << ", " << n.row;
+    ASSERT_FALSE(table.cellIntervals(s.robot.goal).empty());
+    SearchOptions o;
+    o.anyAngle = false;
+    EXPECT_EQ(plan(s, o, table).outcome, SearchOutcome::NoPath);
+    o.anyAngle = true;
+    const SearchResult r = plan(s, o, table);
+    ASSERT_EQ(r.outcome, SearchOutcome::Solved) << r.message;
+    const TimedPose &last = r.plan.waypoints.back(), &before = r.plan.waypoints[r.plan.waypoints.size() - 2];
+    EXPECT_DOUBLE_EQ(last.x, g.x);
+    EXPECT_DOUBLE_EQ(last.y, g.y);
+    // The last move comes straight from farther than a neighbour.
+    EXPECT_GT(std::abs(before.x - g.x) + std::abs(before.y - g.y), 1.5);
+}
