@@ -42,6 +42,12 @@ namespace ompl_aatsipp::online
         /// until they are beyond it, if that is within the prediction's horizon, and the plan from
         /// then keeps the inflation from them; false: plan at once with the waiver
         bool waitOutStartWaiver = true;
+        /// the margin ladder buys margin with arrival time up to this fraction of the remaining
+        /// duration (or arrivalSlack, the larger): a plan keeping a smaller margin is taken when the
+        /// larger one's plan arrives later than that beyond the reference (the plan in force) or
+        /// beyond the earliest plan of the ladder; >= 0, infinity: the largest margin always
+        double marginPrice = 0.03;
+        double arrivalSlack = 0.25;  ///< s, see marginPrice; >= 0
 
         /** @brief SearchTuning's defaults, relativeToleranceAfter 200. */
         static SearchTuning onlineTuning()
@@ -74,7 +80,9 @@ namespace ompl_aatsipp::online
      *
      * The planner sees the predicted trajectories as the scenario's obstacles and keeps the
      * prediction's largest margin plus the hysteresis plus the tracking margin from them (its
-     * inflation); when no plan keeps that, half of the margin, then the tracking margin alone. The plan is
+     * inflation); when no plan keeps that, or its plan arrives later than ReplannerOptions::marginPrice
+     * allows (the `reference` arrival given, usually the plan in force, or else the earliest plan of
+     * the ladder), half of the margin, then the tracking margin alone. The plan is
      * verified with verifyPlan() in the frame of its start (time shifted by the start time, the
      * predicted obstacles starting where they are predicted then); obstacles the prediction puts
      * on top of each other at that time (the true ones may collide among themselves) are checked
@@ -96,7 +104,8 @@ namespace ompl_aatsipp::online
          * ReplannerOptions::waitOutStartWaiver for obstacles already near the start; such a plan
          * begins with a wait, verified with contact only for them.
          */
-        PlanAttempt plan(const Prediction &prediction, Cell start, double heading, double t0) const;
+        PlanAttempt plan(const Prediction &prediction, Cell start, double heading, double t0,
+                         std::optional<double> reference = std::nullopt) const;
         /**
          * @brief A plan from a point p off the cell centres, the robot at rest there with `heading`
          * at time t0: a turn in place, a straight rest-to-rest move to one of the free cell
@@ -107,7 +116,8 @@ namespace ompl_aatsipp::online
          * status says why).
          * Latencies are the sums over the candidates.
          */
-        PlanAttempt planFrom(const Prediction &prediction, Point2 p, double heading, double t0) const;
+        PlanAttempt planFrom(const Prediction &prediction, Point2 p, double heading, double t0,
+                             std::optional<double> reference = std::nullopt) const;
 
     private:
         struct Session;
@@ -120,7 +130,8 @@ namespace ompl_aatsipp::online
         std::optional<std::string> verify(const Prediction &prediction, const Plan &plan, double t0, double inflate,
                                           bool offGridStart, const std::vector<std::size_t> &contactOnly = {}) const;
         /** One AAt-SIPP query from the centre of `start` at t0, with the margin ladder, verified. */
-        PlanAttempt search(const Prediction &prediction, Cell start, double heading, double t0) const;
+        PlanAttempt search(const Prediction &prediction, Cell start, double heading, double t0,
+                           std::optional<double> reference) const;
 
         std::shared_ptr<const Scenario> known_;
         ReplannerOptions options_;

@@ -207,8 +207,13 @@ namespace ompl_aatsipp::online
                                bool verifiedOnly = false) -> std::optional<Plan> {
             const double t0 = start.t;
             const std::optional<Cell> cell = grid.cellCenteredAt({start.x, start.y});
-            const PlanAttempt a = cell ? replanner.plan(prediction, *cell, start.yaw, t0)
-                                       : replanner.planFrom(prediction, {start.x, start.y}, start.yaw, t0);
+            // The plan in force, when there is one, is what a larger margin may cost arrival against.
+            std::optional<double> reference;
+            const Point2 goalPoint = known.goalPoint();
+            if (!needPlan && !active.empty() && std::hypot(active.back().x - goalPoint.x, active.back().y - goalPoint.y) < 1e-6)
+                reference = active.back().t;
+            const PlanAttempt a = cell ? replanner.plan(prediction, *cell, start.yaw, t0, reference)
+                                       : replanner.planFrom(prediction, {start.x, start.y}, start.yaw, t0, reference);
             ReplanRecord rec;
             rec.time = seen;
             rec.startTime = t0;

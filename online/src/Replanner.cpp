@@ -102,6 +102,12 @@ namespace ompl_aatsipp::online
             throw std::invalid_argument("ReplannerOptions.hysteresis must be finite and >= 0 m, got " + std::to_string(options.hysteresis));
         if (!(options.timeLimit > 0.0))
             throw std::invalid_argument("ReplannerOptions.timeLimit must be > 0 s (inf for none), got " + std::to_string(options.timeLimit));
+        if (!(options.marginPrice >= 0.0))
+            throw std::invalid_argument("ReplannerOptions.marginPrice must be >= 0 (inf: the largest margin always), got " +
+                                        std::to_string(options.marginPrice));
+        if (!(options.arrivalSlack >= 0.0 && std::isfinite(options.arrivalSlack)))
+            throw std::invalid_argument("ReplannerOptions.arrivalSlack must be finite and >= 0 s, got " +
+                                        std::to_string(options.arrivalSlack));
     }
 
     struct Replanner::Session
@@ -243,10 +249,11 @@ namespace ompl_aatsipp::online
         return std::nullopt;
     }
 
-    PlanAttempt Replanner::plan(const Prediction &prediction, Cell start, double heading, double t0) const
+    PlanAttempt Replanner::plan(const Prediction &prediction, Cell start, double heading, double t0,
+                                std::optional<double> reference) const
     {
         if (!options_.waitOutStartWaiver)
-            return search(prediction, start, heading, t0);
+            return search(prediction, start, heading, t0, reference);
         // Obstacles within the plan's inflation of the start would be waived (kept at contact only)
         // for the whole plan: first wait until they are beyond it, when that is within the horizon.
         const double inflate = options_.trackingMargin + prediction.maxMargin() + options_.hysteresis;
@@ -263,7 +270,7 @@ namespace ompl_aatsipp::online
         };
         const std::vector<std::size_t> near = within(t0);
         if (near.empty())
-            return search(prediction, start, heading, t0);
+            return search(prediction, start, heading, t0, reference);
         std::optional<double> clear;
         for (int k = 1; k <= static_cast<int>(std::ceil(prediction.horizon() / kStartWaitStep)) && !clear; ++k)
             if (within(t0 + k * kStartWaitStep).empty())
@@ -271,7 +278,7 @@ namespace ompl_aatsipp::online
         PlanAttempt later;
         if (clear)
         {
-            later = search(prediction, start, heading, *clear);
+            later = search(prediction, start, heading, *clear, reference);
             if (later.plan)
             {
                 later.plan->waypoints.insert(later.plan->waypoints.begin(), TimedPose{t0, p.x, p.y, heading});
@@ -292,14 +299,15 @@ namespace ompl_aatsipp::online
                 }
             }
         }
-        PlanAttempt now = search(prediction, start, heading, t0);
+        PlanAttempt now = search(prediction, start, heading, t0, reference);
         now.latency += later.latency;
         now.cpuLatency += later.cpuLatency;
         now.verifyTime += later.verifyTime;
         return now;
     }
 
-    PlanAttempt Replanner::search(const Prediction &prediction, Cell start, double heading, double t0) const
+    PlanAttempt Replanner::search(const Prediction &prediction, Cell start, double heading, double t0,
+                                  std::optional<double> reference) const
     {
         PlanAttempt out;
         out.inflate = options_.trackingMargin + prediction.maxMargin() + options_.hysteresis;
@@ -352,29 +360,70 @@ namespace ompl_aatsipp::online
         pdef->addStartState(st);
         // With the prediction's margin first; when no plan keeps it, with half of the margin beyond
         // the tracking margin, then the tracking margin alone (the prediction only to be missed).
+        // A larger margin is bought with arrival time only up to the margin price: a plan that
+        // arrives later than that beyond the reference (or, without one, beyond the earliest plan
+        // of the ladder) makes the next rung be tried too, and the largest margin whose plan arrives
+        // within the price of the earliest one is taken.
         // Each attempt has the whole time limit: a search that finds no plan explores everything
         // reachable, and a shorter limit would make the answer depend on the machine's load.
         const double full = out.inflate, track = options_.trackingMargin;
         const double ladder[] = {full, track + 0.5 * (full - track), track};
+        const auto slack = [&](double arrival) {
+            return std::max(options_.arrivalSlack, options_.marginPrice * std::max(0.0, arrival - t0));
+        };
+        struct Rung
+        {
+            double inflate;
+            Plan plan;
+            std::vector<std::size_t> waived;
+        };
+        std::vector<Rung> found;
         ob::PlannerStatus status;
+        bool exhausted = false;
+        double tried = full;
         for (std::size_t k = 0; k < 3; ++k)
         {
             const bool last = k == 2 || ladder[k] <= track;
-            out.inflate = ladder[k];
+            tried = ladder[k];
             planner.setInflate(ladder[k]);  // the table is rebuilt by solve()
             status = planner.solveWithin(options_.timeLimit);
-            if (status == ob::PlannerStatus::EXACT_SOLUTION || last ||
-                (!planner.searchExhausted() && status != ob::PlannerStatus::TIMEOUT))
+            exhausted = planner.searchExhausted();
+            if (status == ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                found.push_back({ladder[k], toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>()),
+                                 planner.getWaivedObstacles()});
+                const double arrival = found.back().plan.cost();
+                if (reference ? arrival <= *reference + slack(*reference) : !std::isfinite(options_.marginPrice))
+                    break;
+            }
+            else if (!exhausted || status == ob::PlannerStatus::TIMEOUT)
+                break;  // neither a plan nor a proof that there is none: no smaller margin is tried
+            if (last)
                 break;
             pdef->clearSolutionPaths();
         }
-        out.status = statusName(status, planner.searchExhausted());
         out.latency = seconds(begin);
         out.cpuLatency = threadSeconds() - cpuBegin;
-        if (status != ob::PlannerStatus::EXACT_SOLUTION)
+        if (found.empty())
+        {
+            out.inflate = tried;
+            out.status = statusName(status, exhausted);
             return out;
-        out.plan = toPlan(*pdef->getSolutionPath()->as<og::PathGeometric>());
-        out.waived = planner.getWaivedObstacles();
+        }
+        double earliest = found.front().plan.cost();
+        for (const Rung &r : found)
+            earliest = std::min(earliest, r.plan.cost());
+        const Rung *chosen = &found.back();
+        for (const Rung &r : found)  // in the order of decreasing margin
+            if (r.plan.cost() <= earliest + slack(earliest))
+            {
+                chosen = &r;
+                break;
+            }
+        out.status = statusName(ob::PlannerStatus::EXACT_SOLUTION, false);
+        out.inflate = chosen->inflate;
+        out.plan = chosen->plan;
+        out.waived = chosen->waived;
 
         const auto vbegin = std::chrono::steady_clock::now();
         const std::optional<std::string> bad = verify(prediction, *out.plan, t0, out.waived.empty() ? out.inflate : 0.0, false);
@@ -384,7 +433,8 @@ namespace ompl_aatsipp::online
         return out;
     }
 
-    PlanAttempt Replanner::planFrom(const Prediction &prediction, Point2 p, double heading, double t0) const
+    PlanAttempt Replanner::planFrom(const Prediction &prediction, Point2 p, double heading, double t0,
+                                    std::optional<double> reference) const
     {
         const Grid &grid = known_->grid;
         const RobotSpec &robot = known_->robot;
@@ -443,7 +493,7 @@ namespace ompl_aatsipp::online
             if (best.plan && (!options_.offGridEarliest || c.bound >= best.plan->cost()))
                 break;
             const double dir = c.dir, t1 = c.turnEnd;
-            PlanAttempt a = plan(prediction, c.cell, dir, c.arrival);
+            PlanAttempt a = plan(prediction, c.cell, dir, c.arrival, reference);
             latency += a.latency;
             cpu += a.cpuLatency;
             verifyTime += a.verifyTime;

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -111,7 +112,10 @@ TEST_F(ReplannerTest, AnObstacleWithinTheInflationOfTheStartIsWaitedOutNotWaived
     vo.acceleration = kA;
     vo.inflate = inflate;
 
-    const PlanAttempt a = Replanner(known, options()).plan(prediction, known->robot.start, 0.0, 0.0);
+    // The largest margin at any price: the wait is what keeps it.
+    ReplannerOptions keep = options();
+    keep.marginPrice = std::numeric_limits<double>::infinity();
+    const PlanAttempt a = Replanner(known, keep).plan(prediction, known->robot.start, 0.0, 0.0);
     ASSERT_TRUE(a.plan) << a.status;
     EXPECT_TRUE(a.verified) << a.verification;
     EXPECT_NEAR(a.inflate, inflate, 1e-12);
@@ -129,10 +133,55 @@ TEST_F(ReplannerTest, AnObstacleWithinTheInflationOfTheStartIsWaitedOutNotWaived
     EXPECT_TRUE(after.valid) << (after.violations.empty() ? "" : after.violations.front());
 
     // Planned at once, the plan keeps only contact with it.
-    ReplannerOptions atOnce = options();
+    ReplannerOptions atOnce = keep;
     atOnce.waitOutStartWaiver = false;
     const PlanAttempt b = Replanner(known, atOnce).plan(prediction, known->robot.start, 0.0, 0.0);
     ASSERT_TRUE(b.plan) << b.status;
     ASSERT_EQ(b.waived.size(), 1u);
     EXPECT_FALSE(verifyPlan(predictionFrom(*known, prediction, {0}, 0.0), *b.plan, vo).valid);
+}
+
+TEST_F(ReplannerTest, TheMarginLadderBuysMarginWithArrivalTimeOnlyUpToItsPrice)
+{
+    // The crosser goes down the robot's way; a plan that keeps 0.4 m from it waits longer.
+    const auto known = std::make_shared<const Scenario>(test::crossingRoom());
+    const Prediction prediction(0.0, known->obstacles, {}, 0.4, 0.0, 2.0);
+    const double full = 1e-3 + 0.4;
+
+    ReplannerOptions largest = options();
+    largest.marginPrice = std::numeric_limits<double>::infinity();
+    const PlanAttempt a = Replanner(known, largest).plan(prediction, known->robot.start, 0.0, 0.0);
+    ASSERT_TRUE(a.plan) << a.status;
+    EXPECT_NEAR(a.inflate, full, 1e-12);
+
+    // Without a price, the earliest plan of the ladder, with the largest margin among the equally early.
+    ReplannerOptions free = options();
+    free.marginPrice = 0.0;
+    free.arrivalSlack = 0.0;
+    const PlanAttempt b = Replanner(known, free).plan(prediction, known->robot.start, 0.0, 0.0);
+    ASSERT_TRUE(b.plan) << b.status;
+    EXPECT_TRUE(b.verified) << b.verification;
+    EXPECT_LT(b.inflate, full);
+    EXPECT_LT(b.plan->cost(), a.plan->cost() - 0.05);
+
+    // Against a plan in force that arrives later anyway, the largest margin is taken at once.
+    const PlanAttempt c = Replanner(known, free).plan(prediction, known->robot.start, 0.0, 0.0, a.plan->cost());
+    ASSERT_TRUE(c.plan) << c.status;
+    EXPECT_NEAR(c.inflate, full, 1e-12);
+    EXPECT_DOUBLE_EQ(c.plan->cost(), a.plan->cost());
+
+    // A price just above what the largest margin costs here: it is kept.
+    ReplannerOptions priced = options();
+    priced.arrivalSlack = 0.0;
+    priced.marginPrice = (a.plan->cost() - b.plan->cost()) / b.plan->cost() + 1e-6;
+    const PlanAttempt d = Replanner(known, priced).plan(prediction, known->robot.start, 0.0, 0.0);
+    ASSERT_TRUE(d.plan) << d.status;
+    EXPECT_NEAR(d.inflate, full, 1e-12);
+
+    ReplannerOptions bad = options();
+    bad.marginPrice = -1.0;
+    EXPECT_THROW(Replanner(known, bad), std::invalid_argument);
+    bad = options();
+    bad.arrivalSlack = std::nan("");
+    EXPECT_THROW(Replanner(known, bad), std::invalid_argument);
 }
