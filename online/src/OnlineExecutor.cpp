@@ -349,30 +349,39 @@ namespace ompl_aatsipp::online
                     const std::optional<TimedPose> stop = brakingStop(a, b, ts, grid, timing);
                     const bool inAction = c->time <= b.t + kTimeSlack;
                     const TimedPose end = stop ? *stop : b;
-                    if (!stop && inAction && options_.brakeOffGrid && !(offGridFailed && std::abs(*offGridFailed - b.t) < kTimeSlack))
-                    {
-                        // No cell centre to stop at: brake to rest on the line, and go on from there
-                        // through a nearby centre when such a plan verifies (also after a replan from
-                        // the action's end: braking shortens the action). One failed try per action.
-                        if (const std::optional<TimedPose> off = offGridStop(a, b, ts, timing, options_.monitorStep * timing.moveSpeed))
+                    // No cell centre to stop at: brake to rest on the line, and go on from there
+                    // through a nearby centre when such a plan verifies (also after a replan from
+                    // the action's end: braking shortens the action). One failed try per action.
+                    const auto brakeOffTheGrid = [&]() -> bool {
+                        if (stop || !options_.brakeOffGrid || (offGridFailed && std::abs(*offGridFailed - b.t) < kTimeSlack))
+                            return false;
+                        const std::optional<TimedPose> off = offGridStop(a, b, ts, timing, options_.monitorStep * timing.moveSpeed);
+                        if (!off)
+                            return false;
+                        const std::optional<Plan> p = callPlanner(ReplanReason::BrakingOffGrid, ts, c->time, *off, true);
+                        if (!p)
                         {
-                            const std::optional<Plan> p = callPlanner(ReplanReason::BrakingOffGrid, ts, c->time, *off, true);
-                            if (p)
-                            {
-                                lastStart = off->t;
-                                active = {a};
-                                active.insert(active.end(), p->waypoints.begin(), p->waypoints.end());
-                                b = *off;
-                                continue;
-                            }
                             offGridFailed = b.t;
+                            return false;
                         }
-                    }
+                        lastStart = off->t;
+                        active = {a};
+                        active.insert(active.end(), p->waypoints.begin(), p->waypoints.end());
+                        b = *off;
+                        needPlan = false;
+                        return true;
+                    };
+                    if (inAction && brakeOffTheGrid())
+                        continue;
                     if (!stop && inAction && lastStart && std::abs(*lastStart - b.t) < kTimeSlack)
                         continue;  // already replanned from this action's end, which cannot be changed
                     const ReplanReason why = stop ? ReplanReason::BrakingStop
                                                   : inAction ? ReplanReason::ActionUnsafe : ReplanReason::ConflictAhead;
                     const std::optional<Plan> p = callPlanner(why, ts, c->time, end);
+                    // With no plan from the action's end, the robot brakes on its line instead of
+                    // running on into the conflict ahead.
+                    if (!p && !inAction && brakeOffTheGrid())
+                        continue;
                     lastStart = end.t;
                     active.resize(1);
                     active.push_back(end);

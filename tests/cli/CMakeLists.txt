@@ -214,6 +214,15 @@ if(TARGET aatsipp)
     "plan: +none.*arrival: +arrived at 15[0-9.]+ s.*depth 1.0000 m: unavoidable.*wrote [^\n]*animation.html"
     run ${plans}/run_over_in_a_dead_end.scenario.json --online --disturbance delay:1 --output ${out}/dead_end)
 
+  # Task 13 of the paper's set (aatsipp generate --map data/warehouse-70x46.xml --obstacles 128,
+  # seed 1) under speed:0.2, seed 14: at 2.1 s no plan starts from the end of the robot's long
+  # any-angle move (a conflict beyond it), so the robot brakes on its line and goes on from there
+  # collision-free; carried to the move's end, it is run over where it stands.
+  aatsipp_exit_test(cli_run_online_brakes_off_the_grid_when_no_plan_starts_at_the_moves_end 0
+    "conflict_ahead at 2.1 s, braking_off_grid at 2.1 s.*collisions: +0 with the true motion.*success: +yes"
+    run ${plans}/no_plan_from_the_moves_end.scenario.json --online --disturbance speed:0.2 --seed 14 --a-max 8
+    --output ${out}/no_plan_from_the_moves_end)
+
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
   add_test(NAME cli_exit_codes_plan_the_demo COMMAND aatsipp plan ${demo} -o ${out}/demo.plan.json)
