@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <stdexcept>
 
 #include <ompl/base/ScopedState.h>
@@ -395,6 +396,9 @@ namespace ompl_aatsipp::online
                 const double arrival = found.back().plan.cost();
                 if (reference ? arrival <= *reference + slack(*reference) : !std::isfinite(options_.marginPrice))
                     break;
+                if (k + 1 < 3 && ladder[k + 1] < track + prediction.margin(0.0) - 1e-12)
+                    break;  // the next rung is below the floor (see below): a plan above it is taken
+
             }
             else if (!exhausted || status == ob::PlannerStatus::TIMEOUT)
                 break;  // neither a plan nor a proof that there is none: no smaller margin is tried
@@ -410,12 +414,18 @@ namespace ompl_aatsipp::online
             out.status = statusName(status, exhausted);
             return out;
         }
-        double earliest = found.front().plan.cost();
+        // The price buys arrival only down to the prediction's margin at the present (its position
+        // tolerance) plus the tracking margin: below it a plan has no margin for what is already
+        // known to be uncertain, and is taken only when no plan keeps it.
+        const double floor = track + prediction.margin(0.0) - 1e-12;
+        const auto eligible = [&](const Rung &r) { return r.inflate >= floor || found.front().inflate < floor; };
+        double earliest = std::numeric_limits<double>::infinity();
         for (const Rung &r : found)
-            earliest = std::min(earliest, r.plan.cost());
-        const Rung *chosen = &found.back();
+            if (eligible(r))
+                earliest = std::min(earliest, r.plan.cost());
+        const Rung *chosen = &found.front();
         for (const Rung &r : found)  // in the order of decreasing margin
-            if (r.plan.cost() <= earliest + slack(earliest))
+            if (eligible(r) && r.plan.cost() <= earliest + slack(earliest))
             {
                 chosen = &r;
                 break;

@@ -143,10 +143,11 @@ TEST_F(ReplannerTest, AnObstacleWithinTheInflationOfTheStartIsWaitedOutNotWaived
 
 TEST_F(ReplannerTest, TheMarginLadderBuysMarginWithArrivalTimeOnlyUpToItsPrice)
 {
-    // The crosser goes down the robot's way; a plan that keeps 0.4 m from it waits longer.
+    // The crosser goes down the robot's way; a plan that keeps 0.4 m from it waits longer. The
+    // prediction's margin is 0.1 m now, growing to 0.4 m at its horizon.
     const auto known = std::make_shared<const Scenario>(test::crossingRoom());
-    const Prediction prediction(0.0, known->obstacles, {}, 0.4, 0.0, 2.0);
-    const double full = 1e-3 + 0.4;
+    const Prediction prediction(0.0, known->obstacles, {}, 0.1, 0.15, 2.0);
+    const double full = 1e-3 + 0.4, floor = 1e-3 + 0.1;
 
     ReplannerOptions largest = options();
     largest.marginPrice = std::numeric_limits<double>::infinity();
@@ -154,7 +155,8 @@ TEST_F(ReplannerTest, TheMarginLadderBuysMarginWithArrivalTimeOnlyUpToItsPrice)
     ASSERT_TRUE(a.plan) << a.status;
     EXPECT_NEAR(a.inflate, full, 1e-12);
 
-    // Without a price, the earliest plan of the ladder, with the largest margin among the equally early.
+    // Without a price, the earliest plan of the ladder that keeps the prediction's margin of the
+    // present (with the largest margin among the equally early).
     ReplannerOptions free = options();
     free.marginPrice = 0.0;
     free.arrivalSlack = 0.0;
@@ -162,6 +164,7 @@ TEST_F(ReplannerTest, TheMarginLadderBuysMarginWithArrivalTimeOnlyUpToItsPrice)
     ASSERT_TRUE(b.plan) << b.status;
     EXPECT_TRUE(b.verified) << b.verification;
     EXPECT_LT(b.inflate, full);
+    EXPECT_GE(b.inflate, floor - 1e-12);  // never below the margin of the present, while a plan keeps it
     EXPECT_LT(b.plan->cost(), a.plan->cost() - 0.05);
 
     // Against a plan in force that arrives later anyway, the largest margin is taken at once.
