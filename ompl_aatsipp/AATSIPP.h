@@ -240,6 +240,7 @@ namespace ompl_aatsipp
         unsigned long long evaluatedMoves_ = 0;
         bool exhausted_ = false;
         std::vector<std::size_t> waived_;
+        std::vector<std::size_t> waivedAtStart_;  // of waived_, those near the start (waived on their whole way)
         ompl::base::SpaceInformationPtr planSi_;
         struct PlanModel;
         std::unique_ptr<PlanModel> planModel_;  // what planSi_ was built for

@@ -73,9 +73,12 @@ namespace ompl_aatsipp
         /**
          * @brief Checks the given obstacles (indices into the scenario's list, in order of
          * addition) without the inflation margin, e.g. those already closer than the inflated
-         * distance at the start, which no plan could keep away; an empty list restores all.
+         * distance at the start, which no plan could keep away; those of `finalRestOnly` only where
+         * they rest after their last waypoint (e.g. parked beside the goal: the robot may come to
+         * rest touching them there, but keeps the margin from them while they move); empty lists
+         * restore all.
          */
-        void waiveInflation(const std::vector<std::size_t> &obstacles);
+        void waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly = {});
         /** @brief Where the inflation applies (default WaitsAndMoves); a change clears the cells' intervals. */
         void setInflationScope(InflationScope scope);
         InflationScope inflationScope() const;

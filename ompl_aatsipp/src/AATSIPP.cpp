@@ -238,6 +238,7 @@ namespace ompl_aatsipp
         if (!table_ || tableStale_ || tableInflate_ != inflate)
         {
             waived_.clear();
+            waivedAtStart_.clear();
             const RobotSpec &robot = scenario_->robot;
             table_ = std::make_unique<SafeIntervalTable>(*scenario_, robot.radius,
                                                          MotionTiming{robot.moveSpeed, robot.rotationSpeed, acceleration_}, inflate);
@@ -352,7 +353,10 @@ namespace ompl_aatsipp
 
         ensureTable();
         const double inflate = tableInflate_;
-        std::vector<std::size_t> waived;
+        // Obstacles within the inflation of the start now are checked at contact on their whole
+        // way; those that end within it of the goal only where they rest there for ever (the robot
+        // keeps the inflation from them while they move).
+        std::vector<std::size_t> waived, atStart, atGoal;
         if (inflate > 0.0 && waiveAtEnds_)
         {
             const Point2 sp = grid.center(*startCell), gp = grid.center(*goalCell);
@@ -361,14 +365,21 @@ namespace ompl_aatsipp
                 const DynamicObstacle &o = obstacle(i);
                 const double R = scenario_->robot.radius + o.radius + inflate;
                 const TimedPose now = o.at(s->getTime()), last = o.at(o.endTime());
-                if (std::hypot(now.x - sp.x, now.y - sp.y) < R || std::hypot(last.x - gp.x, last.y - gp.y) < R)
+                const bool nearStart = std::hypot(now.x - sp.x, now.y - sp.y) < R;
+                const bool nearGoal = std::hypot(last.x - gp.x, last.y - gp.y) < R;
+                if (nearStart || nearGoal)
                     waived.push_back(i);
+                if (nearStart)
+                    atStart.push_back(i);
+                else if (nearGoal)
+                    atGoal.push_back(i);
             }
         }
-        if (waived != waived_)
+        if (waived != waived_ || atStart != waivedAtStart_)
         {
-            table_->waiveInflation(waived);
+            table_->waiveInflation(atStart, atGoal);
             waived_ = std::move(waived);
+            waivedAtStart_ = std::move(atStart);
         }
         ensureSearch();
         searchHasData_ = true;

@@ -318,11 +318,16 @@ namespace ompl_aatsipp::detail
         if (i >= obstacleCount_)
             throw std::out_of_range("ObstacleIndex::replaceObstacle: obstacle " + std::to_string(i) + " of " +
                                     std::to_string(obstacleCount_));
-        bool waived = false;
+        // Its waiver: on every section, on its final rest only (waiveInflation), or none.
+        bool restWaived = false, otherInflated = false;
         for (ObstacleSection &s : sections_)
             if (s.obstacle == i && s.Rplain > 0.0)
             {
-                waived = s.R == s.Rplain && inflate_ > 0.0;
+                const bool plain = s.R == s.Rplain && inflate_ > 0.0;
+                if (s.v.x == 0.0 && s.v.y == 0.0 && !std::isfinite(s.t1))
+                    restWaived = plain;
+                else
+                    otherInflated = otherInflated || !plain;
                 forEachBucketOf(s, [&](std::size_t idx) { cells.push_back(idx); });
                 s.R = s.Rplain = 0.0;  // retired
             }
@@ -330,7 +335,8 @@ namespace ompl_aatsipp::detail
         const std::uint32_t count = obstacleCount_;
         obstacleCount_ = static_cast<std::uint32_t>(i);
         forEachSectionOf(o, [&](ObstacleSection s, Point2) {
-            if (waived)
+            const bool finalRest = s.v.x == 0.0 && s.v.y == 0.0 && !std::isfinite(s.t1);
+            if (restWaived && (finalRest || !otherInflated))
                 s.R = s.Rplain;
             addSection(s, cells);
         });
@@ -341,15 +347,22 @@ namespace ompl_aatsipp::detail
                                   restingForever_.end());
     }
 
-    void ObstacleIndex::waiveInflation(const std::vector<std::size_t> &obstacles)
+    void ObstacleIndex::waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly)
     {
-        std::vector<std::uint8_t> waived(obstacleCount_, 0);
+        std::vector<std::uint8_t> waived(obstacleCount_, 0);  // 1: every section, 2: the rest after the last waypoint
+        for (std::size_t i : finalRestOnly)
+            if (i < waived.size())
+                waived[i] = 2;
         for (std::size_t i : obstacles)
             if (i < waived.size())
                 waived[i] = 1;
         for (ObstacleSection &s : sections_)
             if (s.Rplain > 0.0)  // retired sections stay out of reach
-                s.R = waived[s.obstacle] ? s.Rplain : s.Rplain + inflate_;
+            {
+                const bool finalRest = s.v.x == 0.0 && s.v.y == 0.0 && !std::isfinite(s.t1);
+                const bool plain = waived[s.obstacle] == 1 || (waived[s.obstacle] == 2 && finalRest);
+                s.R = plain ? s.Rplain : s.Rplain + inflate_;
+            }
     }
 
     BucketEntry ObstacleIndex::cellEntry(const BucketEntry &whole, std::size_t idx) const

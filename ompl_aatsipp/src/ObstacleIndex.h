@@ -108,8 +108,11 @@ namespace ompl_aatsipp::detail
          * or grew. Throws std::out_of_range for i >= numObstacles().
          */
         void replaceObstacle(std::size_t i, const DynamicObstacle &obstacle, std::vector<std::size_t> &cells);
-        /** Checks the given obstacles without the inflation margin; an empty list restores all. */
-        void waiveInflation(const std::vector<std::size_t> &obstacles);
+        /**
+         * Checks the given obstacles without the inflation margin, and those of `finalRestOnly`
+         * without it only where they rest after their last waypoint; empty lists restore all.
+         */
+        void waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly = {});
 
         /** Unsafe times (open intervals, sorted, disjoint) of a robot resting at point p. */
         std::vector<Interval> unsafeAtRest(Point2 p) const;

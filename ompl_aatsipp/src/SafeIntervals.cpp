@@ -103,10 +103,10 @@ namespace ompl_aatsipp
         impl_->added(before);
     }
 
-    void SafeIntervalTable::waiveInflation(const std::vector<std::size_t> &obstacles)
+    void SafeIntervalTable::waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly)
     {
         Impl &m = *impl_;
-        m.index.waiveInflation(obstacles);
+        m.index.waiveInflation(obstacles, finalRestOnly);
         std::fill(m.cellCached.begin(), m.cellCached.end(), 0);
         m.moves.clear();
         for (auto &c : m.cellLists)

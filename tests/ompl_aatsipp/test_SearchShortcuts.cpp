@@ -856,3 +856,29 @@ TEST(SearchShortcuts, AnyAngleReachesAGoalWhoseNeighboursAreTakenForGood)
     // The last move comes straight from farther than a neighbour.
     EXPECT_GT(std::abs(before.x - g.x) + std::abs(before.y - g.y), 1.5);
 }
+
+TEST(SearchShortcuts, AnObstacleWaivedAtTheGoalKeepsItsInflationWhileItMoves)
+{
+    // An obstacle drives along row 2 (y = 2.5) and parks at (6.5, 2.5), touching the goal cell's
+    // robot below it: at rest there it is checked at contact, on its way with the inflation.
+    Scenario s = test::openRoom(9, 4, 0.5);
+    s.robot.start = {0, 2};
+    s.robot.goal = {6, 2};
+    const Point2 g = s.grid.center(s.robot.goal);
+    s.obstacles.push_back(test::obstacle("parker", 0.5, {{0.0, 0.5, g.y + 1.0, 0.0}, {6.0, 6.5, g.y + 1.0, 0.0}}));
+    const Cell below{3, 2};  // the obstacle passes right above it at t = 3 s, 1.0 m away
+    SafeIntervalTable table(s, 0.5, 1.0, 0.1);
+    ASSERT_GT(table.cellIntervals(below).size(), 1u) << "inflated, the pass is unsafe";
+
+    table.waiveInflation({}, {0});
+    const std::vector<Interval> &passed = table.cellIntervals(below);
+    ASSERT_EQ(passed.size(), 2u);
+    EXPECT_NEAR(passed[0].end, 3.0 - std::sqrt(1.1 * 1.1 - 1.0), 1e-6);
+    const std::vector<Interval> &goal = table.cellIntervals(s.robot.goal);
+    ASSERT_FALSE(goal.empty());
+    EXPECT_FALSE(std::isfinite(goal.back().end));
+    EXPECT_NEAR(goal.back().begin, 6.0, 1e-6) << "free for good once it rests, touching";
+
+    table.waiveInflation({0});
+    EXPECT_EQ(table.cellIntervals(below).size(), 1u) << "at contact on its whole way: a touch only";
+}
