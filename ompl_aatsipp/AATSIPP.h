@@ -147,8 +147,9 @@ namespace ompl_aatsipp
         double getAcceleration() const { return acceleration_; }
         /**
          * @brief Waive the inflation for obstacles already within the inflated distance of the
-         * start at the start time or parked within it of the goal: no plan can keep that margin,
-         * so without the waiver such queries have no solution.
+         * start at the start time (on their whole way) or parked within it of the goal (only where
+         * they rest after their last waypoint: the plan keeps the inflation from them while they
+         * move): no plan can keep that margin, so without the waiver such queries have no solution.
          */
         void setWaiveInflationAtEnds(bool on) { waiveAtEnds_ = on; }
         bool getWaiveInflationAtEnds() const { return waiveAtEnds_; }
@@ -197,7 +198,7 @@ namespace ompl_aatsipp
         /** @brief Successor moves of the last solve() checked against the dynamic obstacles (the rest were never reached). */
         unsigned long long getEvaluatedMoves() const { return evaluatedMoves_; }
         bool searchExhausted() const { return exhausted_; }
-        /** @brief Obstacles the last solve() checked without inflation (see setWaiveInflationAtEnds). */
+        /** @brief Obstacles the last solve() checked without inflation, wholly or at their final rest (see setWaiveInflationAtEnds). */
         const std::vector<std::size_t> &getWaivedObstacles() const { return waived_; }
         /** @brief Arrival time of the last solution, s (+inf without one). */
         double getSolutionCost() const { return solutionCost_; }
