@@ -36,6 +36,9 @@ namespace ompl_aatsipp::detail
         std::uint32_t obstacle;
     };
 
+    /** The rest after an obstacle's last waypoint: at rest, for ever. */
+    inline bool restsForEver(const ObstacleSection &s) { return s.v.x == 0.0 && s.v.y == 0.0 && !std::isfinite(s.t1); }
+
     inline Point2 sectionEnd(const ObstacleSection &s)
     {
         return s.v.x == 0.0 && s.v.y == 0.0 ? s.a : add(s.a, scale(s.v, s.t1 - s.t0));

@@ -324,7 +324,7 @@ namespace ompl_aatsipp::detail
             if (s.obstacle == i && s.Rplain > 0.0)
             {
                 const bool plain = s.R == s.Rplain && inflate_ > 0.0;
-                if (s.v.x == 0.0 && s.v.y == 0.0 && !std::isfinite(s.t1))
+                if (restsForEver(s))
                     restWaived = plain;
                 else
                     otherInflated = otherInflated || !plain;
@@ -335,8 +335,7 @@ namespace ompl_aatsipp::detail
         const std::uint32_t count = obstacleCount_;
         obstacleCount_ = static_cast<std::uint32_t>(i);
         forEachSectionOf(o, [&](ObstacleSection s, Point2) {
-            const bool finalRest = s.v.x == 0.0 && s.v.y == 0.0 && !std::isfinite(s.t1);
-            if (restWaived && (finalRest || !otherInflated))
+            if (restWaived && (restsForEver(s) || !otherInflated))
                 s.R = s.Rplain;
             addSection(s, cells);
         });
@@ -359,8 +358,7 @@ namespace ompl_aatsipp::detail
         for (ObstacleSection &s : sections_)
             if (s.Rplain > 0.0)  // retired sections stay out of reach
             {
-                const bool finalRest = s.v.x == 0.0 && s.v.y == 0.0 && !std::isfinite(s.t1);
-                const bool plain = waived[s.obstacle] == 1 || (waived[s.obstacle] == 2 && finalRest);
+                const bool plain = waived[s.obstacle] == 1 || (waived[s.obstacle] == 2 && restsForEver(s));
                 s.R = plain ? s.Rplain : s.Rplain + inflate_;
             }
     }

@@ -281,7 +281,7 @@ namespace ompl_aatsipp::detail
         /** Appends a section (bulk or not): the one place sections_ grows. */
         void pushSection(const ObstacleSection &s)
         {
-            if (!std::isfinite(s.t1) && s.v.x == 0.0 && s.v.y == 0.0)
+            if (restsForEver(s))
                 restingForever_.push_back(static_cast<std::uint32_t>(sections_.size()));
             sections_.push_back(s);
         }

@@ -202,6 +202,7 @@ namespace ompl_aatsipp::online
         std::optional<double> offGridFailed;  // end time of the action an off-grid stop was last refused for
         const MotionTiming timing{known.robot.moveSpeed, known.robot.rotationSpeed, options_.tracker.aMax};
         std::string conflictObstacle;
+        const Point2 goal = known.goalPoint();
         // From a cell centre with AATSIPP, from a point off the grid through a nearby centre.
         auto callPlanner = [&](ReplanReason reason, double seen, double conflictTime, const TimedPose &start,
                                bool verifiedOnly = false) -> std::optional<Plan> {
@@ -209,8 +210,7 @@ namespace ompl_aatsipp::online
             const std::optional<Cell> cell = grid.cellCenteredAt({start.x, start.y});
             // The plan in force, when there is one, is what a larger margin may cost arrival against.
             std::optional<double> reference;
-            const Point2 goalPoint = known.goalPoint();
-            if (!needPlan && !active.empty() && std::hypot(active.back().x - goalPoint.x, active.back().y - goalPoint.y) < 1e-6)
+            if (!needPlan && !active.empty() && std::hypot(active.back().x - goal.x, active.back().y - goal.y) < 1e-6)
                 reference = active.back().t;
             const PlanAttempt a = cell ? replanner.plan(prediction, *cell, start.yaw, t0, reference)
                                        : replanner.planFrom(prediction, {start.x, start.y}, start.yaw, t0, reference);
@@ -262,7 +262,6 @@ namespace ompl_aatsipp::online
                 active.insert(active.begin(), TimedPose{0.0, p0.x(), p0.y(), known.robot.startHeading});
         }
         result.executed.waypoints.push_back(active.front());
-        const Point2 goal = known.goalPoint();
         control::ExecutionReport &report = result.execution;
         report.limits.vMax = options_.tracker.vMax;
         report.limits.aMax = options_.tracker.aMax;

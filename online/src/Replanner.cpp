@@ -369,6 +369,10 @@ namespace ompl_aatsipp::online
         // reachable, and a shorter limit would make the answer depend on the machine's load.
         const double full = out.inflate, track = options_.trackingMargin;
         const double ladder[] = {full, track + 0.5 * (full - track), track};
+        // The price buys arrival only down to the prediction's margin at the present (its position
+        // tolerance) plus the tracking margin: below it a plan has no margin for what is already
+        // known to be uncertain, and is taken only when no plan keeps it.
+        const double floor = track + prediction.margin(0.0) - 1e-12;
         const auto slack = [&](double arrival) {
             return std::max(options_.arrivalSlack, options_.marginPrice * std::max(0.0, arrival - t0));
         };
@@ -396,9 +400,8 @@ namespace ompl_aatsipp::online
                 const double arrival = found.back().plan.cost();
                 if (reference ? arrival <= *reference + slack(*reference) : !std::isfinite(options_.marginPrice))
                     break;
-                if (k + 1 < 3 && ladder[k + 1] < track + prediction.margin(0.0) - 1e-12)
-                    break;  // the next rung is below the floor (see below): a plan above it is taken
-
+                if (k + 1 < 3 && ladder[k + 1] < floor)
+                    break;  // the next rung is below the floor: a plan above it is taken
             }
             else if (!exhausted || status == ob::PlannerStatus::TIMEOUT)
                 break;  // neither a plan nor a proof that there is none: no smaller margin is tried
@@ -414,10 +417,6 @@ namespace ompl_aatsipp::online
             out.status = statusName(status, exhausted);
             return out;
         }
-        // The price buys arrival only down to the prediction's margin at the present (its position
-        // tolerance) plus the tracking margin: below it a plan has no margin for what is already
-        // known to be uncertain, and is taken only when no plan keeps it.
-        const double floor = track + prediction.margin(0.0) - 1e-12;
         const auto eligible = [&](const Rung &r) { return r.inflate >= floor || found.front().inflate < floor; };
         double earliest = std::numeric_limits<double>::infinity();
         for (const Rung &r : found)
