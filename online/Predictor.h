@@ -21,8 +21,8 @@ namespace ompl_aatsipp::online
         double rateUncertainty = 0.05;
         double horizon = 2.0;       ///< s: the margin grows up to this lookahead and is held there; finite, > 0
         double holdTime = 0.5;      ///< s an obstacle seen waiting behind its schedule is predicted to keep waiting; finite, >= 0
-        double fitWindow = 4.0;     ///< s of readings on the move the rate is fitted over; finite, > 0
-        double minFitSpan = 1.0;    ///< s: readings spanning less give no rate (only the progress); finite, > 0
+        double fitWindow = 4.0;     ///< s of readings on the move the progress is fitted over; finite, > 0
+        double minFitSpan = 1.0;    ///< s: fixes spanning less give no rate (only the progress); finite, > 0
         /// a fitted rate within this of 1 is taken as 1: an obstacle that lags its schedule and
         /// catches up (a tracked robot) keeps its schedule's rate; finite, >= 0
         double rateDeadband = 0.05;
@@ -42,10 +42,11 @@ namespace ompl_aatsipp::online
      * goes back along it, and its progress along it (in seconds of its known schedule) is an
      * affine function of time (a start delay and a rate), up to rateUncertainty per second.
      * Each reading is placed on the path near the current belief (the times of the known schedule
-     * at which the path passes within positionTolerance). A reading on the move is a fix; the
-     * belief's progress and rate are refitted (least squares over the fixes of the last fitWindow
-     * seconds, a rate within rateDeadband of 1 taken as 1) when a reading departs from the belief
-     * by more than positionTolerance. A reading
+     * at which the path passes within positionTolerance). A reading on the move is a fix; when a
+     * reading departs from the belief by more than positionTolerance, the rate is refitted by least
+     * squares over every fix since the belief was last lost (rests included: a start delay or a
+     * scaled schedule keeps one affine timing across them; a rate within rateDeadband of 1 taken as
+     * 1), and the progress over the fixes of the last fitWindow seconds since the last rest. A reading
      * at rest behind the schedule holds the obstacle there for holdTime more seconds; ahead of
      * it, moves the belief on.
      */
@@ -75,9 +76,16 @@ namespace ompl_aatsipp::online
         Prediction predict(double now) const;
 
     private:
+        /** Fixes (t, progress) on the move: every one since the belief was last lost, as sums for the rate, and the recent ones. */
         struct Track
         {
-            std::vector<std::pair<double, double>> fixes;  // (t, progress) on the move
+            std::vector<std::pair<double, double>> recent;  // within the fit window of the newest
+            double first = 0.0, last = 0.0;                 // times of the first and newest fixes
+            double n = 0.0, st = 0.0, sp = 0.0, stt = 0.0, stp = 0.0;  // sums over t - first and p
+
+            void add(double t, double p, double window);
+            double span() const { return n >= 2.0 ? last - first : 0.0; }
+            double slope() const;  // least squares, over every fix; span() > 0
         };
         void take(const Observation &o);
 

@@ -347,7 +347,7 @@ namespace ompl_aatsipp::online
                     // brake for: the shorter rest-to-rest move follows the same reference until then.
                     const std::optional<TimedPose> stop = brakingStop(a, b, ts, grid, timing);
                     const bool inAction = c->time <= b.t + kTimeSlack;
-                    const TimedPose end = stop ? *stop : b;
+                    TimedPose end = stop ? *stop : b;
                     // No cell centre to stop at: brake to rest on the line, and go on from there
                     // through a nearby centre when such a plan verifies (also after a replan from
                     // the action's end: braking shortens the action). One failed try per action.
@@ -374,9 +374,16 @@ namespace ompl_aatsipp::online
                         continue;
                     if (!stop && inAction && lastStart && std::abs(*lastStart - b.t) < kTimeSlack)
                         continue;  // already replanned from this action's end, which cannot be changed
-                    const ReplanReason why = stop ? ReplanReason::BrakingStop
-                                                  : inAction ? ReplanReason::ActionUnsafe : ReplanReason::ConflictAhead;
-                    const std::optional<Plan> p = callPlanner(why, ts, c->time, end);
+                    // A conflict beyond this action: the plan in force keeps the margin up to the
+                    // action's end, so a plan from there is tried first; braking at a cell centre
+                    // adds a stop, and the centre may lie in another obstacle's way.
+                    std::optional<Plan> p;
+                    if (!stop || !inAction)
+                        p = callPlanner(inAction ? ReplanReason::ActionUnsafe : ReplanReason::ConflictAhead, ts, c->time, b);
+                    if (!p && stop)
+                        p = callPlanner(ReplanReason::BrakingStop, ts, c->time, *stop);
+                    else
+                        end = b;
                     // With no plan from the action's end, the robot brakes on its line instead of
                     // running on into the conflict ahead.
                     if (!p && !inAction && brakeOffTheGrid())

@@ -106,6 +106,27 @@ namespace ompl_aatsipp::online
         tracks_.assign(known_.size(), Track{});
     }
 
+    void Predictor::Track::add(double t, double p, double window)
+    {
+        if (n == 0.0)
+            first = t;
+        last = t;
+        const double u = t - first;
+        n += 1.0;
+        st += u;
+        sp += p;
+        stt += u * u;
+        stp += u * p;
+        recent.emplace_back(t, p);
+        const auto old = std::find_if(recent.begin(), recent.end(), [&](const auto &f) { return f.first >= t - window; });
+        recent.erase(recent.begin(), old);
+    }
+
+    double Predictor::Track::slope() const
+    {
+        return (n * stp - st * sp) / (n * stt - st * st);
+    }
+
     double Predictor::estimatedDelay(std::size_t i) const
     {
         const ObstacleBelief &b = beliefs_.at(i);
@@ -232,13 +253,9 @@ namespace ompl_aatsipp::online
         }
 
         if (jumped)
-            track.fixes.clear();  // the belief was lost: the fixes before describe another timing
+            track = Track{};  // the belief was lost: the fixes before describe another timing
         if (!place.rest)
-        {
-            track.fixes.emplace_back(o.t, 0.5 * (place.lo + place.hi));
-            while (!track.fixes.empty() && track.fixes.front().first < o.t - options_.fitWindow)
-                track.fixes.erase(track.fixes.begin());
-        }
+            track.add(o.t, 0.5 * (place.lo + place.hi), options_.fitWindow);
         if (centre >= place.lo - kSlack && centre <= place.hi + kSlack)
             return;  // the reading agrees with the belief
 
@@ -248,33 +265,21 @@ namespace ompl_aatsipp::online
         if (!place.rest)
         {
             b.held = false;
-            const auto &f = track.fixes;
-            const double span = f.back().first - f.front().first;
-            b.progress = f.back().second;
-            if (f.size() >= 2 && span >= options_.minFitSpan)
+            b.progress = track.recent.back().second;
+            if (track.span() >= options_.minFitSpan)
             {
-                double mt = 0.0, mp = 0.0;
-                for (const auto &[t, p] : f)
-                {
-                    mt += t;
-                    mp += p;
-                }
-                mt /= static_cast<double>(f.size());
-                mp /= static_cast<double>(f.size());
-                double stp = 0.0, stt = 0.0;
-                for (const auto &[t, p] : f)
-                {
-                    stp += (t - mt) * (p - mp);
-                    stt += (t - mt) * (t - mt);
-                }
-                b.rate = std::clamp(stp / stt, kMinRate, kMaxRate);
+                b.rate = std::clamp(track.slope(), kMinRate, kMaxRate);
                 if (std::abs(b.rate - 1.0) <= options_.rateDeadband)
                     b.rate = 1.0;
-                b.progress = mp + b.rate * (o.t - mt);
+                // The rate from every fix since the belief was last lost, the progress from the recent ones.
+                double offset = 0.0;
+                for (const auto &[t, p] : track.recent)
+                    offset += p - b.rate * t;
+                b.progress = offset / static_cast<double>(track.recent.size()) + b.rate * o.t;
             }
             return;
         }
-        track.fixes.clear();
+        track.recent.clear();  // a rest resets a lag: the progress starts afresh from the next fixes
         if (centre > place.hi)
         {
             b.progress = place.hi;  // waiting behind the schedule

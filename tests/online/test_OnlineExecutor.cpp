@@ -267,3 +267,47 @@ TEST_F(OnlineExecutorTest, AMoveThatPassesNoCellCentreBrakesToRestOffTheGridAndG
     for (const TimedPose &w : c.result.executed.waypoints)
         EXPECT_TRUE(grid.cellCenteredAt({w.x, w.y})) << "at (" << w.x << ", " << w.y << ") at t = " << w.t;
 }
+
+TEST_F(OnlineExecutorTest, AConflictBeyondTheCurrentMoveIsReplannedFromTheMovesEndWithoutBraking)
+{
+    // Corridors: the robot goes 12 m along row 0 (the top one), turns, and goes down column 12 across row 3,
+    // along which an obstacle crosses column 12 from 6 m away, long before the robot in the known
+    // schedule and late under a delay, so the conflict is seen during the robot's first move but
+    // lies beyond its end.
+    Scenario s;
+    s.grid = Grid(19, 6, 1.0);
+    for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 19; ++c)
+            s.grid.setBlocked({c, r}, !(r == 0 && c <= 12) && c != 12 && !(r == 3 && c >= 6));
+    s.robot.radius = 0.4;
+    s.robot.start = {0, 0};
+    s.robot.goal = {12, 5};
+    s.obstacles.push_back(test::straightObstacle("crosser", {6.5, 2.5}, {1.0, 0.0}, 1.0, 12.0, 0.4));
+    s.obstacles[0].waypoints.insert(s.obstacles[0].waypoints.begin() + 1, {1.0, 6.5, 2.5, 0.0});
+    for (std::size_t k = 2; k < s.obstacles[0].waypoints.size(); ++k)
+        s.obstacles[0].waypoints[k].t += 1.0;
+    const auto known = std::make_shared<const Scenario>(s);
+    std::uint64_t seed = 0;
+    LoopRun r;
+    const ReplanRecord *first = nullptr;
+    for (std::uint64_t k = 1; k <= 40 && seed == 0; ++k)
+    {
+        r = runLoop(known, "delay:14", k);
+        first = r.result.plans.size() > 1 ? &r.result.plans[1] : nullptr;
+        if (first && first->conflictObstacle == "crosser" && first->conflictTime > 13.0 && first->time < 12.0)
+            seed = k;
+    }
+    ASSERT_NE(seed, 0u) << "no delay of the first 40 seeds brings the obstacle into the robot's way beyond its first move";
+    ASSERT_TRUE(r.result.arrived);
+    EXPECT_TRUE(r.result.success);
+    EXPECT_TRUE(r.result.allVerified());
+    // The plan in force keeps the margin to the move's end: the new plan starts there, and the
+    // robot does not stop on its way along row 0.
+    EXPECT_EQ(first->reason, ReplanReason::ConflictAhead);
+    EXPECT_TRUE(first->solved);
+    for (const ReplanRecord &p : r.result.plans)
+        EXPECT_NE(p.reason, ReplanReason::BrakingStop) << "at t = " << p.time;
+    for (const TimedPose &w : r.result.executed.waypoints)
+        if (w.y > 5.0)
+            EXPECT_TRUE(w.x < 0.5 + 1e-6 || w.x > 12.5 - 1e-6) << "stopped at (" << w.x << ", " << w.y << ") at t = " << w.t;
+}

@@ -145,3 +145,35 @@ TEST(OnlinePredictor, RefusesBadOptionsByName)
     o.positionTolerance = std::nan("");
     EXPECT_THROW(Predictor({}, o), std::invalid_argument);
 }
+
+TEST(OnlinePredictor, ARateSeenBeforeARestIsKeptAfterIt)
+{
+    // A first move too short to fit a rate on (0.8 s of schedule), a long wait, a long move.
+    Scenario s = longRoom();
+    s.obstacles[0].waypoints = {{0.0, 0.5, 1.5, 0.0}, {0.8, 1.3, 1.5, 0.0}, {5.0, 1.3, 1.5, 0.0}, {14.0, 10.3, 1.5, 0.0}};
+    const auto known = std::make_shared<const Scenario>(s);
+    std::uint64_t seed = 0;
+    for (std::uint64_t k = 1; k < 100 && seed == 0; ++k)
+    {
+        WorldOptions wo;
+        wo.disturbance = parseDisturbance("speed:0.2");
+        wo.seed = k;
+        const double f = World(known, wo).obstacleSpeedFactor(0);
+        if (f < 0.9 && 0.8 / f < PredictorOptions{}.minFitSpan)
+            seed = k;
+    }
+    ASSERT_NE(seed, 0u);
+    // Readings up to 0.3 s after the obstacle leaves its wait: enough to depart from the belief
+    // that holds it there, far too few to fit a rate on.
+    const World *w = nullptr;
+    WorldOptions wo;
+    wo.disturbance = parseDisturbance("speed:0.2");
+    wo.seed = seed;
+    const double f = World(known, wo).obstacleSpeedFactor(0), until = 5.0 / f + 0.3;
+    const Predictor p = runOn(known, "speed:0.2", seed, until, &w);
+    // One timing across the rest: the rate is the factor, and the prediction the truth.
+    EXPECT_NEAR(p.estimatedRate(0), f, 1e-6);
+    const Prediction pr = p.predict(until);
+    for (double t : {until + 1.0, until + 4.0})
+        EXPECT_NEAR(pr.position(0, t).x, w->obstaclePosition(0, t).x, 1e-6) << t;
+}
