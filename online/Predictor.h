@@ -23,9 +23,10 @@ namespace ompl_aatsipp::online
         double holdTime = 0.5;      ///< s an obstacle seen waiting behind its schedule is predicted to keep waiting; finite, >= 0
         double fitWindow = 4.0;     ///< s of readings on the move the progress is fitted over; finite, > 0
         double minFitSpan = 1.0;    ///< s: fixes spanning less give no rate (only the progress); finite, > 0
-        /// a fitted rate within this of 1 is taken as 1: an obstacle that lags its schedule and
+        /// a fitted rate within this of 1 is taken as 1, and so is one whose drift from the schedule
+        /// over the fixes' span is within positionTolerance: an obstacle that lags its schedule and
         /// catches up (a tracked robot) keeps its schedule's rate; finite, >= 0
-        double rateDeadband = 0.05;
+        double rateDeadband = 0.005;
         double searchWindow = 3.0;  ///< s of progress around the belief in which a reading is placed on the path; finite, > 0
 
         /** @brief Throws std::invalid_argument naming the field and its limit. */
@@ -45,8 +46,8 @@ namespace ompl_aatsipp::online
      * at which the path passes within positionTolerance). A reading on the move is a fix; when a
      * reading departs from the belief by more than positionTolerance, the rate is refitted by least
      * squares over every fix since the belief was last lost (rests included: a start delay or a
-     * scaled schedule keeps one affine timing across them; a rate within rateDeadband of 1 taken as
-     * 1), and the progress over the fixes of the last fitWindow seconds since the last rest. A reading
+     * scaled schedule keeps one affine timing across them; a rate within rateDeadband of 1, or whose
+     * drift over the fixes' span is within positionTolerance, taken as 1), and the progress over the fixes of the last fitWindow seconds since the last rest. A reading
      * at rest behind the schedule holds the obstacle there for holdTime more seconds; ahead of
      * it, moves the belief on.
      */

@@ -269,7 +269,11 @@ namespace ompl_aatsipp::online
             if (track.span() >= options_.minFitSpan)
             {
                 b.rate = std::clamp(track.slope(), kMinRate, kMaxRate);
-                if (std::abs(b.rate - 1.0) <= options_.rateDeadband)
+                // A rate is believed once the drift from the schedule it implies over the fixes
+                // exceeds the position tolerance: a lag within it (a tracked robot that catches up
+                // at its stops) keeps the schedule's rate.
+                const double drift = std::abs(b.rate - 1.0) * track.span() * speeds_[o.obstacle];
+                if (std::abs(b.rate - 1.0) <= options_.rateDeadband || drift <= tol)
                     b.rate = 1.0;
                 // The rate from every fix since the belief was last lost, the progress from the recent ones.
                 double offset = 0.0;

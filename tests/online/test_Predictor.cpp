@@ -177,3 +177,29 @@ TEST(OnlinePredictor, ARateSeenBeforeARestIsKeptAfterIt)
     for (double t : {until + 1.0, until + 4.0})
         EXPECT_NEAR(pr.position(0, t).x, w->obstaclePosition(0, t).x, 1e-6) << t;
 }
+
+TEST(OnlinePredictor, ASmallRateIsBelievedOnceItsDriftExceedsTheTolerance)
+{
+    // A speed factor within 1 to 4 % of 1: over the first second of readings the drift it
+    // implies is within the tolerance, so the schedule's rate is kept; over 13 s it is not.
+    Scenario s = longRoom();
+    s.obstacles[0].waypoints = {{0.0, 0.5, 1.5, 0.0}, {1.0, 0.5, 1.5, 0.0}, {12.0, 11.5, 1.5, 0.0}};
+    const auto known = std::make_shared<const Scenario>(s);
+    std::uint64_t seed = 0;
+    double f = 1.0;
+    for (std::uint64_t k = 1; k < 200 && seed == 0; ++k)
+    {
+        WorldOptions wo;
+        wo.disturbance = parseDisturbance("speed:0.2");
+        wo.seed = k;
+        f = World(known, wo).obstacleSpeedFactor(0);
+        if (std::abs(f - 1.0) > 0.01 && std::abs(f - 1.0) < 0.04)
+            seed = k;
+    }
+    ASSERT_NE(seed, 0u);
+    const World *w = nullptr;
+    const Predictor late = runOn(known, "speed:0.2", seed, 12.0 / f - 0.1, &w);
+    EXPECT_NEAR(late.estimatedRate(0), f, 1e-6);
+    const Predictor early = runOn(known, "speed:0.2", seed, 2.3, &w);
+    EXPECT_EQ(early.estimatedRate(0), 1.0);
+}
