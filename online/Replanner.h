@@ -70,6 +70,7 @@ namespace ompl_aatsipp::online
         double inflate = 0.0;           ///< m the plan keeps from the predicted obstacles
         std::vector<std::size_t> waived;  ///< obstacles the planner could not keep the inflation from (see AATSIPP)
         std::string status;             ///< the planner's status
+        bool timedOut = false;          ///< no plan within the time limit: another call with the same inputs may find one
     };
 
     /**

@@ -203,6 +203,9 @@ namespace ompl_aatsipp::online
         const MotionTiming timing{known.robot.moveSpeed, known.robot.rotationSpeed, options_.tracker.aMax};
         std::string conflictObstacle;
         const Point2 goal = known.goalPoint();
+        // The start pose and the readings taken (tick) of the last call from a cell centre that
+        // found no plan without running out of time: a retry with both unchanged gives the same answer.
+        std::optional<std::pair<TimedPose, std::size_t>> refused;
         // From a cell centre with AATSIPP, from a point off the grid through a nearby centre.
         auto callPlanner = [&](ReplanReason reason, double seen, double conflictTime, const TimedPose &start,
                                bool verifiedOnly = false) -> std::optional<Plan> {
@@ -231,6 +234,8 @@ namespace ompl_aatsipp::online
             rec.margin = a.inflate;
             result.plans.push_back(rec);
             result.predicted.push_back(from(prediction.obstacles(), prediction.time()));
+            if (!a.plan && cell && !a.timedOut)
+                refused.emplace(start, tick);
             if (a.plan && verifiedOnly && !a.verified)
                 return std::nullopt;
             if (a.plan)
@@ -280,7 +285,10 @@ namespace ompl_aatsipp::online
                 }
                 // No plan: try again from the cell, else wait a sensor period there.
                 readUntil(here.t);
-                const std::optional<Plan> p = callPlanner(ReplanReason::Retry, here.t, 0.0, here);
+                const bool unchanged = refused && refused->second == tick && samePlace(refused->first, here) &&
+                                       std::abs(refused->first.t - here.t) < kTimeSlack &&
+                                       std::abs(std::remainder(refused->first.yaw - here.yaw, 6.283185307179586)) < 1e-9;
+                const std::optional<Plan> p = unchanged ? std::nullopt : callPlanner(ReplanReason::Retry, here.t, 0.0, here);
                 if (p && p->waypoints.size() >= 1)
                 {
                     active = p->waypoints;

@@ -304,6 +304,7 @@ namespace ompl_aatsipp::online
         now.latency += later.latency;
         now.cpuLatency += later.cpuLatency;
         now.verifyTime += later.verifyTime;
+        now.timedOut = now.timedOut || later.timedOut;
         return now;
     }
 
@@ -415,6 +416,7 @@ namespace ompl_aatsipp::online
         {
             out.inflate = tried;
             out.status = statusName(status, exhausted);
+            out.timedOut = status == ob::PlannerStatus::TIMEOUT;
             return out;
         }
         const auto eligible = [&](const Rung &r) { return r.inflate >= floor || found.front().inflate < floor; };

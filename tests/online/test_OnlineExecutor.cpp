@@ -311,3 +311,34 @@ TEST_F(OnlineExecutorTest, AConflictBeyondTheCurrentMoveIsReplannedFromTheMovesE
         if (w.y > 5.0)
             EXPECT_TRUE(w.x < 0.5 + 1e-6 || w.x > 12.5 - 1e-6) << "stopped at (" << w.x << ", " << w.y << ") at t = " << w.t;
 }
+
+TEST_F(OnlineExecutorTest, NoPlannerCallRepeatsAFailedOneWithTheSameStartAndReadings)
+{
+    // A dead end that an obstacle drives into and holds for 145 s: no plan exists at first, and
+    // the robot tries again once per reading until the obstacle has left.
+    Scenario s;
+    s.grid = Grid(8, 3, 1.0);
+    for (int c = 0; c < 8; ++c)
+        for (int r = 0; r < 3; ++r)
+            s.grid.setBlocked({c, r}, r != 1 || c == 0 || c == 7);
+    s.robot.start = {1, 1};
+    s.robot.goal = {3, 1};
+    DynamicObstacle o;
+    o.id = "intruder";
+    o.radius = 0.5;
+    o.waypoints = {{0.0, 6.5, 1.5, M_PI}, {5.0, 1.5, 1.5, M_PI}, {150.0, 1.5, 1.5, 0.0}, {155.0, 6.5, 1.5, 0.0}};
+    s.obstacles.push_back(o);
+    const auto known = std::make_shared<const Scenario>(s);
+    OnlineOptions oo = loopOptions();
+    oo.maxDuration = 200.0;
+    oo.classifyFailures = false;
+    const LoopRun r = runLoop(known, "none", 1, PredictorOptions{}, oo);
+    ASSERT_TRUE(r.result.arrived);
+    ASSERT_GT(r.result.plans.size(), 2u);
+    EXPECT_FALSE(r.result.plans.front().solved);
+    EXPECT_GT(r.result.arrival, 150.0);
+    // Every retry after a call that found no plan comes with a new reading (10 Hz).
+    for (std::size_t k = 1; k < r.result.plans.size(); ++k)
+        if (!r.result.plans[k - 1].solved && r.result.plans[k].reason == ReplanReason::Retry)
+            EXPECT_GE(r.result.plans[k].time, r.result.plans[k - 1].time + 0.1 - 1e-9) << "call " << k;
+}
