@@ -147,9 +147,11 @@ namespace ompl_aatsipp
         double getAcceleration() const { return acceleration_; }
         /**
          * @brief Waive the inflation for obstacles already within the inflated distance of the
-         * start at the start time (on their whole way) or parked within it of the goal (only where
-         * they rest after their last waypoint: the plan keeps the inflation from them while they
-         * move): no plan can keep that margin, so without the waiver such queries have no solution.
+         * start at the start time (until they have left that distance of the start; on their whole
+         * way when no plan keeps the inflation after that) or parked within it of the goal (only
+         * where they rest after their last waypoint: the plan keeps the inflation from them while
+         * they move): no plan can keep that margin, so without the waiver such queries have no
+         * solution.
          */
         void setWaiveInflationAtEnds(bool on) { waiveAtEnds_ = on; }
         bool getWaiveInflationAtEnds() const { return waiveAtEnds_; }
@@ -241,7 +243,9 @@ namespace ompl_aatsipp
         unsigned long long evaluatedMoves_ = 0;
         bool exhausted_ = false;
         std::vector<std::size_t> waived_;
-        std::vector<std::size_t> waivedAtStart_;  // of waived_, those near the start (waived on their whole way)
+        std::vector<std::size_t> waivedAtStart_;  // of waived_, those near the start (waived until they leave its reach)
+        std::vector<double> waivedUntil_;         // when each of waivedAtStart_ leaves the start's reach (infinity: never)
+        bool waiverStale_ = false;                // an obstacle was replaced: the table's waiver is applied again
         ompl::base::SpaceInformationPtr planSi_;
         struct PlanModel;
         std::unique_ptr<PlanModel> planModel_;  // what planSi_ was built for

@@ -76,9 +76,11 @@ namespace ompl_aatsipp
          * distance at the start, which no plan could keep away; those of `finalRestOnly` only where
          * they rest after their last waypoint (e.g. parked beside the goal: the robot may come to
          * rest touching them there, but keeps the margin from them while they move); empty lists
-         * restore all.
+         * restore all. `until[k]`, when given, ends the waiver of obstacles[k] at that time (e.g.
+         * when the obstacle has left the start's reach): from then on its margin is kept.
          */
-        void waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly = {});
+        void waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly = {},
+                            const std::vector<double> &until = {});
         /** @brief Where the inflation applies (default WaitsAndMoves); a change clears the cells' intervals. */
         void setInflationScope(InflationScope scope);
         InflationScope inflationScope() const;

@@ -1,5 +1,6 @@
 #include "ompl_aatsipp/AATSIPP.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -41,6 +42,35 @@ namespace ompl_aatsipp
                     set(static_cast<unsigned int>(n));
                 },
                 [get] { return static_cast<long>(get()); }, range);
+        }
+
+        /**
+         * The first time from t on at which the obstacle's centre is at least R from p (it is
+         * nearer at t), a microsecond late so that it is beyond R then; infinity when it never is.
+         */
+        double leavesReach(const DynamicObstacle &o, Point2 p, double R, double t)
+        {
+            const std::vector<TimedPose> &w = o.waypoints;
+            for (std::size_t k = 0; k + 1 < w.size(); ++k)
+            {
+                const double t0 = std::max(t, w[k].t), t1 = w[k + 1].t;
+                if (!(t1 > t0))
+                    continue;
+                const TimedPose a = o.at(t0);
+                const double dt = t1 - w[k].t;
+                const double vx = (w[k + 1].x - w[k].x) / dt, vy = (w[k + 1].y - w[k].y) / dt;
+                // |a - p + v s| = R for s in [0, t1 - t0]: the larger root, where it gets out.
+                const double dx = a.x - p.x, dy = a.y - p.y;
+                const double A = vx * vx + vy * vy, B = dx * vx + dy * vy, C = dx * dx + dy * dy - R * R;
+                if (C >= 0.0)
+                    return t0 + 1e-6;
+                if (A == 0.0)
+                    continue;
+                const double out = (-B + std::sqrt(B * B - A * C)) / A;
+                if (out <= t1 - t0)
+                    return t0 + out + 1e-6;
+            }
+            return std::numeric_limits<double>::infinity();
         }
 
         template <typename T>
@@ -239,6 +269,8 @@ namespace ompl_aatsipp
         {
             waived_.clear();
             waivedAtStart_.clear();
+            waivedUntil_.clear();
+            waiverStale_ = false;
             const RobotSpec &robot = scenario_->robot;
             table_ = std::make_unique<SafeIntervalTable>(*scenario_, robot.radius,
                                                          MotionTiming{robot.moveSpeed, robot.rotationSpeed, acceleration_}, inflate);
@@ -266,6 +298,7 @@ namespace ompl_aatsipp
         replaced_[i] = o;
         ++replacements_;
         table_->replaceObstacle(i, o);
+        waiverStale_ = true;
     }
 
     void AATSIPP::ensureSearch()
@@ -353,10 +386,12 @@ namespace ompl_aatsipp
 
         ensureTable();
         const double inflate = tableInflate_;
-        // Obstacles within the inflation of the start now are checked at contact on their whole
-        // way; those that end within it of the goal only where they rest there for ever (the robot
-        // keeps the inflation from them while they move).
+        // Obstacles within the inflation of the start now are checked at contact until they leave
+        // it (no plan could keep the inflation from them before); those that end within it of the
+        // goal only where they rest there for ever (the robot keeps the inflation from them while
+        // they move).
         std::vector<std::size_t> waived, atStart, atGoal;
+        std::vector<double> until;
         if (inflate > 0.0 && waiveAtEnds_)
         {
             const Point2 sp = grid.center(*startCell), gp = grid.center(*goalCell);
@@ -370,22 +405,42 @@ namespace ompl_aatsipp
                 if (nearStart || nearGoal)
                     waived.push_back(i);
                 if (nearStart)
+                {
                     atStart.push_back(i);
+                    until.push_back(leavesReach(o, sp, R, s->getTime()));
+                }
                 else if (nearGoal)
                     atGoal.push_back(i);
             }
         }
-        if (waived != waived_ || atStart != waivedAtStart_)
-        {
-            table_->waiveInflation(atStart, atGoal);
-            waived_ = std::move(waived);
-            waivedAtStart_ = std::move(atStart);
-        }
+        const auto applyWaiver = [&](const std::vector<double> &ends) {
+            if (waived != waived_ || atStart != waivedAtStart_ || ends != waivedUntil_ || waiverStale_)
+            {
+                table_->waiveInflation(atStart, atGoal, ends);
+                waived_ = waived;
+                waivedAtStart_ = atStart;
+                waivedUntil_ = ends;
+                waiverStale_ = false;
+            }
+        };
+        applyWaiver(until);
         ensureSearch();
         searchHasData_ = true;
 
         detail::SearchQuery query{*startCell, s->getTime(), s->getYaw(), *goalCell, goalHeading};
-        const detail::SearchResult r = search_->run(query, [&ptc] { return ptc.eval(); });
+        detail::SearchResult r = search_->run(query, [&ptc] { return ptc.eval(); });
+        // A waiver that ends can leave no plan where one on the obstacle's whole way has one (it
+        // parks beside the only way on): then the whole way, as the last resort before no plan.
+        if (r.outcome == detail::SearchOutcome::NoPath &&
+            std::any_of(until.begin(), until.end(), [](double u) { return std::isfinite(u); }))
+        {
+            const std::uint64_t before = r.expansions, generatedBefore = r.generated, movesBefore = r.evaluatedMoves;
+            applyWaiver(std::vector<double>(until.size(), std::numeric_limits<double>::infinity()));
+            r = search_->run(query, [&ptc] { return ptc.eval(); });
+            r.expansions += before;
+            r.generated += generatedBefore;
+            r.evaluatedMoves += movesBefore;
+        }
         expansions_ = r.expansions;
         generated_ = r.generated;
         evaluatedMoves_ = r.evaluatedMoves;

@@ -346,19 +346,48 @@ namespace ompl_aatsipp::detail
                                   restingForever_.end());
     }
 
-    void ObstacleIndex::waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly)
+    void ObstacleIndex::waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly,
+                                       const std::vector<double> &until)
     {
-        std::vector<std::uint8_t> waived(obstacleCount_, 0);  // 1: every section, 2: the rest after the last waypoint
+        std::vector<std::uint8_t> waived(obstacleCount_, 0);  // 1: sections before its end, 2: the rest after the last waypoint
+        std::vector<double> ends(obstacleCount_, kInf);
         for (std::size_t i : finalRestOnly)
             if (i < waived.size())
                 waived[i] = 2;
-        for (std::size_t i : obstacles)
-            if (i < waived.size())
-                waived[i] = 1;
+        for (std::size_t k = 0; k < obstacles.size(); ++k)
+            if (obstacles[k] < waived.size())
+            {
+                waived[obstacles[k]] = 1;
+                ends[obstacles[k]] = k < until.size() ? until[k] : kInf;
+            }
+        // A waiver that ends: the section across its end is retired and added again as two, so
+        // that the waiver holds on whole sections.
+        std::vector<std::size_t> cells;
+        bool retired = false;
+        for (std::uint32_t id = 0, n = static_cast<std::uint32_t>(sections_.size()); id < n; ++id)
+        {
+            const ObstacleSection s = sections_[id];  // a copy: addSection grows the list
+            const double u = s.Rplain > 0.0 && waived[s.obstacle] == 1 ? ends[s.obstacle] : kInf;
+            if (!(s.t0 < u && u < s.t1))
+                continue;
+            ObstacleSection before = s, after = s;
+            before.t1 = after.t0 = u;
+            if (s.v.x != 0.0 || s.v.y != 0.0)
+                after.a = add(s.a, scale(s.v, u - s.t0));
+            sections_[id].R = sections_[id].Rplain = 0.0;
+            retired = true;
+            addSection(before, cells);
+            addSection(after, cells);
+        }
+        if (retired)
+            restingForever_.erase(std::remove_if(restingForever_.begin(), restingForever_.end(),
+                                                 [&](std::uint32_t k) { return sections_[k].Rplain == 0.0; }),
+                                  restingForever_.end());
         for (ObstacleSection &s : sections_)
             if (s.Rplain > 0.0)  // retired sections stay out of reach
             {
-                const bool plain = waived[s.obstacle] == 1 || (waived[s.obstacle] == 2 && restsForEver(s));
+                const std::uint8_t w = waived[s.obstacle];
+                const bool plain = (w == 1 && s.t1 <= ends[s.obstacle]) || (w == 2 && restsForEver(s));
                 s.R = plain ? s.Rplain : s.Rplain + inflate_;
             }
     }

@@ -109,10 +109,13 @@ namespace ompl_aatsipp::detail
          */
         void replaceObstacle(std::size_t i, const DynamicObstacle &obstacle, std::vector<std::size_t> &cells);
         /**
-         * Checks the given obstacles without the inflation margin, and those of `finalRestOnly`
-         * without it only where they rest after their last waypoint; empty lists restore all.
+         * Checks the given obstacles without the inflation margin (obstacles[k] until until[k]
+         * when given: its section across that time is retired and added again as two), and those
+         * of `finalRestOnly` without it only where they rest after their last waypoint; empty
+         * lists restore all.
          */
-        void waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly = {});
+        void waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly = {},
+                            const std::vector<double> &until = {});
 
         /** Unsafe times (open intervals, sorted, disjoint) of a robot resting at point p. */
         std::vector<Interval> unsafeAtRest(Point2 p) const;

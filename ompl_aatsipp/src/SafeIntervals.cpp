@@ -103,10 +103,11 @@ namespace ompl_aatsipp
         impl_->added(before);
     }
 
-    void SafeIntervalTable::waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly)
+    void SafeIntervalTable::waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly,
+                                           const std::vector<double> &until)
     {
         Impl &m = *impl_;
-        m.index.waiveInflation(obstacles, finalRestOnly);
+        m.index.waiveInflation(obstacles, finalRestOnly, until);
         std::fill(m.cellCached.begin(), m.cellCached.end(), 0);
         m.moves.clear();
         for (auto &c : m.cellLists)

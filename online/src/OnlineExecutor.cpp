@@ -392,8 +392,13 @@ namespace ompl_aatsipp::online
                         p = callPlanner(ReplanReason::BrakingStop, ts, c->time, *stop);
                     else
                         end = b;
-                    // With no plan from the action's end, the robot brakes on its line instead of
-                    // running on into the conflict ahead.
+                    // With no plan, a conflict more than the prediction's horizon beyond this
+                    // action leaves the plan in force: it keeps the margin until then, and stopping
+                    // at the action's end may leave the robot in another obstacle's way; the next
+                    // reading tries again. A nearer conflict: the robot brakes on its line instead
+                    // of running on into it.
+                    if (!p && !inAction && c->time > b.t + prediction.horizon())
+                        continue;
                     if (!p && !inAction && brakeOffTheGrid())
                         continue;
                     lastStart = end.t;

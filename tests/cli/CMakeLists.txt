@@ -223,6 +223,15 @@ if(TARGET aatsipp)
     run ${plans}/no_plan_from_the_moves_end.scenario.json --online --disturbance speed:0.2 --seed 14 --a-max 8
     --output ${out}/no_plan_from_the_moves_end)
 
+  # Task 22 of the same set under delay:1, seed 23, a_max 8: at 0.1 and 0.2 s no plan starts from
+  # the end of the robot's first action for a conflict 58 s ahead, so the plan in force is kept
+  # (it keeps the margin until then) and a plan is found at 0.3 s; stopped at the action's end
+  # instead, the robot is run over there by an obstacle that leaves beside its start.
+  aatsipp_exit_test(cli_run_online_keeps_the_plan_in_force_when_no_plan_starts_before_a_distant_conflict 0
+    "conflict_ahead at 0.1 s, conflict_ahead at 0.2 s, conflict_ahead at 0.3 s.*collisions: +0 with the true motion.*success: +yes"
+    run ${plans}/distant_conflict_without_a_plan.scenario.json --online --disturbance delay:1 --seed 23 --a-max 8
+    --output ${out}/distant_conflict_without_a_plan)
+
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
   add_test(NAME cli_exit_codes_plan_the_demo COMMAND aatsipp plan ${demo} -o ${out}/demo.plan.json)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
@@ -74,6 +75,23 @@ namespace
             for (int c = (r % 4 == 1 ? 0 : 1); c < (r % 4 == 1 ? n - 1 : n); ++c)
                 s.grid.setBlocked({c, r}, true);
         return s;
+    }
+    /** The closest the plan (uniform motion between waypoints) comes to an obstacle's centre after `from`, sampled every 1 ms; and when. */
+    std::pair<double, double> closestApproachAfter(const Plan &plan, const DynamicObstacle &o, double from)
+    {
+        const std::vector<TimedPose> &w = plan.waypoints;
+        std::pair<double, double> best{std::numeric_limits<double>::infinity(), from};
+        for (double t = from; t < w.back().t; t += 1e-3)
+        {
+            const auto next = std::find_if(w.begin(), w.end(), [t](const TimedPose &p) { return p.t >= t; });
+            const TimedPose &b = *next, &a = next == w.begin() ? b : *(next - 1);
+            const double u = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1.0;
+            const TimedPose q = o.at(t);
+            const double d = std::hypot(a.x + u * (b.x - a.x) - q.x, a.y + u * (b.y - a.y) - q.y);
+            if (d < best.first)
+                best = {d, t};
+        }
+        return best;
     }
 }
 
@@ -571,4 +589,46 @@ TEST(AATSIPP, InflationInMoveChecksOnlyKeepsTheWaitsThatContactAllows)
     VerifierOptions contact;
     EXPECT_TRUE(verifyPlan(corridor, moves.plan, contact).valid);
     EXPECT_LT(moves.plan.cost(), both.status == ob::PlannerStatus::EXACT_SOLUTION ? both.plan.cost() : 1e9);
+}
+
+TEST(AATSIPP, AnObstacleBesideTheStartIsCheckedAtContactOnlyUntilItLeavesTheStartsReach)
+{
+    // An obstacle touches the robot's start at t = 0, waits 1 s, then drives ahead of it along row
+    // 2, turns up column 4 and parks there: no plan keeps the inflation from it at the start, but
+    // once it is farther than the inflated distance (1.3 m at t = 1.3 s) every plan does.
+    Scenario s = test::openRoom(9, 5, 0.5);
+    s.robot.start = {0, 2};
+    s.robot.goal = {8, 2};
+    s.obstacles.push_back(test::obstacle(
+        "leaver", 0.5, {{0.0, 1.5, 2.5, 0.0}, {1.0, 1.5, 2.5, 0.0}, {4.0, 4.5, 2.5, 0.0}, {6.0, 4.5, 4.5, 0.0}}));
+    const auto scenario = std::make_shared<const Scenario>(s);
+    PlanRequest request;
+    request.settings.inflate = 0.3;
+    request.arrivalTolerance = 0.0;
+    const PlanOutcome out = planScenario(scenario, request);
+    ASSERT_TRUE(out.plan.has_value());
+    const auto [closest, closestAt] = closestApproachAfter(*out.plan, s.obstacles[0], 1.3 + 1e-5);
+    EXPECT_GE(closest, 1.3 - 1e-6) << "at t = " << closestAt;
+}
+
+TEST(AATSIPP, AStartWaiverThatEndsFallsBackToTheWholeWayWhenItLeavesNoPlan)
+{
+    // A corridor (row 1) with a niche above column 4: an obstacle beside the start drives ahead of
+    // the robot and parks in the niche, 1 m from the corridor's centre line, within the inflated
+    // distance (0.4 + 0.4 + 0.3) but beyond contact. With the inflation after it has left the
+    // start, no plan passes it; at contact on its whole way, the robot passes beneath it.
+    Scenario s = test::openRoom(9, 2, 0.4);
+    for (int c = 0; c < 9; ++c)
+        s.grid.setBlocked({c, 0}, c != 4);
+    s.robot.start = {0, 1};
+    s.robot.goal = {8, 1};
+    s.obstacles.push_back(test::obstacle("parker", 0.4, {{0.0, 1.5, 0.5, 0.0}, {3.0, 4.5, 0.5, 0.0}, {4.0, 4.5, 1.5, 0.0}}));
+    const auto scenario = std::make_shared<const Scenario>(s);
+    PlanRequest request;
+    request.settings.inflate = 0.3;
+    const PlanOutcome out = planScenario(scenario, request);
+    ASSERT_TRUE(out.plan.has_value());
+    const double closest = closestApproachAfter(*out.plan, s.obstacles[0], 4.0).first;
+    EXPECT_LT(closest, 1.1 - 1e-6) << "passes the parked obstacle within the inflation";
+    EXPECT_GE(closest, 0.8 - 1e-6);
 }

@@ -882,3 +882,29 @@ TEST(SearchShortcuts, AnObstacleWaivedAtTheGoalKeepsItsInflationWhileItMoves)
     table.waiveInflation({0});
     EXPECT_EQ(table.cellIntervals(below).size(), 1u) << "at contact on its whole way: a touch only";
 }
+
+TEST(SearchShortcuts, AStartWaiverThatEndsSplitsTheObstaclesSectionThere)
+{
+    // An obstacle touching the start (0.5, 1.5) drives right along the robot's row at 1 m/s from
+    // t = 0: at contact only until it has left the inflated distance of the start (1.1 m, at
+    // t = 0.1 s), in the middle of its one section, and with the inflation from then on.
+    Scenario s = test::openRoom(9, 3, 0.5);
+    s.robot.start = {0, 1};
+    s.robot.goal = {8, 1};
+    s.obstacles.push_back(test::obstacle("leaver", 0.5, {{0.0, 1.5, 1.5, 0.0}, {7.0, 8.5, 1.5, 0.0}}));
+    const Cell ahead{4, 1};  // passed at t = 3 s
+    SafeIntervalTable table(s, 0.5, 1.0, 0.1);
+    table.waiveInflation({0});
+    ASSERT_FALSE(table.cellIntervals(ahead).empty());
+    EXPECT_NEAR(table.cellIntervals(ahead).front().end, 2.0, 1e-6) << "at contact on its whole way";
+    table.waiveInflation({0}, {}, {0.1});
+    ASSERT_FALSE(table.cellIntervals(ahead).empty());
+    EXPECT_NEAR(table.cellIntervals(ahead).front().end, 1.9, 1e-6) << "inflated after t = 0.1 s";
+    ASSERT_FALSE(table.cellIntervals(s.robot.start).empty());
+    EXPECT_LE(table.cellIntervals(s.robot.start).front().begin, 0.0) << "the start is safe at t = 0";
+    // Applied again, the split stays as it is; lifted, the whole way is inflated again.
+    table.waiveInflation({0}, {}, {0.1});
+    EXPECT_NEAR(table.cellIntervals(ahead).front().end, 1.9, 1e-6);
+    table.waiveInflation({});
+    EXPECT_GT(table.cellIntervals(s.robot.start).front().begin, 0.09);
+}
