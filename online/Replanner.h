@@ -38,7 +38,7 @@ namespace ompl_aatsipp::online
         /// order of that bound whose plan verifies is taken: one search instead of up to four
         bool offGridEarliest = false;
         /// plan(): when predicted obstacles are within the inflation of the start at the start time
-        /// (the planner would keep only contact with them for the whole plan), the robot first waits
+        /// (the planner would keep only contact with them until they have left it), the robot first waits
         /// until they are beyond it, if that is within the prediction's horizon, and the plan from
         /// then keeps the inflation from them; false: plan at once with the waiver
         bool waitOutStartWaiver = true;
@@ -85,7 +85,8 @@ namespace ompl_aatsipp::online
      * allows (the `reference` arrival given, usually the plan in force, or else the earliest plan of
      * the ladder), half of the margin, then the tracking margin alone. The plan is
      * verified with verifyPlan() in the frame of its start (time shifted by the start time, the
-     * predicted obstacles starting where they are predicted then); obstacles the prediction puts
+     * predicted obstacles starting where they are predicted then), at its inflation, or at contact
+     * with every obstacle when the planner waived the inflation of some; obstacles the prediction puts
      * on top of each other at that time (the true ones may collide among themselves) are checked
      * in separate groups, since a scenario's obstacles must start apart.
      */
