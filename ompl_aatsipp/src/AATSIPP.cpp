@@ -16,6 +16,7 @@
 #include "ompl_aatsipp/TimeAugmentedMotionValidator.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
 #include "ompl_aatsipp/detail/SippSearch.h"
+#include "CollisionRoots.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -58,16 +59,12 @@ namespace ompl_aatsipp
                     continue;
                 const TimedPose a = o.at(t0);
                 const double dt = t1 - w[k].t;
-                const double vx = (w[k + 1].x - w[k].x) / dt, vy = (w[k + 1].y - w[k].y) / dt;
-                // |a - p + v s| = R for s in [0, t1 - t0]: the larger root, where it gets out.
-                const double dx = a.x - p.x, dy = a.y - p.y;
-                const double A = vx * vx + vy * vy, B = dx * vx + dy * vy, C = dx * dx + dy * dy - R * R;
-                if (C >= 0.0)
+                const Point2 d{a.x - p.x, a.y - p.y}, v{(w[k + 1].x - w[k].x) / dt, (w[k + 1].y - w[k].y) / dt};
+                if (detail::dot(d, d) >= R * R)
                     return t0 + 1e-6;
-                if (A == 0.0)
-                    continue;
-                const double out = (-B + std::sqrt(B * B - A * C)) / A;
-                if (out <= t1 - t0)
+                // Where its centre leaves the disk of radius R about p, within this segment.
+                double in, out;
+                if (detail::crossing(d, v, R * R, in, out) && out <= t1 - t0)
                     return t0 + out + 1e-6;
             }
             return std::numeric_limits<double>::infinity();

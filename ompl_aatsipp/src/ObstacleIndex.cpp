@@ -340,10 +340,7 @@ namespace ompl_aatsipp::detail
             addSection(s, cells);
         });
         obstacleCount_ = count;
-        if (!restingForever_.empty())
-            restingForever_.erase(std::remove_if(restingForever_.begin(), restingForever_.end(),
-                                                 [&](std::uint32_t k) { return sections_[k].Rplain == 0.0; }),
-                                  restingForever_.end());
+        dropRetiredRests();
     }
 
     void ObstacleIndex::waiveInflation(const std::vector<std::size_t> &obstacles, const std::vector<std::size_t> &finalRestOnly,
@@ -380,9 +377,7 @@ namespace ompl_aatsipp::detail
             addSection(after, cells);
         }
         if (retired)
-            restingForever_.erase(std::remove_if(restingForever_.begin(), restingForever_.end(),
-                                                 [&](std::uint32_t k) { return sections_[k].Rplain == 0.0; }),
-                                  restingForever_.end());
+            dropRetiredRests();
         for (ObstacleSection &s : sections_)
             if (s.Rplain > 0.0)  // retired sections stay out of reach
             {
@@ -390,6 +385,13 @@ namespace ompl_aatsipp::detail
                 const bool plain = (w == 1 && s.t1 <= ends[s.obstacle]) || (w == 2 && restsForEver(s));
                 s.R = plain ? s.Rplain : s.Rplain + inflate_;
             }
+    }
+
+    void ObstacleIndex::dropRetiredRests()
+    {
+        restingForever_.erase(std::remove_if(restingForever_.begin(), restingForever_.end(),
+                                             [&](std::uint32_t k) { return sections_[k].Rplain == 0.0; }),
+                              restingForever_.end());
     }
 
     BucketEntry ObstacleIndex::cellEntry(const BucketEntry &whole, std::size_t idx) const

@@ -157,6 +157,8 @@ namespace ompl_aatsipp::detail
          */
         BucketEntry cellEntry(const BucketEntry &whole, std::size_t idx) const;
         void addSection(const ObstacleSection &s, std::vector<std::size_t> &cells);
+        /** Takes the retired sections (collision distances 0) out of restingForever_. */
+        void dropRetiredRests();
         /** Calls f(cell index) for every cell whose bucket holds the section. */
         template <typename F>
         void forEachBucketOf(const ObstacleSection &s, F &&f) const;

@@ -23,6 +23,7 @@ namespace ompl_aatsipp::online
         using detail::Conflict;
         using detail::firstConflict;
         using detail::samePlace;
+        using detail::samePose;
 
         constexpr double kTimeSlack = 1e-9;  // s
         constexpr double kMoveSlack = 1e-6;  // s added to a move the executor times itself
@@ -285,9 +286,8 @@ namespace ompl_aatsipp::online
                 }
                 // No plan: try again from the cell, else wait a sensor period there.
                 readUntil(here.t);
-                const bool unchanged = refused && refused->second == tick && samePlace(refused->first, here) &&
-                                       std::abs(refused->first.t - here.t) < kTimeSlack &&
-                                       std::abs(std::remainder(refused->first.yaw - here.yaw, 6.283185307179586)) < 1e-9;
+                const bool unchanged = refused && refused->second == tick && samePose(refused->first, here) &&
+                                       std::abs(refused->first.t - here.t) < kTimeSlack;
                 const std::optional<Plan> p = unchanged ? std::nullopt : callPlanner(ReplanReason::Retry, here.t, 0.0, here);
                 if (p && p->waypoints.size() >= 1)
                 {
@@ -312,7 +312,7 @@ namespace ompl_aatsipp::online
                 active.erase(active.begin());
                 continue;
             }
-            const bool waiting = samePlace(a, b) && std::abs(std::remainder(a.yaw - b.yaw, 6.283185307179586)) < 1e-9;
+            const bool waiting = samePose(a, b);
             // The robot gives up at maxDuration: a wait beyond it ends there, so readings stop too.
             if (waiting && b.t > options_.maxDuration)
                 b.t = options_.maxDuration;

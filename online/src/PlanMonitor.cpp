@@ -13,6 +13,11 @@ namespace ompl_aatsipp::online::detail
         return std::hypot(a.x - b.x, a.y - b.y) < 1e-9;
     }
 
+    bool samePose(const TimedPose &a, const TimedPose &b)
+    {
+        return samePlace(a, b) && std::abs(std::remainder(a.yaw - b.yaw, 6.283185307179586)) < 1e-9;
+    }
+
     namespace
     {
         /** The robot's planned centre along the active plan at time t (the controller's reference from planned poses). */

@@ -16,6 +16,8 @@ namespace ompl_aatsipp::online::detail
 {
     /** The same place to within 1e-9 m. */
     bool samePlace(const TimedPose &a, const TimedPose &b);
+    /** The same place and heading (to within 1e-9 m and rad); the times may differ. */
+    bool samePose(const TimedPose &a, const TimedPose &b);
 
     struct Conflict
     {
