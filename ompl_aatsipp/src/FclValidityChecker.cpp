@@ -2,20 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/broadphase/default_broadphase_callbacks.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/sphere.h>
-#include <fcl/narrowphase/collision_object.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Exception.h>
 
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
 #include "ompl_aatsipp/detail/Geometry.h"
+
+#include "FclBroadphase.h"
 
 namespace ompl_aatsipp
 {
@@ -38,21 +38,18 @@ namespace ompl_aatsipp
         double radius = 0.0;
         double gridWidth = 0.0;   // m
         double gridHeight = 0.0;  // m
-        std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxes;
-        fcl::DynamicAABBTreeCollisionManagerd manager;
+        std::vector<detail::AxisBox> boxes;
+        double thickness = 0.0;  // m, of the boxes in z
 
-        Impl(const Grid &grid, double robotRadius)
-          : radius(robotRadius), gridWidth(grid.width() * grid.cellSize()), gridHeight(grid.height() * grid.cellSize())
+        Grid grid;  // a copy: checkers of other scenarios with the same grid share this
+
+        Impl(const Grid &cells, double robotRadius)
+          : radius(robotRadius), gridWidth(cells.width() * cells.cellSize()), gridHeight(cells.height() * cells.cellSize()),
+            grid(cells)
         {
             const double cs = grid.cellSize();
             // Thick enough in z that FCL never takes a z face as the nearest one for a centre inside a box.
-            const double thickness = 4.0 * cs + 2.0 * robotRadius;
-            const auto addBox = [&](double x0, double y0, double x1, double y1) {
-                auto box = std::make_shared<fcl::Boxd>(x1 - x0, y1 - y0, thickness);
-                fcl::Transform3d tf = fcl::Transform3d::Identity();
-                tf.translation() = fcl::Vector3d(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.0);
-                boxes.push_back(std::make_unique<fcl::CollisionObjectd>(box, tf));
-            };
+            thickness = 4.0 * cs + 2.0 * robotRadius;
             // Horizontal runs of blocked cells become one box each: fewer objects, same union.
             for (int row = 0; row < grid.height(); ++row)
             {
@@ -67,40 +64,63 @@ namespace ompl_aatsipp
                     const int start = col;
                     while (col < grid.width() && grid.isBlocked({col, row}))
                         ++col;
-                    addBox(start * cs, y0, col * cs, y0 + cs);
+                    boxes.push_back({start * cs, y0, col * cs, y0 + cs});
                 }
             }
             // The one-cell ring just outside the grid: its border is a wall.
-            addBox(-cs, gridHeight, gridWidth + cs, gridHeight + cs);
-            addBox(-cs, -cs, gridWidth + cs, 0.0);
-            addBox(-cs, 0.0, 0.0, gridHeight);
-            addBox(gridWidth, 0.0, gridWidth + cs, gridHeight);
-
-            std::vector<fcl::CollisionObjectd *> objects;
-            for (const auto &b : boxes)
-                objects.push_back(b.get());
-            manager.registerObjects(objects);
-            manager.setup();
+            boxes.push_back({-cs, gridHeight, gridWidth + cs, gridHeight + cs});
+            boxes.push_back({-cs, -cs, gridWidth + cs, 0.0});
+            boxes.push_back({-cs, 0.0, 0.0, gridHeight});
+            boxes.push_back({gridWidth, 0.0, gridWidth + cs, gridHeight});
         }
 
         bool insideGrid(double x, double y) const { return x >= 0.0 && y >= 0.0 && x <= gridWidth && y <= gridHeight; }
 
-        // A fresh object per query: FCL's CollisionObject constructor writes to its geometry, so
-        // sharing one between threads would race.
-        static fcl::CollisionObjectd sphereAt(double r, double x, double y)
+        /** FCL's broadphase over the boxes, made on the first static query (src/FclBroadphase.h). */
+        const detail::BlockedCellsBroadphase &cells() const
         {
-            fcl::Transform3d tf = fcl::Transform3d::Identity();
-            tf.translation() = fcl::Vector3d(x, y, 0.0);
-            return fcl::CollisionObjectd(std::make_shared<fcl::Sphered>(r), tf);
+            std::call_once(built, [&] {
+                try
+                {
+                    broadphase = detail::makeBlockedCellsBroadphase(boxes, thickness);
+                }
+                catch (const std::runtime_error &e)
+                {
+                    throw ompl::Exception(std::string("FclValidityChecker: ") + e.what());
+                }
+            });
+            return *broadphase;
         }
 
         bool staticCollision(double x, double y) const
         {
             // Shrinking by the tolerance makes touching legal; the floor keeps microscopic robots a sphere.
-            auto robot = sphereAt(std::max(radius - kTouchTolerance, 0.5 * radius), x, y);
-            fcl::DefaultCollisionData<double> data;
-            manager.collide(&robot, &data, fcl::DefaultCollisionFunction<double>);
-            return data.result.isCollision();
+            const double r = std::max(radius - kTouchTolerance, 0.5 * radius);
+            return !clearOfBlockedCells(x, y, r) && cells().overlaps(x, y, r);
+        }
+
+        /**
+         * The grid is its own broadphase: a disk whose bounding box lies in the grid and meets no
+         * blocked cell (closed cells, so that a touch of a border counts) overlaps no box, and FCL
+         * is not asked. A robot at a free cell's centre, half a cell wide, is answered this way.
+         */
+        bool clearOfBlockedCells(double x, double y, double r) const
+        {
+            if (!(x - r >= 0.0 && y - r >= 0.0 && x + r <= gridWidth && y + r <= gridHeight))
+                return false;
+            // The cells [k, k + 1] (in cells) that meet [lo, hi]: ceil(lo) - 1 <= k <= floor(hi),
+            // widened by far less than the touch tolerance against the division's rounding.
+            constexpr double kWiden = 1e-10;
+            const double cs = grid.cellSize();
+            const auto first = [&](double lo) { return std::max(0, static_cast<int>(std::ceil(lo / cs - kWiden)) - 1); };
+            const auto last = [&](double hi, int n) { return std::min(n - 1, static_cast<int>(std::floor(hi / cs + kWiden))); };
+            const int c0 = first(x - r), c1 = last(x + r, grid.width());
+            const int y0 = first(y - r), y1 = last(y + r, grid.height());  // in cells from the bottom
+            for (int yc = y0; yc <= y1; ++yc)
+                for (int col = c0; col <= c1; ++col)
+                    if (grid.isBlocked({col, grid.height() - 1 - yc}))
+                        return false;
+            return true;
         }
 
         // Distance of the disk's boundary to the blocked cells; negative (minus the deepest
@@ -109,20 +129,12 @@ namespace ompl_aatsipp
         {
             if (!insideGrid(x, y))
                 return -(radius + detail::pointBoxDistance({x, y}, {0.0, 0.0}, {gridWidth, gridHeight}));
-            auto robot = sphereAt(radius, x, y);
-            fcl::DefaultDistanceData<double> dist;
-            manager.distance(&robot, &dist, fcl::DefaultDistanceFunction<double>);
-            if (dist.result.min_distance > 0.0)
-                return dist.result.min_distance;
-            fcl::DefaultCollisionData<double> col;
-            col.request.num_max_contacts = boxes.size();
-            col.request.enable_contact = true;
-            manager.collide(&robot, &col, fcl::DefaultCollisionFunction<double>);
-            double depth = 0.0;
-            for (std::size_t i = 0; i < col.result.numContacts(); ++i)
-                depth = std::max(depth, col.result.getContact(i).penetration_depth);
-            return -depth;
+            return cells().clearance(x, y, radius);
         }
+
+    private:
+        mutable std::once_flag built;  // a throwing build leaves it unset: the next query tries again
+        mutable std::unique_ptr<const detail::BlockedCellsBroadphase> broadphase;
     };
 
     FclValidityChecker::FclValidityChecker(const ompl::base::SpaceInformationPtr &si,

@@ -27,7 +27,7 @@ foreach(file
     include/ompl_aatsipp/plugin/PlannerPlugin.h include/ompl_aatsipp/Version.h
     ${LIBDIR}/libompl_aatsipp.a ${LIBDIR}/libompl_aatsipp_control.a
     ${LIBDIR}/libompl_aatsipp_io.a ${LIBDIR}/libompl_aatsipp_render.a
-    ${LIBDIR}/ompl_aatsipp/libompl_aatsipp_planner_plugin.so
+    ${LIBDIR}/ompl_aatsipp/libompl_aatsipp_planner_plugin.so ${LIBDIR}/ompl_aatsipp/libompl_aatsipp_fcl.so
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippConfig.cmake
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippConfigVersion.cmake
     ${LIBDIR}/cmake/ompl_aatsipp/ompl_aatsippTargets.cmake

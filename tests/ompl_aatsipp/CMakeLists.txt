@@ -6,6 +6,8 @@ add_aatsipp_test(test_aatsipp SOURCES test_AATSIPP.cpp LIBS ompl_aatsipp::ompl_a
 add_aatsipp_test(test_agreement SOURCES test_Agreement.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_time_augmented_state_space SOURCES test_TimeAugmentedStateSpace.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_fcl_validity_checker SOURCES test_FclValidityChecker.cpp LIBS ompl_aatsipp::ompl_aatsipp)
+# And the module it opens for FCL (src/FclBroadphase.h).
+target_include_directories(test_fcl_validity_checker PRIVATE ${PROJECT_SOURCE_DIR}/ompl_aatsipp/src)
 add_aatsipp_test(test_time_augmented_motion_validator SOURCES test_TimeAugmentedMotionValidator.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_plan_verifier SOURCES test_PlanVerifier.cpp LIBS ompl_aatsipp::ompl_aatsipp)
 add_aatsipp_test(test_scenario_setup SOURCES test_ScenarioSetup.cpp LIBS ompl_aatsipp::ompl_aatsipp)

@@ -1,7 +1,13 @@
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
@@ -9,6 +15,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
 
+#include "FclBroadphase.h"
 #include "ScenarioFixtures.h"
 #include "ompl_aatsipp/FclValidityChecker.h"
 #include "ompl_aatsipp/TimeAugmentedStateSpace.h"
@@ -231,4 +238,59 @@ TEST(FclValidityChecker, SharesTheCellsOfAnotherCheckerForTheSameGridOnly)
     other.grid.setBlocked({0, 0}, true);
     expectThrowWith<ompl::Exception>([&] { FclValidityChecker c(f.si, *f.checker, std::make_shared<const Scenario>(other), 0.0); },
                                      {"grid and robot radius"});
+}
+
+namespace
+{
+    bool fclModuleMapped()
+    {
+        std::ifstream maps("/proc/self/maps");
+        std::string line;
+        while (std::getline(maps, line))
+            if (line.find("libompl_aatsipp_fcl") != std::string::npos)
+                return true;
+        return false;
+    }
+}
+
+TEST(FclValidityChecker, AStateClearOfEveryBlockedCellIsAnsweredWithoutOpeningFcl)
+{
+    if (fclModuleMapped())
+        GTEST_SKIP() << "another test of this process opened the module already";
+    const Room f(roomWithPillar());
+    EXPECT_TRUE(f.valid(0.5, 0.5)) << "a free cell's centre, its disk inside the cell";
+    EXPECT_TRUE(f.valid(4.5, 2.5, 3.0));
+    EXPECT_FALSE(fclModuleMapped()) << "FCL was opened for states no blocked cell is near";
+    EXPECT_TRUE(f.valid(1.6 - 1e-6, 2.5)) << "within the touch tolerance of the pillar: its box stays clear of it";
+    EXPECT_FALSE(fclModuleMapped());
+    EXPECT_FALSE(f.valid(1.6 + 1e-6, 2.5)) << "overlapping the pillar: its box meets the pillar, FCL decides";
+    EXPECT_TRUE(fclModuleMapped());
+}
+
+TEST(FclValidityChecker, AModuleThatCannotBeOpenedIsNamedWithWhy)
+{
+    char self[4096] = {};
+    ASSERT_GT(::readlink("/proc/self/exe", self, sizeof(self) - 1), 0);
+    try
+    {
+        detail::openFclModule({"/nonexistent/libompl_aatsipp_fcl.so", self});
+        FAIL() << "opened a module that does not exist";
+    }
+    catch (const std::runtime_error &e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("/nonexistent/libompl_aatsipp_fcl.so: no such readable file"), std::string::npos) << what;
+        EXPECT_NE(what.find(std::string(self) + ": "), std::string::npos) << what;
+        EXPECT_NE(what.find("OMPL_AATSIPP_FCL_MODULE"), std::string::npos) << what;
+    }
+    EXPECT_NE(detail::openFclModule(detail::fclModuleCandidates()).make, nullptr) << "this build's own module";
+}
+
+TEST(FclValidityChecker, TheEnvironmentNamesTheOnlyModuleTried)
+{
+    ASSERT_EQ(::setenv("OMPL_AATSIPP_FCL_MODULE", "/opt/elsewhere/libompl_aatsipp_fcl.so", 1), 0);
+    const std::vector<std::string> candidates = detail::fclModuleCandidates();
+    ::unsetenv("OMPL_AATSIPP_FCL_MODULE");
+    EXPECT_EQ(candidates, std::vector<std::string>{"/opt/elsewhere/libompl_aatsipp_fcl.so"});
+    EXPECT_GE(detail::fclModuleCandidates().size(), 2u) << "beside this binary, the build tree's, the installed one";
 }
