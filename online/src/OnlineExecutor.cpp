@@ -66,6 +66,8 @@ namespace ompl_aatsipp::online
          * p less the ramp). None for a wait, a turn, a move timed otherwise, or a stop that would
          * save less than `minSaving` metres of the move.
          */
+        TimedPose restOnLine(const TimedPose &a, const TimedPose &b, double l, const MotionTiming &timing);
+
         std::optional<TimedPose> offGridStop(const TimedPose &a, const TimedPose &b, double t, const MotionTiming &timing,
                                              double minSaving)
         {
@@ -81,7 +83,16 @@ namespace ompl_aatsipp::online
             const double l = std::max(full + 0.01, timing.moveSpeed * (t - a.t) + 1e-6);
             if (l > L - minSaving)
                 return std::nullopt;
-            const double f = l / L;
+            return restOnLine(a, b, l, timing);
+        }
+
+        /**
+         * The rest-to-rest move a -> p of length l along the translation a -> b (l at least
+         * offGridStop's): it commands what a -> b does until it begins to brake for p.
+         */
+        TimedPose restOnLine(const TimedPose &a, const TimedPose &b, double l, const MotionTiming &timing)
+        {
+            const double f = l / std::hypot(b.x - a.x, b.y - a.y);
             // 1 us longer than the profile needs: the reference's cruise speed stays below v_max when the
             // robot starts a rounding error off its plan (a duration just long enough puts it a hair above).
             return TimedPose{a.t + timing.moveDuration(l) + kMoveSlack, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw};
@@ -369,6 +380,27 @@ namespace ompl_aatsipp::online
                         if (!p)
                         {
                             offGridFailed = b.t;
+                            if (!inAction)
+                                return false;
+                            // No plan on from the stop, and the conflict lies in this action: the
+                            // robot comes to rest on its line, at the nearest stop (from the
+                            // earliest on, a quarter of a cell apart) where resting keeps the margin
+                            // until the prediction's horizon past the conflict, and plans again
+                            // from there, rather than running on into the conflict.
+                            const double L = std::hypot(b.x - a.x, b.y - a.y);
+                            const double first = std::hypot(off->x - a.x, off->y - a.y);
+                            for (double l = first; l <= L - options_.monitorStep * timing.moveSpeed; l += 0.25 * grid.cellSize())
+                            {
+                                const TimedPose q = l == first ? *off : restOnLine(a, b, l, timing);
+                                const std::vector<TimedPose> halt = {a, q, {std::max(q.t, c->time) + prediction.horizon(), q.x, q.y, q.yaw}};
+                                if (firstConflict(halt, ts, halt.back().t, prediction, {}, waived, robotRadius, trackingMargin_,
+                                                  planMargin, options_.tracker, options_.monitorStep))
+                                    continue;
+                                active = {a, q};
+                                b = q;
+                                needPlan = true;
+                                return true;
+                            }
                             return false;
                         }
                         lastStart = off->t;

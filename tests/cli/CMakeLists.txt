@@ -232,6 +232,15 @@ if(TARGET aatsipp)
     run ${plans}/distant_conflict_without_a_plan.scenario.json --online --disturbance delay:1 --seed 23 --a-max 8
     --output ${out}/distant_conflict_without_a_plan)
 
+  # Task 21 of the same set under delay:1, seed 1022, a_max 5: at 1.0 s a conflict lies in the
+  # robot's long move and no plan starts from the nearest stop on its line, so the robot brakes to
+  # the nearest stop where resting keeps the margin and plans again from there (1.1 s); carried on
+  # to the move's end, it runs into an obstacle resting on its way.
+  aatsipp_exit_test(cli_run_online_stops_on_its_line_when_no_plan_starts_at_the_nearest_stop 0
+    "braking_off_grid at 1.0 s, conflict_ahead at 1.1 s.*collisions: +0 with the true motion.*success: +yes"
+    run ${plans}/no_plan_from_the_off_grid_stop.scenario.json --online --disturbance delay:1 --seed 1022 --a-max 5
+    --output ${out}/no_plan_from_the_off_grid_stop)
+
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
   add_test(NAME cli_exit_codes_plan_the_demo COMMAND aatsipp plan ${demo} -o ${out}/demo.plan.json)
