@@ -1,4 +1,6 @@
 #include <cmath>
+#include <cstring>
+#include <optional>
 
 #include "AASippMParts.h"
 #include "Text.h"
@@ -11,6 +13,45 @@ namespace ompl_aatsipp::io::detail
         constexpr double kChainTolerance = 1e-6;
 
         std::string cellText(double x, double y) { return "(" + formatNumber(x) + ", " + formatNumber(y) + ")"; }
+
+        /**
+         * A section's attributes, found in one pass over them: the sections are most of a file
+         * (every obstacle's path), and looking each name up walks the list again. The context of
+         * messages is spelled out only when something is wrong, by Attributes, which words them.
+         */
+        struct SectionAttributes
+        {
+            const char *id = nullptr, *startX = nullptr, *startY = nullptr, *goalX = nullptr, *goalY = nullptr;
+            const char *startHeading = nullptr, *goalHeading = nullptr, *duration = nullptr;
+
+            explicit SectionAttributes(const tinyxml2::XMLElement &s)
+            {
+                for (const tinyxml2::XMLAttribute *a = s.FirstAttribute(); a != nullptr; a = a->Next())
+                {
+                    const char *n = a->Name();
+                    const char **slot = std::strcmp(n, "start.x") == 0        ? &startX
+                                        : std::strcmp(n, "start.y") == 0      ? &startY
+                                        : std::strcmp(n, "goal.x") == 0       ? &goalX
+                                        : std::strcmp(n, "goal.y") == 0       ? &goalY
+                                        : std::strcmp(n, "duration") == 0     ? &duration
+                                        : std::strcmp(n, "id") == 0           ? &id
+                                        : std::strcmp(n, "start.heading") == 0 ? &startHeading
+                                        : std::strcmp(n, "goal.heading") == 0 ? &goalHeading
+                                                                               : nullptr;
+                    if (slot != nullptr)
+                        *slot = a->Value();
+                }
+            }
+        };
+
+        /** A finite number, or nothing when the text is not one. */
+        std::optional<double> finite(const char *text)
+        {
+            if (text == nullptr)
+                return std::nullopt;
+            const std::optional<double> v = parseDouble(text);
+            return v && std::isfinite(*v) ? v : std::nullopt;
+        }
     }
 
     std::vector<TimedPose> readSections(const XmlDocument &doc, const tinyxml2::XMLElement &parent, const Grid &grid,
@@ -23,16 +64,24 @@ namespace ompl_aatsipp::io::detail
         for (const tinyxml2::XMLElement *s = parent.FirstChildElement("section"); s != nullptr;
              s = s->NextSiblingElement("section"), ++index)
         {
-            const char *idAttr = s->Attribute("id");
-            const std::string id = idAttr != nullptr ? idAttr : std::to_string(index);
-            const Attributes a(doc, *s, owner + " section " + id);
-            const double sx = a.number("start.x"), sy = a.number("start.y");
-            const double gx = a.number("goal.x"), gy = a.number("goal.y");
-            const std::optional<double> startHeading = a.optionalNumber("start.heading");
-            const std::optional<double> goalHeading = a.optionalNumber("goal.heading");
-            const double duration = a.number("duration");
+            const SectionAttributes f(*s);
+            const std::string id = f.id != nullptr ? f.id : std::to_string(index);
+            const auto attributes = [&] { return Attributes(doc, *s, owner + " section " + id); };
+            // Attributes reads a value that is missing or not a finite number again, to fail.
+            const auto number = [&](const char *text, const char *name) {
+                const std::optional<double> v = finite(text);
+                return v ? *v : attributes().number(name);
+            };
+            const auto optionalNumber = [&](const char *text, const char *name) {
+                return text == nullptr ? std::nullopt : std::optional<double>(number(text, name));
+            };
+            const double sx = number(f.startX, "start.x"), sy = number(f.startY, "start.y");
+            const double gx = number(f.goalX, "goal.x"), gy = number(f.goalY, "goal.y");
+            const std::optional<double> startHeading = optionalNumber(f.startHeading, "start.heading");
+            const std::optional<double> goalHeading = optionalNumber(f.goalHeading, "goal.heading");
+            const double duration = number(f.duration, "duration");
             if (duration < 0.0)
-                a.failValue("duration", "is negative");
+                attributes().failValue("duration", "is negative");
 
             const bool moves = gx != sx || gy != sy;
             // Rows grow downwards, so the y-up direction of travel negates the row difference.
@@ -46,7 +95,7 @@ namespace ompl_aatsipp::io::detail
             else
             {
                 if (std::abs(sx - prevX) > kChainTolerance || std::abs(sy - prevY) > kChainTolerance)
-                    a.fail("starts at " + cellText(sx, sy) + " but section " + prevId + " ended at " + cellText(prevX, prevY));
+                    attributes().fail("starts at " + cellText(sx, sy) + " but section " + prevId + " ended at " + cellText(prevX, prevY));
                 if (startHeading)
                 {
                     const TimedPose &last = waypoints.back();
