@@ -43,7 +43,7 @@ int main(int argc, char **argv)
     t = scale::now();
     const ob::SpaceInformationPtr si = createSpaceInformation(scenario);
     const ob::ProblemDefinitionPtr pdef = createProblemDefinition(si);
-    std::printf("createSpaceInformation + createProblemDefinition (validate, FCL boxes): %.1f ms\n", (scale::now() - t) * 1e3);
+    std::printf("createSpaceInformation + createProblemDefinition (validate, the blocked cells' boxes): %.1f ms\n", (scale::now() - t) * 1e3);
 
     // The planner builds its safe-interval table in setup(); measured alone here.
     std::vector<double> table;
