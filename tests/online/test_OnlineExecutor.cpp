@@ -308,8 +308,12 @@ TEST_F(OnlineExecutorTest, AConflictBeyondTheCurrentMoveIsReplannedFromTheMovesE
     for (const ReplanRecord &p : r.result.plans)
         EXPECT_NE(p.reason, ReplanReason::BrakingStop) << "at t = " << p.time;
     for (const TimedPose &w : r.result.executed.waypoints)
+    {
         if (w.y > 5.0)
+        {
             EXPECT_TRUE(w.x < 0.5 + 1e-6 || w.x > 12.5 - 1e-6) << "stopped at (" << w.x << ", " << w.y << ") at t = " << w.t;
+        }
+    }
 }
 
 TEST_F(OnlineExecutorTest, NoPlannerCallRepeatsAFailedOneWithTheSameStartAndReadings)
@@ -339,6 +343,10 @@ TEST_F(OnlineExecutorTest, NoPlannerCallRepeatsAFailedOneWithTheSameStartAndRead
     EXPECT_GT(r.result.arrival, 150.0);
     // Every retry after a call that found no plan comes with a new reading (10 Hz).
     for (std::size_t k = 1; k < r.result.plans.size(); ++k)
+    {
         if (!r.result.plans[k - 1].solved && r.result.plans[k].reason == ReplanReason::Retry)
+        {
             EXPECT_GE(r.result.plans[k].time, r.result.plans[k - 1].time + 0.1 - 1e-9) << "call " << k;
+        }
+    }
 }
