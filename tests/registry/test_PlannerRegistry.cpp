@@ -227,7 +227,9 @@ TEST(PlannerRegistry, TheSameStringsMeanTheSameThroughEveryPath)
         EXPECT_EQ(viaRegistry.params()[key].getValue(), viaSetParams.params()[key].getValue());
         EXPECT_EQ(viaRegistry.params()[key].getValue(), viaSetParam.params()[key].getValue());
         if (!registryOk)
+        {
             EXPECT_EQ(viaRegistry.params()[key].getValue(), AATSIPP(si).params()[key].getValue()) << "a refused value is not stored";
+        }
     }
     AATSIPP planner(si);
     ASSERT_TRUE(planner.params().setParams({{"any_angle", "no"}, {"plan_for_turns", "no"}}));
