@@ -59,6 +59,8 @@ namespace ompl_aatsipp::online
             return std::nullopt;
         }
 
+        TimedPose restOnLine(const TimedPose &a, const TimedPose &b, double l, const MotionTiming &timing);
+
         /**
          * The nearest point on the translation a -> b at which the robot, braking as early as it
          * still can at time t, comes to rest: the rest-to-rest move a -> p that cruises until t
@@ -66,8 +68,6 @@ namespace ompl_aatsipp::online
          * p less the ramp). None for a wait, a turn, a move timed otherwise, or a stop that would
          * save less than `minSaving` metres of the move.
          */
-        TimedPose restOnLine(const TimedPose &a, const TimedPose &b, double l, const MotionTiming &timing);
-
         std::optional<TimedPose> offGridStop(const TimedPose &a, const TimedPose &b, double t, const MotionTiming &timing,
                                              double minSaving)
         {
