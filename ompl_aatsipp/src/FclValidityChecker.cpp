@@ -106,21 +106,11 @@ namespace ompl_aatsipp
          */
         bool clearOfBlockedCells(double x, double y, double r) const
         {
-            if (!(x - r >= 0.0 && y - r >= 0.0 && x + r <= gridWidth && y + r <= gridHeight))
-                return false;
-            // The cells [k, k + 1] (in cells) that meet [lo, hi]: ceil(lo) - 1 <= k <= floor(hi),
-            // widened by far less than the touch tolerance against the division's rounding.
+            // The cells of the disk's box, widened by far less than the touch tolerance so that a
+            // cell it touches is among them; cells outside the grid count as blocked.
             constexpr double kWiden = 1e-10;
-            const double cs = grid.cellSize();
-            const auto first = [&](double lo) { return std::max(0, static_cast<int>(std::ceil(lo / cs - kWiden)) - 1); };
-            const auto last = [&](double hi, int n) { return std::min(n - 1, static_cast<int>(std::floor(hi / cs + kWiden))); };
-            const int c0 = first(x - r), c1 = last(x + r, grid.width());
-            const int y0 = first(y - r), y1 = last(y + r, grid.height());  // in cells from the bottom
-            for (int yc = y0; yc <= y1; ++yc)
-                for (int col = c0; col <= c1; ++col)
-                    if (grid.isBlocked({col, grid.height() - 1 - yc}))
-                        return false;
-            return true;
+            return !detail::forEachCellNear(grid, {x, y}, {x, y}, r + kWiden * grid.cellSize(),
+                                            [&](Cell c) { return grid.isBlocked(c); });
         }
 
         // Distance of the disk's boundary to the blocked cells; negative (minus the deepest

@@ -43,15 +43,6 @@ namespace ompl_aatsipp::io::detail
                 }
             }
         };
-
-        /** A finite number, or nothing when the text is not one. */
-        std::optional<double> finite(const char *text)
-        {
-            if (text == nullptr)
-                return std::nullopt;
-            const std::optional<double> v = parseDouble(text);
-            return v && std::isfinite(*v) ? v : std::nullopt;
-        }
     }
 
     std::vector<TimedPose> readSections(const XmlDocument &doc, const tinyxml2::XMLElement &parent, const Grid &grid,
@@ -69,7 +60,7 @@ namespace ompl_aatsipp::io::detail
             const auto attributes = [&] { return Attributes(doc, *s, owner + " section " + id); };
             // Attributes reads a value that is missing or not a finite number again, to fail.
             const auto number = [&](const char *text, const char *name) {
-                const std::optional<double> v = finite(text);
+                const std::optional<double> v = text != nullptr ? parseFiniteDouble(text) : std::nullopt;
                 return v ? *v : attributes().number(name);
             };
             const auto optionalNumber = [&](const char *text, const char *name) {

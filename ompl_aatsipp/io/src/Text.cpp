@@ -83,6 +83,12 @@ namespace ompl_aatsipp::io::detail
         return v;
     }
 
+    std::optional<double> parseFiniteDouble(std::string_view s)
+    {
+        const auto v = parseDouble(s);
+        return v && std::isfinite(*v) ? v : std::nullopt;
+    }
+
     std::optional<long long> parseInteger(std::string_view s)
     {
         s = trim(s);

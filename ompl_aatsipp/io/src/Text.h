@@ -28,6 +28,8 @@ namespace ompl_aatsipp::io::detail
     std::string_view trim(std::string_view s);
     /** The number spelled by the whole of s (surrounding blanks allowed), locale-independent; may be inf or nan. */
     std::optional<double> parseDouble(std::string_view s);
+    /** parseDouble's number when it is finite, else none (also for nan and inf). */
+    std::optional<double> parseFiniteDouble(std::string_view s);
     std::optional<long long> parseInteger(std::string_view s);
 
     /** The character itself when printable ASCII, else an escape like \x00, so a message never carries raw control bytes. */

@@ -13,12 +13,6 @@ namespace ompl_aatsipp::io::detail
     {
         std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
-        std::optional<double> finiteNumber(std::string_view s)
-        {
-            const auto v = parseDouble(s);
-            return v && std::isfinite(*v) ? v : std::nullopt;
-        }
-
         std::string notANumber(std::string_view s)
         {
             const auto v = parseDouble(s);
@@ -89,7 +83,7 @@ namespace ompl_aatsipp::io::detail
     double XmlDocument::number(const tinyxml2::XMLElement &e) const
     {
         const std::string t = text(e);
-        const auto v = finiteNumber(t);
+        const auto v = parseFiniteDouble(t);
         if (!v)
             fail(e, "<" + std::string(e.Name()) + "> = " + quoted(t) + " " + notANumber(t));
         return *v;
@@ -156,7 +150,7 @@ namespace ompl_aatsipp::io::detail
 
     double Attributes::parseNumber(const char *name, const Found &f) const
     {
-        const auto v = finiteNumber(f.value);
+        const auto v = parseFiniteDouble(f.value);
         if (!v)
             failValue(name, notANumber(f.value));
         return *v;
