@@ -55,6 +55,24 @@ namespace ompl_aatsipp::online
         {
             return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
         }
+
+        /** Why a start pose cannot be planned from (a heading or time that is not a number), none when it can. */
+        std::optional<std::string> badStart(double heading, double t0)
+        {
+            if (!std::isfinite(heading))
+                return "start heading " + std::to_string(heading) + " rad is not a finite number";
+            if (!std::isfinite(t0))
+                return "start time " + std::to_string(t0) + " s is not a finite number";
+            return std::nullopt;
+        }
+
+        /** An answer without a plan, for the reason given. */
+        PlanAttempt refused(std::string why)
+        {
+            PlanAttempt out;
+            out.status = std::move(why);
+            return out;
+        }
     }
 
     Scenario predictionFrom(const Scenario &known, const Prediction &prediction, const std::vector<std::size_t> &which, double t0)
@@ -253,6 +271,9 @@ namespace ompl_aatsipp::online
     PlanAttempt Replanner::plan(const Prediction &prediction, Cell start, double heading, double t0,
                                 std::optional<double> reference) const
     {
+        if (const std::optional<std::string> bad = badStart(heading, t0))
+            return refused(*bad);
+        heading = wrapAngle(heading);  // the planner's states hold headings in [-pi, pi]
         if (!options_.waitOutStartWaiver)
             return search(prediction, start, heading, t0, reference);
         // Obstacles within the plan's inflation of the start would be waived (kept at contact only)
@@ -447,6 +468,11 @@ namespace ompl_aatsipp::online
     PlanAttempt Replanner::planFrom(const Prediction &prediction, Point2 p, double heading, double t0,
                                     std::optional<double> reference) const
     {
+        if (const std::optional<std::string> bad = badStart(heading, t0))
+            return refused(*bad);
+        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+            return refused("start (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") is not a finite point");
+        heading = wrapAngle(heading);
         const Grid &grid = known_->grid;
         const RobotSpec &robot = known_->robot;
         const MotionTiming timing{robot.moveSpeed, robot.rotationSpeed, options_.acceleration};

@@ -188,3 +188,48 @@ TEST_F(ReplannerTest, TheMarginLadderBuysMarginWithArrivalTimeOnlyUpToItsPrice)
     bad.arrivalSlack = std::nan("");
     EXPECT_THROW(Replanner(known, bad), std::invalid_argument);
 }
+
+TEST_F(ReplannerTest, AHeadingOutsideMinusPiToPiPlansAsTheSameDirection)
+{
+    // A tracker's yaw grows with every turn; the planner's states hold [-pi, pi]. Before, such a
+    // heading made OMPL skip the start ("no start state"), and the failure classification took
+    // the missing plan for a robot without an escape.
+    const auto known = std::make_shared<const Scenario>(test::crossingRoom());
+    const Replanner replanner(known, options());
+    const Prediction p = exactly(*known);
+    const double pi = 3.14159265358979323846;
+    const PlanAttempt a = replanner.plan(p, known->robot.start, 0.3, 0.0);
+    ASSERT_TRUE(a.plan) << a.status;
+    for (double turns : {-2.0, 1.0, 3.0})
+    {
+        const PlanAttempt b = replanner.plan(p, known->robot.start, 0.3 + 2.0 * pi * turns, 0.0);
+        ASSERT_TRUE(b.plan) << turns << ": " << b.status;
+        EXPECT_TRUE(b.verified) << b.verification;
+        EXPECT_NEAR(b.plan->cost(), a.plan->cost(), 1e-9) << turns;
+    }
+    const PlanAttempt off = replanner.planFrom(p, {2.3, 2.6}, 0.0, 6.0);
+    const PlanAttempt offTurned = replanner.planFrom(p, {2.3, 2.6}, -4.0 * pi, 6.0);
+    ASSERT_TRUE(off.plan) << off.status;
+    ASSERT_TRUE(offTurned.plan) << offTurned.status;
+    EXPECT_NEAR(offTurned.plan->cost(), off.plan->cost(), 1e-9);
+}
+
+TEST_F(ReplannerTest, AStartThatIsNotANumberIsRefusedWithItsReason)
+{
+    const auto known = std::make_shared<const Scenario>(test::crossingRoom());
+    const Replanner replanner(known, options());
+    const Prediction p = exactly(*known);
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    const PlanAttempt h = replanner.plan(p, known->robot.start, nan, 0.0);
+    EXPECT_FALSE(h.plan);
+    EXPECT_NE(h.status.find("start heading"), std::string::npos) << h.status;
+    const PlanAttempt t = replanner.plan(p, known->robot.start, 0.0, inf);
+    EXPECT_FALSE(t.plan);
+    EXPECT_NE(t.status.find("start time inf s is not a finite number"), std::string::npos) << t.status;
+    const PlanAttempt q = replanner.planFrom(p, {nan, 2.6}, 0.0, 6.0);
+    EXPECT_FALSE(q.plan);
+    EXPECT_NE(q.status.find("is not a finite point"), std::string::npos) << q.status;
+    const PlanAttempt r = replanner.planFrom(p, {2.3, 2.6}, inf, 6.0);
+    EXPECT_FALSE(r.plan);
+    EXPECT_NE(r.status.find("start heading inf rad"), std::string::npos) << r.status;
+}
