@@ -39,6 +39,10 @@ namespace
         std::string disturbance;
         bool nominalSolved = false;
         double nominalArrival = 0.0;
+        // The same plan made knowing the obstacles' true motion in advance: what the disturbance
+        // itself costs, before any online method
+        bool oracleSolved = false;
+        double oracleArrival = 0.0;
         bool arrived = false, success = false, withinLimits = true, allVerified = true;
         double arrival = 0.0;
         std::size_t replans = 0;
@@ -68,6 +72,15 @@ namespace
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.*f", digits, v);
         return buf;
+    }
+
+    /** a / b - 1 as a signed percentage, "-" without runs. */
+    std::string percent(double a, double b)
+    {
+        if (!(b > 0.0))
+            return "-";
+        const double p = 100.0 * (a / b - 1.0);
+        return (p >= 0.0 ? "+" : "") + fixed(p, 2) + " %";
     }
 
     std::string joined(const std::vector<double> &values)
@@ -104,7 +117,8 @@ namespace
             out += '\t' + std::to_string(v);
         for (double v : {r.nominalArrival, r.arrival, r.wall})
             out += '\t' + bench::exact(v);
-        out += '\t' + joined(r.latencies) + '\t' + joined(r.cpu) + '\n';
+        out += '\t' + joined(r.latencies) + '\t' + joined(r.cpu) + '\t' + std::to_string(std::size_t(r.oracleSolved)) + '\t' +
+               bench::exact(r.oracleArrival) + '\n';
         for (const ReplanRecord &p : r.plans)
         {
             out += "replan\t" + std::to_string(job) + '\t' + std::to_string(static_cast<int>(p.reason)) + '\t' + std::to_string(p.solved) +
@@ -139,7 +153,7 @@ namespace
             Run &r = runs[job];
             if (kind == "run")
             {
-                bench::requireFields(rec, 19);
+                bench::requireFields(rec, 21);
                 if (seen[job]++)
                     throw std::invalid_argument(rec.where + ": run " + std::to_string(job) + " is in two shards");
                 ++count;
@@ -154,6 +168,8 @@ namespace
                 r.wall = bench::toDouble(rec, 16);
                 r.latencies = split(rec, 17);
                 r.cpu = split(rec, 18);
+                r.oracleSolved = bench::toSize(rec, 19) != 0;
+                r.oracleArrival = bench::toDouble(rec, 20);
                 continue;
             }
             bench::requireFields(rec, 12);
@@ -287,20 +303,26 @@ int main(int argc, char **argv)
             std::vector<char> needed(T * A, 0);
             for (std::size_t job : mine)
                 needed[job / (D * seeds)] = 1;
-            std::vector<PlanAttempt> nominal(T * A);
-            parallelFor(T * A, threads, [&](std::size_t job) {
-                if (!needed[job])
-                    return;
-                const std::size_t i = job / A, a = job % A;
+            const auto nominalOptions = [](double aMax) {
                 control::TrackerParams tp;
-                tp.aMax = aMaxes[a];
+                tp.aMax = aMax;
                 tp.feedForward = true;
                 ReplannerOptions ro;
-                ro.acceleration = aMaxes[a];
+                ro.acceleration = aMax;
                 ro.trackingMargin = control::worstCaseTrackingErrorBound(tp) + 1e-3;
                 ro.timeLimit = 10.0;
-                const Prediction exact(0.0, scenarios[i]->obstacles, {}, 0.0, 0.0, 1.0);
-                nominal[job] = Replanner(scenarios[i], ro).plan(exact, scenarios[i]->robot.start, scenarios[i]->robot.startHeading, 0.0);
+                return ro;
+            };
+            // The plan of a task against obstacles whose motion is known exactly.
+            const auto planAgainst = [&](std::size_t i, double aMax, const std::vector<DynamicObstacle> &obstacles) {
+                const Prediction exact(0.0, obstacles, {}, 0.0, 0.0, 1.0);
+                return Replanner(scenarios[i], nominalOptions(aMax))
+                    .plan(exact, scenarios[i]->robot.start, scenarios[i]->robot.startHeading, 0.0);
+            };
+            std::vector<PlanAttempt> nominal(T * A);
+            parallelFor(T * A, threads, [&](std::size_t job) {
+                if (needed[job])
+                    nominal[job] = planAgainst(job / A, aMaxes[job % A], scenarios[job / A]->obstacles);
             });
 
             std::atomic<std::size_t> done{0};
@@ -326,6 +348,9 @@ int main(int argc, char **argv)
                 oo.offGridEarliest = offGridEarliest;
                 const Conditions conditions = conditionsFor(parseDisturbance(disturbances[d]), r.seed, oo.tracker);
                 World world(scenarios[i], conditions.world);
+                const PlanAttempt oracle = planAgainst(i, aMaxes[a], world.truth()->obstacles);
+                r.oracleSolved = oracle.plan.has_value() && oracle.verified;
+                r.oracleArrival = r.oracleSolved ? oracle.plan->cost() : 0.0;
                 const SensorOptions &so = conditions.sensor;
                 PredictorOptions po = conditions.predictor;
                 po.rateUncertainty = predictorDefaults.rateUncertainty;
@@ -365,7 +390,7 @@ int main(int argc, char **argv)
         {
             std::ostringstream csv;
             csv << "task,seed,a_max,disturbance,nominal_arrival,arrived,success,arrival,replans,latency_max_ms,within_limits,"
-                   "all_verified,moving,at_rest,unavoidable,static,wall_s\n";
+                   "all_verified,moving,at_rest,unavoidable,static,wall_s,oracle_arrival\n";
             for (std::size_t job : mine)
             {
                 const Run &r = runs[job];
@@ -375,7 +400,10 @@ int main(int argc, char **argv)
                 csv << r.task << ',' << r.seed << ',' << r.aMax << ',' << r.disturbance << ',' << r.nominalArrival << ',' << r.arrived
                     << ',' << r.success << ',' << r.arrival << ',' << r.replans << ',' << 1e3 * lmax << ',' << r.withinLimits << ','
                     << r.allVerified << ',' << r.moving << ',' << r.atRest << ',' << r.unavoidable << ',' << r.staticHits << ','
-                    << r.wall << '\n';
+                    << r.wall << ',';
+                if (r.oracleSolved)
+                    csv << r.oracleArrival;
+                csv << '\n';
             }
             io::writeFileAtomically(outDir + "/runs.csv", csv.str());
         }
@@ -405,14 +433,14 @@ int main(int argc, char **argv)
             return 0;
         }
         std::ostringstream md;
-        md << "| disturbance | a_max | runs | success | static contacts (at the start) | arrival vs nominal | replans / run | CPU latency p50 / p99 / max (ms) | wall p99 (ms) | "
+        md << "| disturbance | a_max | runs | success | static contacts (at the start) | arrival vs nominal | oracle vs nominal | arrival vs oracle | replans / run | CPU latency p50 / p99 / max (ms) | wall p99 (ms) | "
               "limit violations | unverified plans | failures: moving / at rest / unavoidable | not arrived |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (std::size_t d = 0; d < D; ++d)
             for (std::size_t a = 0; a < A; ++a)
             {
                 std::size_t n = 0, ok = 0, stat = 0, statStart = 0, viol = 0, unver = 0, mov = 0, rest = 0, unav = 0, lost = 0, replans = 0;
-                double sumOnline = 0.0, sumNominal = 0.0;
+                double sumOnline = 0.0, sumNominal = 0.0, sumOracle = 0.0, sumOracleNominal = 0.0, sumOnlineOracle = 0.0;
                 std::vector<double> lat, cpu;
                 for (const Run &r : runs)
                     if (r.nominalSolved && r.disturbance == disturbances[d] && r.aMax == aMaxes[a])
@@ -433,23 +461,38 @@ int main(int argc, char **argv)
                             sumOnline += r.arrival;
                             sumNominal += r.nominalArrival;
                         }
+                        if (r.arrived && r.oracleSolved)
+                        {
+                            sumOracle += r.oracleArrival;
+                            sumOracleNominal += r.nominalArrival;
+                            sumOnlineOracle += r.arrival;
+                        }
                         lat.insert(lat.end(), r.latencies.begin(), r.latencies.end());
                         cpu.insert(cpu.end(), r.cpu.begin(), r.cpu.end());
                     }
                 const LatencyStats ls = latencyStats(lat), cs = latencyStats(cpu);
                 md << "| " << disturbances[d] << " | " << aMaxes[a] << " | " << n << " | "
-                   << fixed(100.0 * ok / std::max<std::size_t>(n, 1), 1) << " % | " << stat << " (" << statStart << ") | " << (sumOnline >= sumNominal ? "+" : "")
-                   << fixed(100.0 * (sumOnline / std::max(sumNominal, 1e-12) - 1.0), 2) << " % | "
+                   << fixed(100.0 * ok / std::max<std::size_t>(n, 1), 1) << " % | " << stat << " (" << statStart << ") | "
+                   << percent(sumOnline, sumNominal) << " | " << percent(sumOracle, sumOracleNominal) << " | "
+                   << percent(sumOnlineOracle, sumOracle) << " | "
                    << fixed(static_cast<double>(replans) / std::max<std::size_t>(n, 1), 2) << " | " << fixed(1e3 * cs.p50, 2) << " / "
                    << fixed(1e3 * cs.p99, 2) << " / " << fixed(1e3 * cs.max, 2) << " | " << fixed(1e3 * ls.p99, 2) << " | " << viol << " | " << unver << " | " << mov
                    << " / " << rest << " / " << unav << " | " << lost << " |\n";
             }
         // Every run of a task and a_max has the same nominal plan (the first run of each says whether there was one).
-        std::size_t unsolved = 0;
+        std::size_t unsolved = 0, withNominal = 0, withOracle = 0;
+        for (const Run &r : runs)
+        {
+            withNominal += r.nominalSolved;
+            withOracle += r.nominalSolved && r.oracleSolved;
+        }
         for (std::size_t k = 0; k < T * A && D * seeds > 0; ++k)
             unsolved += !runs[k * D * seeds].nominalSolved;
  md << "\nsuccess: arrived without a dynamic collision (the paper's measure); static contacts: runs that touched a wall, "
-              "(at the start): those whose start was already in one.\n";
+              "(at the start): those whose start was already in one.\n"
+              "oracle: the nominal plan's method (tracking-aware, the same margins) given the obstacles' true motion in advance, what the "
+              "disturbance itself costs; arrival vs oracle over the runs that arrived and have one ("
+           << withOracle << " of " << withNominal << " runs: without one, no plan keeps the tracking margin from the true motion).\n";
         md << "\n" << T << " tasks x " << seeds << " seeds, " << gen.numObstacles << " obstacles (set seed " << gen.seed << "); "
            << unsolved << " of " << T * A << " nominal plans not found (their runs skipped); wall " << fixed(wall, 1)
            << " s on " << threads << " threads.\n";
