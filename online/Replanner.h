@@ -47,6 +47,9 @@ namespace ompl_aatsipp::online
         /// larger one's plan arrives later than that beyond the reference (the plan in force) or
         /// beyond the earliest plan of the ladder; >= 0, infinity: the largest margin always
         double marginPrice = 0.03;
+        /// when no plan keeps half of the margin, a quarter and an eighth of it are searched before
+        /// the tracking margin alone (up to two more searches in such a call)
+        bool finerLadder = true;
         double arrivalSlack = 0.25;  ///< s, see marginPrice; >= 0
 
         /** @brief SearchTuning's defaults, relativeToleranceAfter 200. */
@@ -83,7 +86,8 @@ namespace ompl_aatsipp::online
      * prediction's largest margin plus the hysteresis plus the tracking margin from them (its
      * inflation); when no plan keeps that, or its plan arrives later than ReplannerOptions::marginPrice
      * allows (the `reference` arrival given, usually the plan in force, or else the earliest plan of
-     * the ladder), half of the margin, then the tracking margin alone. The plan is
+     * the ladder), half of the margin (when no plan keeps half, a quarter and an eighth of it:
+     * ReplannerOptions::finerLadder), then the tracking margin alone. The plan is
      * verified with verifyPlan() in the frame of its start (time shifted by the start time, the
      * predicted obstacles starting where they are predicted then), at its inflation, or at contact
      * with every obstacle when the planner waived the inflation of some; obstacles the prediction puts

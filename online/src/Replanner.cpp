@@ -382,7 +382,8 @@ namespace ompl_aatsipp::online
         st->as<TimeAugmentedStateSpace::StateType>()->set(p.x, p.y, heading, t0);
         pdef->addStartState(st);
         // With the prediction's margin first; when no plan keeps it, with half of the margin beyond
-        // the tracking margin, then the tracking margin alone (the prediction only to be missed).
+        // the tracking margin (when none keeps that either, a quarter and an eighth of it), then the
+        // tracking margin alone (the prediction only to be missed).
         // A larger margin is bought with arrival time only up to the margin price: a plan that
         // arrives later than that beyond the reference (or, without one, beyond the earliest plan
         // of the ladder) makes the next rung be tried too, and the largest margin whose plan arrives
@@ -390,7 +391,7 @@ namespace ompl_aatsipp::online
         // Each attempt has the whole time limit: a search that finds no plan explores everything
         // reachable, and a shorter limit would make the answer depend on the machine's load.
         const double full = out.inflate, track = options_.trackingMargin;
-        const double ladder[] = {full, track + 0.5 * (full - track), track};
+        std::vector<double> ladder = {full, track + 0.5 * (full - track), track};
         // The price buys arrival only down to the prediction's margin at the present (its position
         // tolerance) plus the tracking margin: below it a plan has no margin for what is already
         // known to be uncertain, and is taken only when no plan keeps it.
@@ -408,9 +409,9 @@ namespace ompl_aatsipp::online
         ob::PlannerStatus status;
         bool exhausted = false;
         double tried = full;
-        for (std::size_t k = 0; k < 3; ++k)
+        for (std::size_t k = 0; k < ladder.size(); ++k)
         {
-            const bool last = k == 2 || ladder[k] <= track;
+            const bool last = k + 1 == ladder.size() || ladder[k] <= track;
             tried = ladder[k];
             planner.setInflate(ladder[k]);  // the table is rebuilt by solve()
             status = planner.solveWithin(options_.timeLimit);
@@ -422,11 +423,18 @@ namespace ompl_aatsipp::online
                 const double arrival = found.back().plan.cost();
                 if (reference ? arrival <= *reference + slack(*reference) : !std::isfinite(options_.marginPrice))
                     break;
-                if (k + 1 < 3 && ladder[k + 1] < floor)
+                if (k + 1 < ladder.size() && ladder[k + 1] < floor)
                     break;  // the next rung is below the floor: a plan above it is taken
             }
             else if (!exhausted || status == ob::PlannerStatus::TIMEOUT)
                 break;  // neither a plan nor a proof that there is none: no smaller margin is tried
+            else if (found.empty() && k == 1 && options_.finerLadder)
+            {
+                // No plan keeps half of the margin: rather than drop to the tracking margin at once,
+                // a quarter and an eighth of it are tried first, so that a plan that can keep a few
+                // centimetres from the prediction does.
+                ladder.insert(ladder.begin() + 2, {track + 0.25 * (full - track), track + 0.125 * (full - track)});
+            }
             if (last)
                 break;
             pdef->clearSolutionPaths();

@@ -233,3 +233,38 @@ TEST_F(ReplannerTest, AStartThatIsNotANumberIsRefusedWithItsReason)
     EXPECT_FALSE(r.plan);
     EXPECT_NE(r.status.find("start heading inf rad"), std::string::npos) << r.status;
 }
+
+TEST_F(ReplannerTest, WhenNoPlanKeepsHalfTheMarginAQuarterOrAnEighthIsTriedBeforeTheTrackingMarginAlone)
+{
+    // Two obstacles rest for ever 0.95 m either side of the robot's only way through a room three
+    // cells high: a plan passes between them with at most 0.15 m beyond contact (0.8 m).
+    Scenario s = test::crossingRoom();
+    s.grid = Grid(7, 3, 1.0);
+    s.robot.start = {0, 1};
+    s.robot.goal = {6, 1};
+    s.obstacles.clear();
+    for (double y : {1.5 - 0.95, 1.5 + 0.95})
+    {
+        DynamicObstacle o;
+        o.id = y < 1.5 ? "below" : "above";
+        o.radius = 0.4;
+        o.waypoints = {{0.0, 3.5, y, 0.0}};
+        s.obstacles.push_back(o);
+    }
+    const auto known = std::make_shared<const Scenario>(s);
+    // The margin grows to 0.399 m at the horizon: the ladder's full margin is 0.4 m, half of it
+    // about 0.2 m, a quarter 0.1 m, an eighth 0.05 m, then the tracking margin 0.001 m.
+    const Prediction prediction(0.0, known->obstacles, {}, 0.0, 0.1995, 2.0);
+    const double full = 1e-3 + 0.399, track = 1e-3;
+
+    const PlanAttempt finer = Replanner(known, options()).plan(prediction, known->robot.start, 0.0, 0.0);
+    ASSERT_TRUE(finer.plan) << finer.status;
+    EXPECT_TRUE(finer.verified) << finer.verification;
+    EXPECT_NEAR(finer.inflate, track + 0.25 * (full - track), 1e-12);
+
+    ReplannerOptions coarse = options();
+    coarse.finerLadder = false;
+    const PlanAttempt a = Replanner(known, coarse).plan(prediction, known->robot.start, 0.0, 0.0);
+    ASSERT_TRUE(a.plan) << a.status;
+    EXPECT_NEAR(a.inflate, track, 1e-12);
+}
