@@ -37,6 +37,10 @@ namespace ompl_aatsipp::online
         /// false: carry the translation to its end
         bool brakeOffGrid = true;
         bool classifyFailures = true;    ///< ask a planner that knows the true motion whether a collision at rest had an escape
+        /// also check the plan until two sensor periods ahead against the latest readings themselves
+        /// (each obstacle's predicted motion moved to where it was read, less the sensor's noise),
+        /// which the prediction keeps on the known path within its position tolerance
+        bool checkReadings = true;
 
         /** @brief Throws std::invalid_argument naming the field and its limit. */
         void validate() const;

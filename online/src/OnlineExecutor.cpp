@@ -193,17 +193,40 @@ namespace ompl_aatsipp::online
         OnlineResult result;
         std::size_t tick = 0;
         Prediction prediction;
+        std::vector<Observation> readings, previous;  // the last two readings of every obstacle
         // Reads the sensor up to time t; returns the prediction of the last reading.
         auto readUntil = [&](double t) -> bool {
             bool any = false;
             while (sensor.tickTime(tick) <= t + kTimeSlack)
             {
                 const double ts = sensor.tickTime(tick++);
-                predictor.update(sensor.observe(ts));
+                previous = std::move(readings);
+                readings = sensor.observe(ts);
+                predictor.update(readings);
                 prediction = predictor.predict(ts);
                 any = true;
             }
             return any;
+        };
+        // The next two sensor periods as the readings show them: each obstacle where it was last
+        // read, moving on at the velocity of its last two readings, and smaller by what the
+        // sensor's noise can move that extrapolation (a reading, and the velocity made from two).
+        const double readAhead = 2.0 * sensor.period();
+        const double readError = sensor.options().noise * (1.0 + 2.0 * readAhead / sensor.period());
+        auto asRead = [&](double ts) {
+            std::vector<DynamicObstacle> moved = prediction.obstacles();
+            for (std::size_t k = 0; k < readings.size(); ++k)
+            {
+                const Observation &o = readings[k];
+                Point2 v{0.0, 0.0};
+                if (k < previous.size() && previous[k].obstacle == o.obstacle && o.t > previous[k].t)
+                    v = {(o.position.x - previous[k].position.x) / (o.t - previous[k].t),
+                         (o.position.y - previous[k].position.y) / (o.t - previous[k].t)};
+                DynamicObstacle &m = moved[o.obstacle];
+                m.waypoints = {{o.t, o.position.x, o.position.y, 0.0}, {o.t + 1.0, o.position.x + v.x, o.position.y + v.y, 0.0}};
+                m.radius = std::max(0.0, m.radius - readError);
+            }
+            return Prediction(ts, std::move(moved), prediction.beliefs(), 0.0, 0.0, prediction.horizon());
         };
 
         std::vector<TimedPose> active;  // the plan from the current action's start on
@@ -335,9 +358,16 @@ namespace ompl_aatsipp::online
                 const double ts = sensor.tickTime(tick);
                 readUntil(ts);
                 const double until = std::max(ts + prediction.horizon(), b.t);
-                const std::optional<Conflict> c = firstConflict(active, ts, until, prediction, predictor.changed(), waived,
-                                                                robotRadius, trackingMargin_, planMargin, options_.tracker,
-                                                                options_.monitorStep);
+                std::optional<Conflict> c = firstConflict(active, ts, until, prediction, predictor.changed(), waived, robotRadius,
+                                                          trackingMargin_, planMargin, options_.tracker, options_.monitorStep);
+                if (options_.checkReadings && !readings.empty())
+                {
+                    const std::optional<Conflict> r = firstConflict(active, ts, ts + readAhead, asRead(ts), {}, waived,
+                                                                    robotRadius, trackingMargin_, planMargin, options_.tracker,
+                                                                    options_.monitorStep);
+                    if (r && (!c || r->time < c->time))
+                        c = r;
+                }
                 if (!c)
                     continue;
                 ++result.rechecks;

@@ -241,6 +241,16 @@ if(TARGET aatsipp)
     run ${plans}/no_plan_from_the_off_grid_stop.scenario.json --online --disturbance delay:1 --seed 1022 --a-max 5
     --output ${out}/no_plan_from_the_off_grid_stop)
 
+  # Task 27 of the same set under executed, seed 28, a_max 5: obstacle '30' starts late from its
+  # wait at (57.5, 13.5) (its controller lags), within the prediction's position tolerance, while
+  # the robot's plan keeps 0.071 m and passes just behind where it should be. The readings show it
+  # still there at 40.2 s and the robot brakes; checked against the prediction alone, the conflict
+  # is seen at 40.4 s, after the contact at 40.37 s.
+  aatsipp_exit_test(cli_run_online_brakes_for_what_the_readings_show 0
+    "braking_off_grid at 40.2 s.*collisions: +0 with the true motion.*success: +yes"
+    run ${plans}/behind_its_schedule_when_the_robot_passes.scenario.json --online --disturbance executed --seed 28 --a-max 5
+    --output ${out}/behind_its_schedule_when_the_robot_passes)
+
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
   add_test(NAME cli_exit_codes_plan_the_demo COMMAND aatsipp plan ${demo} -o ${out}/demo.plan.json)
