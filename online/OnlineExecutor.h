@@ -37,9 +37,10 @@ namespace ompl_aatsipp::online
         /// false: carry the translation to its end
         bool brakeOffGrid = true;
         bool classifyFailures = true;    ///< ask a planner that knows the true motion whether a collision at rest had an escape
-        /// also check the plan until two sensor periods ahead against the latest readings themselves
-        /// (each obstacle's predicted motion moved to where it was read, less the sensor's noise),
-        /// which the prediction keeps on the known path within its position tolerance
+        /// also check the plan over the next two sensor periods against the readings themselves:
+        /// each obstacle where it was last read, moving on at the velocity of its last two
+        /// readings, its radius less what the sensor's noise can move that (the prediction keeps
+        /// an obstacle on its known path, its timing within the position tolerance)
         bool checkReadings = true;
 
         /** @brief Throws std::invalid_argument naming the field and its limit. */
