@@ -214,7 +214,10 @@ namespace ompl_aatsipp::online
         const double readAhead = 2.0 * sensor.period();
         const double readError = sensor.options().noise * (1.0 + 2.0 * readAhead / sensor.period());
         auto asRead = [&](double ts) {
-            std::vector<DynamicObstacle> moved = prediction.obstacles();
+            // Only an obstacle not read keeps its predicted trajectory (the sensor reads them all).
+            const std::vector<DynamicObstacle> &predicted = prediction.obstacles();
+            std::vector<DynamicObstacle> moved(predicted.size());
+            std::vector<char> read(predicted.size(), 0);
             for (std::size_t k = 0; k < readings.size(); ++k)
             {
                 const Observation &o = readings[k];
@@ -223,10 +226,15 @@ namespace ompl_aatsipp::online
                     v = {(o.position.x - previous[k].position.x) / (o.t - previous[k].t),
                          (o.position.y - previous[k].position.y) / (o.t - previous[k].t)};
                 DynamicObstacle &m = moved[o.obstacle];
+                m.id = predicted[o.obstacle].id;
+                m.radius = std::max(0.0, predicted[o.obstacle].radius - readError);
                 m.waypoints = {{o.t, o.position.x, o.position.y, 0.0}, {o.t + 1.0, o.position.x + v.x, o.position.y + v.y, 0.0}};
-                m.radius = std::max(0.0, m.radius - readError);
+                read[o.obstacle] = 1;
             }
-            return Prediction(ts, std::move(moved), prediction.beliefs(), 0.0, 0.0, prediction.horizon());
+            for (std::size_t i = 0; i < predicted.size(); ++i)
+                if (!read[i])
+                    moved[i] = predicted[i];
+            return Prediction(ts, std::move(moved), {}, 0.0, 0.0, prediction.horizon());
         };
 
         std::vector<TimedPose> active;  // the plan from the current action's start on
