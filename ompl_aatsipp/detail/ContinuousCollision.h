@@ -41,6 +41,18 @@ namespace ompl_aatsipp::detail
      * When the distance is already below at robot.t0, returns robot.t0.
      */
     std::optional<double> firstTimeWithin(const LinearMotion &robot, const DynamicObstacle &obstacle, double threshold);
+
+    /** An axis-aligned box, the closed set [lo, hi]. */
+    struct Box
+    {
+        Point2 lo, hi;
+    };
+
+    /**
+     * The smallest axis-aligned box that holds every position of the obstacle during the closed
+     * span [t0, t1] (t0 <= t1): its positions at the span's ends and at the waypoints within it.
+     */
+    Box positionBox(const DynamicObstacle &obstacle, double t0, double t1);
 }
 
 #endif

@@ -116,4 +116,21 @@ namespace ompl_aatsipp::detail
         });
         return first;
     }
+
+    Box positionBox(const DynamicObstacle &obstacle, double t0, double t1)
+    {
+        // The pieces of a robot resting at the origin: robot minus obstacle is minus the obstacle.
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        Box box{{kInf, kInf}, {-kInf, -kInf}};
+        const auto add = [&](Point2 d) {
+            box.lo = {std::min(box.lo.x, -d.x), std::min(box.lo.y, -d.y)};
+            box.hi = {std::max(box.hi.x, -d.x), std::max(box.hi.y, -d.y)};
+        };
+        forEachLinearPiece(LinearMotion{t0, {0.0, 0.0}, t1, {0.0, 0.0}}, obstacle, [&](double, double, Point2 d0, Point2 d1) {
+            add(d0);
+            add(d1);
+            return false;
+        });
+        return box;
+    }
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "ompl_aatsipp/MotionTiming.h"
 #include "ompl_aatsipp/detail/ContinuousCollision.h"
@@ -194,13 +195,26 @@ namespace ompl_aatsipp
                          " (needs " + str(timing.moveDuration(ds)) + " s)");
             }
 
-            void checkDynamic(const std::string &name, const detail::LinearMotion &motion, double slack = 0.0)
+            /**
+             * Checks the motion against every obstacle. `apart`, when given, holds per obstacle a
+             * lower bound of its centre distance from the motion: an obstacle whose bound can
+             * neither fail the check nor lower the least clearance found so far is passed over,
+             * which leaves the report as it would be.
+             */
+            void checkDynamic(const std::string &name, const detail::LinearMotion &motion, double slack = 0.0,
+                              const std::vector<double> *apart = nullptr)
             {
                 for (std::size_t j = 0; j < sc_.obstacles.size(); ++j)
                 {
                     const DynamicObstacle &o = sc_.obstacles[j];
-                    const detail::Approach ap = detail::closestApproach(motion, o);
                     const double needed = sc_.robot.radius + o.radius + opt_.inflate;
+                    if (apart)
+                    {
+                        const double atLeast = (*apart)[j] - needed;
+                        if (atLeast >= report_.minDynamicClearance && atLeast >= -opt_.distanceTolerance - slack)
+                            continue;
+                    }
+                    const detail::Approach ap = detail::closestApproach(motion, o);
                     const double clearance = ap.distance - needed;
                     if (clearance < report_.minDynamicClearance)
                     {
@@ -246,6 +260,15 @@ namespace ompl_aatsipp
                     const Point2 p = pos(i), q = pos(i + 1);
                     return Point2{p.x + u * (q.x - p.x), p.y + u * (q.y - p.y)};
                 };
+                // Every chord lies on the segment within its span: an obstacle whose positions
+                // during the span keep their box far from the segment is far from every chord
+                // (less 1 nm, for the rounding of the two computations).
+                std::vector<double> apart(sc_.obstacles.size());
+                for (std::size_t j = 0; j < sc_.obstacles.size(); ++j)
+                {
+                    const detail::Box box = detail::positionBox(sc_.obstacles[j], a.t, b.t);
+                    apart[j] = detail::segmentBoxDistance(pos(i), pos(i + 1), box.lo, box.hi) - 1e-9;
+                }
                 constexpr int kChords = 32;
                 const double h = tr / kChords, chordError = acc * h * h / 8.0;
                 std::vector<double> cuts;
@@ -255,7 +278,7 @@ namespace ompl_aatsipp
                     cuts.push_back(b.t - tr + k * h);
                 for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
                     if (cuts[k + 1] > cuts[k])
-                        checkDynamic(name, {cuts[k], along(cuts[k]), cuts[k + 1], along(cuts[k + 1])}, chordError);
+                        checkDynamic(name, {cuts[k], along(cuts[k]), cuts[k + 1], along(cuts[k + 1])}, chordError, &apart);
             }
 
             void checkAfterEnd()

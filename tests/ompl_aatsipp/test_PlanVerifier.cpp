@@ -6,6 +6,7 @@
 
 #include "ScenarioFixtures.h"
 #include "ompl_aatsipp/PlanVerifier.h"
+#include "ompl_aatsipp/detail/ContinuousCollision.h"
 
 using namespace ompl_aatsipp;
 using ompl_aatsipp::test::expectThrowWith;
@@ -216,4 +217,48 @@ TEST(PlanVerifier, AFarAwayWaypointIsAViolationNotUndefinedBehaviour)
     const VerificationReport r = verifyPlan(bottomRow(), plan);
     EXPECT_FALSE(r.valid);
     EXPECT_TRUE(hasViolation(r, {"waypoint 1", "outside the grid"}));
+}
+
+TEST(PlanVerifier, WithRampsEveryObstacleThatComesNearIsFoundAndTheLeastClearanceIsTheSameAsWithoutThem)
+{
+    // At 1 m/s^2 the 5 m drive ramps for 1 s at each end. Obstacles far from the bottom row are
+    // passed over on the ramps' chords; those that come near during the drive are not.
+    Scenario s = bottomRow();
+    // 'B' crosses the row at x = 1 at t = 1.5 s, where the robot is on its first ramp and cruise.
+    s.obstacles.push_back(test::obstacle("B", 0.3, {{0.0, 1.0, 3.5, 0.0}, {1.0, 1.0, 3.5, 0.0}, {1.5, 1.0, 0.5, 0.0}, {2.0, 1.0, 3.5, 0.0}}));
+    // 'D' rests 1.2 m from the goal's row and comes no nearer.
+    s.obstacles.push_back(test::obstacle("D", 0.3, {{0.0, 5.5, 1.7, 0.0}}));
+    VerifierOptions ramps;
+    ramps.acceleration = 1.0;
+    const Plan plan{{{0.0, 0.5, 0.5, 0.0}, {6.0, 5.5, 0.5, 0.0}}};
+    const VerificationReport r = verifyPlan(s, plan, ramps);
+    EXPECT_FALSE(r.valid);
+    EXPECT_TRUE(hasViolation(r, {"segment 0", "collides with obstacle 'B'"}));
+    EXPECT_FALSE(hasViolation(r, {"'D'"}));
+    EXPECT_FALSE(hasViolation(r, {"'far'"}));
+    EXPECT_EQ(r.minDynamicClearanceObstacle, "B");
+
+    // Without 'B' the least clearance is 'D''s, 1.2 - 0.7 m, reached on the last ramp.
+    s.obstacles.erase(s.obstacles.begin() + 1);
+    const VerificationReport clear = verifyPlan(s, plan, ramps);
+    EXPECT_TRUE(clear.valid);
+    EXPECT_NEAR(clear.minDynamicClearance, 1.2 - 0.7, 1e-9);
+    EXPECT_EQ(clear.minDynamicClearanceObstacle, "D");
+    EXPECT_NEAR(clear.minDynamicClearanceTime, 6.0, 1e-9);
+}
+
+TEST(PlanVerifier, AnObstaclesPositionBoxHoldsItsPositionsWithinTheSpan)
+{
+    const DynamicObstacle o = test::obstacle("o", 0.3, {{1.0, 0.0, 0.0, 0.0}, {3.0, 2.0, 0.0, 0.0}, {5.0, 2.0, 4.0, 0.0}});
+    const detail::Box before = detail::positionBox(o, 0.0, 0.5);  // resting at its first waypoint
+    EXPECT_EQ(before.lo.x, 0.0);
+    EXPECT_EQ(before.hi.x, 0.0);
+    const detail::Box mid = detail::positionBox(o, 2.0, 4.0);  // (1, 0) .. (2, 0) .. (2, 2)
+    EXPECT_NEAR(mid.lo.x, 1.0, 1e-12);
+    EXPECT_NEAR(mid.lo.y, 0.0, 1e-12);
+    EXPECT_NEAR(mid.hi.x, 2.0, 1e-12);
+    EXPECT_NEAR(mid.hi.y, 2.0, 1e-12);
+    const detail::Box after = detail::positionBox(o, 6.0, 9.0);  // resting at its last waypoint
+    EXPECT_EQ(after.lo.y, 4.0);
+    EXPECT_EQ(after.hi.y, 4.0);
 }
