@@ -469,6 +469,21 @@ namespace ompl_aatsipp::online
                     // of running on into it.
                     if (!p && !inAction && c->time > b.t + prediction.horizon())
                         continue;
+                    if (!p && waiting)
+                    {
+                        // At rest at a cell with no plan from the wait's end: the robot may leave
+                        // now instead, before the obstacle closes the way out.
+                        const std::optional<Plan> q = callPlanner(ReplanReason::ConflictAhead, ts, c->time, {ts, a.x, a.y, a.yaw});
+                        if (q)
+                        {
+                            active = {a};
+                            active.insert(active.end(), q->waypoints.begin(), q->waypoints.end());
+                            active[1].t = ts;
+                            b.t = ts;
+                            cut = true;
+                            continue;
+                        }
+                    }
                     if (!p && !inAction && brakeOffTheGrid())
                         continue;
                     lastStart = end.t;

@@ -250,6 +250,12 @@ if(TARGET aatsipp)
     "braking_off_grid at 40.2 s.*collisions: +0 with the true motion.*success: +yes"
     run ${plans}/behind_its_schedule_when_the_robot_passes.scenario.json --online --disturbance executed --seed 28 --a-max 5
     --output ${out}/behind_its_schedule_when_the_robot_passes)
+  # Set task 46 under speed:0.2 (seed 47, a_max 5): waiting at a cell at 28.1 s, the robot finds no
+  # plan from the wait's end, where a faster obstacle closes its way out, and leaves now instead.
+  aatsipp_exit_test(cli_run_online_leaves_its_wait_before_the_way_closes 0
+    "conflict_ahead at 28.1 s, conflict_ahead at 28.1 s\\).*collisions: +0 with the true motion.*success: +yes"
+    run ${plans}/leaves_its_wait_before_the_way_closes.scenario.json --online --disturbance speed:0.2 --seed 47 --a-max 5
+    --output ${out}/leaves_its_wait_before_the_way_closes)
 
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
