@@ -462,6 +462,20 @@ namespace ompl_aatsipp::online
                         p = callPlanner(ReplanReason::BrakingStop, ts, c->time, *stop);
                     else
                         end = b;
+                    if (!p && stop)
+                    {
+                        // No plan from the stop either: the robot brakes there unless resting there
+                        // meets an obstacle, by the prediction at contact, where running on to the
+                        // move's end and resting there does not.
+                        const auto meets = [&](const TimedPose &q) {
+                            const std::vector<TimedPose> rest = {a, q, {std::max(q.t, c->time) + prediction.horizon(), q.x, q.y, q.yaw}};
+                            return firstConflict(rest, ts, rest.back().t, prediction, {}, waived, robotRadius, trackingMargin_, 0.0,
+                                                 options_.tracker, options_.monitorStep)
+                                .has_value();
+                        };
+                        if (meets(*stop) && !meets(b))
+                            end = b;
+                    }
                     // With no plan, a conflict more than the prediction's horizon beyond this
                     // action leaves the plan in force: it keeps the margin until then, and stopping
                     // at the action's end may leave the robot in another obstacle's way; the next

@@ -256,6 +256,13 @@ if(TARGET aatsipp)
     "conflict_ahead at 28.1 s, conflict_ahead at 28.1 s\\).*collisions: +0 with the true motion.*success: +yes"
     run ${plans}/leaves_its_wait_before_the_way_closes.scenario.json --online --disturbance speed:0.2 --seed 47 --a-max 5
     --output ${out}/leaves_its_wait_before_the_way_closes)
+  # Set task 22 under speed:0.2 (seed 2023, a_max 5): at 2.9 s a faster obstacle is seen to come
+  # for the cell centre the robot could brake at, and no plan starts there; running on keeps
+  # contact-free, by the prediction, and the robot passes ahead of it.
+  aatsipp_exit_test(cli_run_online_runs_on_past_a_stop_in_the_way 0
+    "braking_stop at 2.9 s.*collisions: +0 with the true motion.*success: +yes"
+    run ${plans}/runs_on_past_a_stop_in_the_way.scenario.json --online --disturbance speed:0.2 --seed 2023 --a-max 5
+    --output ${out}/runs_on_past_a_stop_in_the_way)
 
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
