@@ -214,55 +214,53 @@ if(TARGET aatsipp)
     "plan: +none.*arrival: +arrived at 15[0-9.]+ s.*depth 1.0000 m: unavoidable.*wrote [^\n]*animation.html"
     run ${plans}/run_over_in_a_dead_end.scenario.json --online --disturbance delay:1 --output ${out}/dead_end)
 
+  # `run --online` on a bundled scenario under a disturbance: the replans the regex names, and
+  # the run collision-free with the true motion and arrived.
+  function(aatsipp_online_test name scenario disturbance seed amax replans)
+    aatsipp_exit_test(${name} 0 "${replans}.*collisions: +0 with the true motion.*success: +yes"
+      run ${plans}/${scenario}.scenario.json --online --disturbance ${disturbance} --seed ${seed} --a-max ${amax}
+      --output ${out}/${scenario})
+  endfunction()
+
   # Task 13 of the paper's set (aatsipp generate --map data/warehouse-70x46.xml --obstacles 128,
   # seed 1) under speed:0.2, seed 14: at 2.1 s no plan starts from the end of the robot's long
   # any-angle move (a conflict beyond it), so the robot brakes on its line and goes on from there
   # collision-free; carried to the move's end, it is run over where it stands.
-  aatsipp_exit_test(cli_run_online_brakes_off_the_grid_when_no_plan_starts_at_the_moves_end 0
-    "conflict_ahead at 2.1 s, braking_off_grid at 2.1 s.*collisions: +0 with the true motion.*success: +yes"
-    run ${plans}/no_plan_from_the_moves_end.scenario.json --online --disturbance speed:0.2 --seed 14 --a-max 8
-    --output ${out}/no_plan_from_the_moves_end)
+  aatsipp_online_test(cli_run_online_brakes_off_the_grid_when_no_plan_starts_at_the_moves_end no_plan_from_the_moves_end speed:0.2 14 8
+    "conflict_ahead at 2.1 s, braking_off_grid at 2.1 s")
 
   # Task 22 of the same set under delay:1, seed 23, a_max 8: at 0.1 and 0.2 s no plan starts from
   # the end of the robot's first action for a conflict 58 s ahead, so the plan in force is kept
   # (it keeps the margin until then) and a plan is found at 0.3 s; stopped at the action's end
   # instead, the robot is run over there by an obstacle that leaves beside its start.
-  aatsipp_exit_test(cli_run_online_keeps_the_plan_in_force_when_no_plan_starts_before_a_distant_conflict 0
-    "conflict_ahead at 0.1 s, conflict_ahead at 0.2 s, conflict_ahead at 0.3 s.*collisions: +0 with the true motion.*success: +yes"
-    run ${plans}/distant_conflict_without_a_plan.scenario.json --online --disturbance delay:1 --seed 23 --a-max 8
-    --output ${out}/distant_conflict_without_a_plan)
+  aatsipp_online_test(cli_run_online_keeps_the_plan_in_force_when_no_plan_starts_before_a_distant_conflict distant_conflict_without_a_plan delay:1 23 8
+    "conflict_ahead at 0.1 s, conflict_ahead at 0.2 s, conflict_ahead at 0.3 s")
 
   # Task 21 of the same set under delay:1, seed 1022, a_max 5: at 1.0 s a conflict lies in the
   # robot's long move and no plan starts from the nearest stop on its line, so the robot brakes to
   # the nearest stop where resting keeps the margin and plans again from there (1.1 s); carried on
   # to the move's end, it runs into an obstacle resting on its way.
-  aatsipp_exit_test(cli_run_online_stops_on_its_line_when_no_plan_starts_at_the_nearest_stop 0
-    "braking_off_grid at 1.0 s, conflict_ahead at 1.1 s.*collisions: +0 with the true motion.*success: +yes"
-    run ${plans}/no_plan_from_the_off_grid_stop.scenario.json --online --disturbance delay:1 --seed 1022 --a-max 5
-    --output ${out}/no_plan_from_the_off_grid_stop)
+  aatsipp_online_test(cli_run_online_stops_on_its_line_when_no_plan_starts_at_the_nearest_stop no_plan_from_the_off_grid_stop delay:1 1022 5
+    "braking_off_grid at 1.0 s, conflict_ahead at 1.1 s")
 
   # Task 27 of the same set under executed, seed 28, a_max 5: obstacle '30' starts late from its
   # wait at (57.5, 13.5) (its controller lags), within the prediction's position tolerance, while
   # the robot's plan keeps 0.071 m and passes just behind where it should be. The readings show it
   # still there at 40.2 s and the robot brakes; checked against the prediction alone, the conflict
   # is seen at 40.4 s, after the contact at 40.37 s.
-  aatsipp_exit_test(cli_run_online_brakes_for_what_the_readings_show 0
-    "braking_off_grid at 40.2 s.*collisions: +0 with the true motion.*success: +yes"
-    run ${plans}/behind_its_schedule_when_the_robot_passes.scenario.json --online --disturbance executed --seed 28 --a-max 5
-    --output ${out}/behind_its_schedule_when_the_robot_passes)
+  aatsipp_online_test(cli_run_online_brakes_for_what_the_readings_show behind_its_schedule_when_the_robot_passes executed 28 5
+    "braking_off_grid at 40.2 s")
+
   # Set task 46 under speed:0.2 (seed 47, a_max 5): waiting at a cell at 28.1 s, the robot finds no
   # plan from the wait's end, where a faster obstacle closes its way out, and leaves now instead.
-  aatsipp_exit_test(cli_run_online_leaves_its_wait_before_the_way_closes 0
-    "conflict_ahead at 28.1 s, conflict_ahead at 28.1 s\\).*collisions: +0 with the true motion.*success: +yes"
-    run ${plans}/leaves_its_wait_before_the_way_closes.scenario.json --online --disturbance speed:0.2 --seed 47 --a-max 5
-    --output ${out}/leaves_its_wait_before_the_way_closes)
+  aatsipp_online_test(cli_run_online_leaves_its_wait_before_the_way_closes leaves_its_wait_before_the_way_closes speed:0.2 47 5
+    "conflict_ahead at 28.1 s, conflict_ahead at 28.1 s\\)")
+
   # Set task 22 under speed:0.2 (seed 2023, a_max 5): at 2.9 s a faster obstacle is seen to come
   # for the cell centre the robot could brake at, and no plan starts there; running on keeps
   # contact-free, by the prediction, and the robot passes ahead of it.
-  aatsipp_exit_test(cli_run_online_runs_on_past_a_stop_in_the_way 0
-    "braking_stop at 2.9 s.*collisions: +0 with the true motion.*success: +yes"
-    run ${plans}/runs_on_past_a_stop_in_the_way.scenario.json --online --disturbance speed:0.2 --seed 2023 --a-max 5
-    --output ${out}/runs_on_past_a_stop_in_the_way)
+  aatsipp_online_test(cli_run_online_runs_on_past_a_stop_in_the_way runs_on_past_a_stop_in_the_way speed:0.2 2023 5
+    "braking_stop at 2.9 s")
 
   # A valid plan executed and its report written; then the write errors: /dev/full, a folder
   # that does not exist, one path for two outputs, an output that is the input.
