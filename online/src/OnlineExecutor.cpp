@@ -380,19 +380,22 @@ namespace ompl_aatsipp::online
                     continue;
                 ++result.rechecks;
                 conflictObstacle = known.obstacles[c->obstacle].id;
+                // The wait ends now; with a plan from here, the robot goes on with it at once.
+                const auto endWaitNow = [&](const std::optional<Plan> &p) {
+                    b.t = ts;
+                    cut = true;
+                    if (!p)
+                        return;
+                    active = {a};
+                    active.insert(active.end(), p->waypoints.begin(), p->waypoints.end());
+                    active[1].t = ts;
+                };
                 if (waiting && c->time <= b.t + kTimeSlack)
                 {
                     // At rest at a cell: replan from here, now.
                     const std::optional<Plan> p = callPlanner(ReplanReason::WaitUnsafe, ts, c->time, {ts, a.x, a.y, a.yaw});
-                    b.t = ts;
-                    cut = true;
-                    if (p)
-                    {
-                        active = {a};
-                        active.insert(active.end(), p->waypoints.begin(), p->waypoints.end());
-                        active[1].t = ts;
-                    }
-                    else
+                    endWaitNow(p);
+                    if (!p)
                     {
                         active = {a, b};
                         needPlan = true;
@@ -405,6 +408,14 @@ namespace ompl_aatsipp::online
                     const std::optional<TimedPose> stop = brakingStop(a, b, ts, grid, timing);
                     const bool inAction = c->time <= b.t + kTimeSlack;
                     TimedPose end = stop ? *stop : b;
+                    // Whether coming to rest at q on the line and resting there until the
+                    // prediction's horizon past the conflict falls below `margin` of an obstacle.
+                    const auto restingMeets = [&](const TimedPose &q, double margin) {
+                        const std::vector<TimedPose> rest = {a, q, {std::max(q.t, c->time) + prediction.horizon(), q.x, q.y, q.yaw}};
+                        return firstConflict(rest, ts, rest.back().t, prediction, {}, waived, robotRadius, trackingMargin_, margin,
+                                             options_.tracker, options_.monitorStep)
+                            .has_value();
+                    };
                     // No cell centre to stop at: brake to rest on the line, and go on from there
                     // through a nearby centre when such a plan verifies (also after a replan from
                     // the action's end: braking shortens the action). One failed try per action.
@@ -430,9 +441,7 @@ namespace ompl_aatsipp::online
                             for (double l = first; l <= L - options_.monitorStep * timing.moveSpeed; l += 0.25 * grid.cellSize())
                             {
                                 const TimedPose q = l == first ? *off : restOnLine(a, b, l, timing);
-                                const std::vector<TimedPose> halt = {a, q, {std::max(q.t, c->time) + prediction.horizon(), q.x, q.y, q.yaw}};
-                                if (firstConflict(halt, ts, halt.back().t, prediction, {}, waived, robotRadius, trackingMargin_,
-                                                  planMargin, options_.tracker, options_.monitorStep))
+                                if (restingMeets(q, planMargin))
                                     continue;
                                 active = {a, q};
                                 b = q;
@@ -467,13 +476,7 @@ namespace ompl_aatsipp::online
                         // No plan from the stop either: the robot brakes there unless resting there
                         // meets an obstacle, by the prediction at contact, where running on to the
                         // move's end and resting there does not.
-                        const auto meets = [&](const TimedPose &q) {
-                            const std::vector<TimedPose> rest = {a, q, {std::max(q.t, c->time) + prediction.horizon(), q.x, q.y, q.yaw}};
-                            return firstConflict(rest, ts, rest.back().t, prediction, {}, waived, robotRadius, trackingMargin_, 0.0,
-                                                 options_.tracker, options_.monitorStep)
-                                .has_value();
-                        };
-                        if (meets(*stop) && !meets(b))
+                        if (restingMeets(*stop, 0.0) && !restingMeets(b, 0.0))
                             end = b;
                     }
                     // With no plan, a conflict more than the prediction's horizon beyond this
@@ -490,11 +493,7 @@ namespace ompl_aatsipp::online
                         const std::optional<Plan> q = callPlanner(ReplanReason::ConflictAhead, ts, c->time, {ts, a.x, a.y, a.yaw});
                         if (q)
                         {
-                            active = {a};
-                            active.insert(active.end(), q->waypoints.begin(), q->waypoints.end());
-                            active[1].t = ts;
-                            b.t = ts;
-                            cut = true;
+                            endWaitNow(q);
                             continue;
                         }
                     }
