@@ -18,6 +18,7 @@ namespace ompl_aatsipp
         std::optional<double> acceleration;      ///< m/s^2; empty = AATSIPP's default (0, instantaneous timing)
         std::optional<double> arrivalTolerance;  ///< s; empty = AATSIPP's default
         std::optional<double> relativeArrivalTolerance;  ///< fraction of the plan's duration; empty = AATSIPP's default
+        std::optional<double> diveWindow;        ///< s, SearchTuning::diveWindow; empty = AATSIPP's default
         std::optional<bool> inflateWaits;        ///< empty = AATSIPP's default (waits and moves); false = moves only (AA-SIPP-m's)
         double timeLimit = 10.0;                 ///< s of wall time for solve()
     };

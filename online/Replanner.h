@@ -2,6 +2,7 @@
 #define OMPL_AATSIPP_ONLINE_REPLANNER_H
 
 #include <memory>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,11 +53,16 @@ namespace ompl_aatsipp::online
         bool finerLadder = true;
         double arrivalSlack = 0.25;  ///< s, see marginPrice; >= 0
 
-        /** @brief SearchTuning's defaults, relativeToleranceAfter 200. */
+        /**
+         * @brief SearchTuning's defaults, relativeToleranceAfter 200 and dives over the whole
+         * arrival bound (diveWindow infinite): on the online study both replan faster and arrive
+         * earlier than with the 1 s window (docs/online.md).
+         */
         static SearchTuning onlineTuning()
         {
             SearchTuning t;
             t.relativeToleranceAfter = 200;
+            t.diveWindow = std::numeric_limits<double>::infinity();
             return t;
         }
     };

@@ -224,6 +224,9 @@ int main(int argc, char **argv)
     app.add_option("--hold-time", predictorDefaults.holdTime, "PredictorOptions::holdTime, s")->capture_default_str();
     app.add_option("--relative-tolerance-after", tuning.relativeToleranceAfter,
                    "SearchTuning::relativeToleranceAfter of the robot's planner, expansions")->capture_default_str();
+    app.add_option("--dive-window", tuning.diveWindow, "SearchTuning::diveWindow of the robot's planner, s (inf = the whole arrival bound, 0 = no dives)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     app.add_option("--relative-arrival-tolerance", tuning.relativeArrivalTolerance,
                    "SearchTuning::relativeArrivalTolerance of the robot's planner, 0 to 1")->capture_default_str();
     app.add_flag("--off-grid-earliest", offGridEarliest,
@@ -258,7 +261,7 @@ int main(int argc, char **argv)
             << " seeds=" << seeds << " max-duration=" << bench::exact(maxDuration) << " rate-uncertainty="
             << bench::exact(predictorDefaults.rateUncertainty) << " horizon=" << bench::exact(predictorDefaults.horizon)
             << " hysteresis=" << bench::exact(hysteresis) << " hold-time=" << bench::exact(predictorDefaults.holdTime)
-            << " relative-tolerance-after=" << tuning.relativeToleranceAfter << " relative-arrival-tolerance="
+            << " relative-tolerance-after=" << tuning.relativeToleranceAfter << " dive-window=" << bench::exact(tuning.diveWindow) << " relative-arrival-tolerance="
             << bench::exact(tuning.relativeArrivalTolerance) << " off-grid-stop=" << !noOffGrid << " off-grid-earliest=" << offGridEarliest << " incremental=" << incremental << " a-max=";
         for (double a : aMaxes)
             key << bench::exact(a) << ';';

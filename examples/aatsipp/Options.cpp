@@ -67,9 +67,27 @@ namespace aatsipp_cli
         r.acceleration = acceleration;
         r.arrivalTolerance = arrivalTolerance;
         r.relativeArrivalTolerance = relativeArrivalTolerance;
+        r.diveWindow = diveWindow;
         r.inflateWaits = inflateWaits;
         r.timeLimit = timeLimit;
         return r;
+    }
+
+    namespace
+    {
+        // Seconds as strtod reads them (inf included), above 0 or, with `zero`, at least 0.
+        CLI::Validator seconds(bool zero, const char *refusal, const char *description)
+        {
+            return CLI::Validator(
+                [zero, refusal](std::string &text) -> std::string {
+                    char *end = nullptr;
+                    const double v = std::strtod(text.c_str(), &end);
+                    if (text.empty() || end != text.c_str() + text.size() || !(zero ? v >= 0.0 : v > 0.0))
+                        return text + refusal;
+                    return "";
+                },
+                description);
+        }
     }
 
     void addPlanning(CLI::App *cmd, PlanningOptions &p)
@@ -87,23 +105,16 @@ namespace aatsipp_cli
         cmd->add_option("--relative-arrival-tolerance", p.relativeArrivalTolerance,
                         "fraction of the plan's duration by which it may take longer than the best the search can prove; default "
                         "0.03 (the larger bound applies; both 0 = exact)");
+        cmd->add_option("--dive-window", p.diveWindow,
+                        "s above the search's least key within which its focal dives look for a plan (inf = the whole arrival "
+                        "bound, 0 = no dives); default 1, with --online inf")
+            ->check(seconds(true, " is not a number of seconds >= 0 (inf for the whole arrival bound)", "SECONDS >= 0"));
         cmd->add_option("--time-limit", p.timeLimit, "planning time limit, s (inf for none)")
             ->capture_default_str()
             ->check(timeLimitSeconds());
     }
 
-    CLI::Validator timeLimitSeconds()
-    {
-        return CLI::Validator(
-            [](std::string &text) -> std::string {
-                char *end = nullptr;
-                const double v = std::strtod(text.c_str(), &end);
-                if (text.empty() || end != text.c_str() + text.size() || !(v > 0.0))
-                    return text + " is not a positive number of seconds (inf for no limit)";
-                return "";
-            },
-            "SECONDS > 0");
-    }
+    CLI::Validator timeLimitSeconds() { return seconds(false, " is not a positive number of seconds (inf for no limit)", "SECONDS > 0"); }
 
     void addPlanTiming(CLI::App *cmd, ompl_aatsipp::VerifierOptions &v)
     {

@@ -60,6 +60,7 @@ namespace aatsipp_cli
         std::optional<double> acceleration;
         std::optional<double> arrivalTolerance;
         std::optional<double> relativeArrivalTolerance;
+        std::optional<double> diveWindow;
         std::optional<bool> inflateWaits;
         double timeLimit = 10.0;
 

@@ -111,6 +111,10 @@ namespace aatsipp_cli
         oo.tracker.feedForward = true;
         oo.integrator = tracking.integrator;
         oo.planningTimeLimit = planning.timeLimit;
+        if (planning.relativeArrivalTolerance)
+            oo.searchTuning.relativeArrivalTolerance = *planning.relativeArrivalTolerance;
+        if (planning.diveWindow)
+            oo.searchTuning.diveWindow = *planning.diveWindow;
         const online::Conditions conditions =
             online::conditionsFor(online::parseDisturbance(online.disturbance), static_cast<std::uint64_t>(online.seed), oo.tracker);
         const online::WorldOptions &wo = conditions.world;

@@ -46,6 +46,12 @@ namespace ompl_aatsipp::detail
         double relativeArrivalTolerance = 0.0;
         // Expansions before the relative tolerance applies (before, only the additive one).
         unsigned int relativeToleranceAfter = 0;
+        // Once the relative tolerance applies, dive now and then: for a stretch of expansions,
+        // take among the queued states whose key lies within this many seconds of the least key
+        // (and within the arrival bound) the one nearest the goal (a focal search), rather than
+        // the least key, so that a plan within the bound turns up without expanding every state
+        // below it first. The bound on the plan is the same; 0 = the queue's order throughout.
+        double diveWindow = 1.0;
 
         MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
         bool operator==(const SearchOptions &o) const
@@ -56,7 +62,7 @@ namespace ompl_aatsipp::detail
                    greedyTieExpansions == o.greedyTieExpansions &&
                    greedyTieExpansionsPerCell == o.greedyTieExpansionsPerCell && arrivalTolerance == o.arrivalTolerance &&
                    relativeArrivalTolerance == o.relativeArrivalTolerance &&
-                   relativeToleranceAfter == o.relativeToleranceAfter;
+                   relativeToleranceAfter == o.relativeToleranceAfter && diveWindow == o.diveWindow;
         }
     };
 
@@ -136,7 +142,8 @@ namespace ompl_aatsipp::detail
             int from;
             std::uint32_t cell, interval;
             double lo;  // earliest departure; the rest (heading, duration, latest departure) is
-                        // recomputed from the cells when the candidate is evaluated: 24 bytes each
+                        // recomputed from the cells when the candidate is evaluated
+            bool done = false;  // evaluated (in the focal phase it is queued twice)
         };
         /**
          * Queue order: f, the lower bound on the arrival, max(g + h, goalFree_); among equal f
@@ -165,6 +172,36 @@ namespace ompl_aatsipp::detail
             }
         };
 
+        /**
+         * An entry of the focal phase's queues: the key f and the heuristic h of a queued state.
+         * The phase keeps every open entry in open_ (for the least key, the bound's base), the
+         * entries within the bound in focal_ (least h first) and the others in beyond_ (least f
+         * first), moved to focal_ as the bound rises.
+         */
+        struct FocalItem
+        {
+            double h;
+            double f;
+            int id;
+        };
+        struct NearerGoal
+        {
+            bool operator()(const FocalItem &a, const FocalItem &b) const { return a.h != b.h ? a.h > b.h : a.f > b.f; }
+        };
+        struct LowerKey
+        {
+            bool operator()(const FocalItem &a, const FocalItem &b) const { return a.f > b.f; }
+        };
+        /** True when the entry no longer stands for an open state or an unevaluated candidate. */
+        bool stale(int id) const;
+        /** Starts a focal dive: the open entries go to beyond_, to be moved as the bound is set. */
+        void useFocalOrder();
+        /** Ends a dive: back to the order of open_ (its entries evaluated in the dive are skipped). */
+        void endFocalOrder();
+        /** Moves the entries of beyond_ within the bound to focal_. */
+        void raiseFocalBound(double bound);
+        void pushFocal(const FocalItem &item);
+
         double turnTime(double from, double to) const;
         /** Lower bound on the duration of the way from the cell to the goal. */
         double heuristic(std::uint32_t cell);
@@ -178,7 +215,7 @@ namespace ompl_aatsipp::detail
         void generate(int fromId, Cell to);
         /** The any-angle move from node `id` at cell `from` straight into the goal, when within kGoalShotReach and in sight. */
         void shootAtGoal(int id, Cell from);
-        void evaluate(const Candidate &c);
+        void evaluate(Candidate &c);
         void addSuccessor(std::uint32_t cell, std::uint32_t interval, double heading, double g, double depart, int parent,
                           bool lastInterval);
         bool dominated(std::uint32_t cell, std::uint32_t interval, double heading, double g) const;
@@ -212,6 +249,12 @@ namespace ompl_aatsipp::detail
         std::vector<Node> nodes_;
         std::vector<Candidate> candidates_;
         std::vector<QueueItem> open_;  // a binary heap (std::push_heap), re-ordered once by useAStarOrder
+        bool focal_ = false;           // in a focal dive (useFocalOrder)
+        std::uint64_t diveLeft_ = 0;   // expansions left in the dive
+        std::uint64_t nextDive_ = 0;   // expansions before the next dive starts
+        static constexpr std::uint64_t kMinDive = 128;
+        double focalBound_ = 0.0;      // the phase's bound on the keys of focalQueue_
+        std::vector<FocalItem> focalQueue_, beyond_;  // heaps of the focal phase
         int incumbent_ = -1;           // the terminal node of least cost generated so far, -1 if none
         bool greedy_ = true;
         std::uint64_t greedyBudget_ = 0;  // expansions of the greedy phase in this query

@@ -215,6 +215,9 @@ namespace ompl_aatsipp
         if (!std::isfinite(fraction) || fraction < 0.0 || fraction > 1.0)
             throw ompl::Exception("AATSIPP: SearchTuning::relativeArrivalTolerance must be a fraction between 0 and 1, got " +
                                   std::to_string(fraction));
+        if (!(tuning.diveWindow >= 0.0))  // NaN too; +inf is no cap below the arrival bound
+            throw ompl::Exception("AATSIPP: SearchTuning::diveWindow must be 0 or more seconds, got " +
+                                  std::to_string(tuning.diveWindow));
         tuning_ = tuning;
     }
 
@@ -314,6 +317,7 @@ namespace ompl_aatsipp
         options.relativeToleranceAfter = tuning_.relativeToleranceAfter;
         options.arrivalTolerance = arrivalTolerance_;
         options.relativeArrivalTolerance = tuning_.relativeArrivalTolerance;
+        options.diveWindow = tuning_.diveWindow;
         if (search_ && searchTable_ == table_.get() && *searchOptions_ == options)
             return;
         search_ = std::make_unique<detail::SippSearch>(scenario_->grid, *table_, options);

@@ -29,6 +29,12 @@ namespace ompl_aatsipp
             planner->setArrivalTolerance(*request.arrivalTolerance);
         if (request.relativeArrivalTolerance)
             planner->setRelativeArrivalTolerance(*request.relativeArrivalTolerance);
+        if (request.diveWindow)
+        {
+            SearchTuning tuning = planner->getTuning();
+            tuning.diveWindow = *request.diveWindow;
+            planner->setTuning(tuning);
+        }
         if (request.inflateWaits)
             planner->setInflateWaits(*request.inflateWaits);
         planner->setProblemDefinition(pdef);

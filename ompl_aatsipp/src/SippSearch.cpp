@@ -76,18 +76,78 @@ namespace ompl_aatsipp::detail
     void SippSearch::push(double g, double h, int id)
     {
         const bool atGoal = id >= 0 ? nodes_[id].cell == goalCell_ : candidates_[-id - 1].cell == goalCell_;
+        const double f = std::max(g + h, goalFree_);
         if (atGoal)
-            pushItem({std::max(g + h, goalFree_), -kInf, h, id});
+            pushItem({f, -kInf, h, id});
         else if (greedy_)
-            pushItem({std::max(g + h, goalFree_), h, g + h, id});
+            pushItem({f, h, g + h, id});
         else
-            pushItem({std::max(g + h, goalFree_), g + h, h, id});
+            pushItem({f, g + h, h, id});
+        if (focal_)
+            pushFocal({h, f, id});
     }
 
     void SippSearch::pushItem(const QueueItem &item)
     {
         open_.push_back(item);
         std::push_heap(open_.begin(), open_.end(), std::less<QueueItem>());
+    }
+
+    bool SippSearch::stale(int id) const
+    {
+        // Terminal nodes are never open: the incumbent stands for them.
+        return id >= 0 ? !nodes_[static_cast<std::size_t>(id)].open : candidates_[static_cast<std::size_t>(-id - 1)].done;
+    }
+
+    void SippSearch::pushFocal(const FocalItem &item)
+    {
+        if (item.f <= focalBound_)
+        {
+            focalQueue_.push_back(item);
+            std::push_heap(focalQueue_.begin(), focalQueue_.end(), NearerGoal());
+        }
+        else
+        {
+            beyond_.push_back(item);
+            std::push_heap(beyond_.begin(), beyond_.end(), LowerKey());
+        }
+    }
+
+    void SippSearch::useFocalOrder()
+    {
+        // Every open entry waits beyond the bound until the first step of the dive sets it.
+        focal_ = true;
+        focalBound_ = -kInf;
+        focalQueue_.clear();
+        beyond_.clear();
+        for (const QueueItem &item : open_)
+            if (!stale(item.id))  // the heuristic is the order (greedy, at the goal) or the second key (A*)
+                beyond_.push_back({greedy_ && item.order != -kInf ? item.order : item.second, item.f, item.id});
+        std::make_heap(beyond_.begin(), beyond_.end(), LowerKey());
+    }
+
+    void SippSearch::endFocalOrder()
+    {
+        focal_ = false;
+        focalQueue_.clear();
+        beyond_.clear();
+    }
+
+    void SippSearch::raiseFocalBound(double bound)
+    {
+        // The least key may fall a little (a shortcut from an early parent): the bound stays.
+        focalBound_ = std::max(focalBound_, bound);
+        while (!beyond_.empty() && beyond_.front().f <= focalBound_)
+        {
+            std::pop_heap(beyond_.begin(), beyond_.end(), LowerKey());
+            const FocalItem item = beyond_.back();
+            beyond_.pop_back();
+            if (!stale(item.id))
+            {
+                focalQueue_.push_back(item);
+                std::push_heap(focalQueue_.begin(), focalQueue_.end(), NearerGoal());
+            }
+        }
     }
 
     void SippSearch::useAStarOrder()
@@ -157,6 +217,8 @@ namespace ompl_aatsipp::detail
         touchedCells_.clear();
         stateHeads_.clear();
         open_.clear();
+        endFocalOrder();
+        nextDive_ = options_.relativeToleranceAfter;
         incumbent_ = -1;
         greedy_ = options_.greedyTieExpansions > 0;
         generated_ = 0;
@@ -238,6 +300,14 @@ namespace ompl_aatsipp::detail
         }
 
         std::uint64_t expansions = 0;
+        const auto solved = [&](int id) {
+            result.outcome = SearchOutcome::Solved;
+            result.plan = extract(id);
+            result.expansions = expansions;
+            result.generated = generated_;
+            result.evaluatedMoves = evaluated_;
+            return result;
+        };
         while (!open_.empty())
         {
             if ((expansions & 31) == 0 && stop && stop())
@@ -248,30 +318,66 @@ namespace ompl_aatsipp::detail
             }
             if (greedy_ && expansions >= greedyBudget_)
                 useAStarOrder();
-            std::pop_heap(open_.begin(), open_.end(), std::less<QueueItem>());
-            QueueItem top = open_.back();
-            open_.pop_back();
-            // Every plan not found yet arrives no earlier than the least key, top.f: a plan
-            // already found within the tolerance of it is returned now.
             const double relative = expansions >= options_.relativeToleranceAfter ? options_.relativeArrivalTolerance : 0.0;
-            const double tolerance = std::max(options_.arrivalTolerance, relative * (top.f - q.startTime));
-            if (incumbent_ >= 0 && nodes_[incumbent_].cost <= top.f + tolerance + kTimeEps)
-                top.id = incumbent_;
-            if (top.id < 0)
+            int id;
+            if (!focal_ && options_.diveWindow > 0.0 && relative > 0.0 && expansions >= nextDive_)
             {
-                evaluate(candidates_[static_cast<std::size_t>(-top.id - 1)]);
+                // A focal dive: for a stretch of expansions, the open state nearest the goal
+                // among those whose key lies within the dive's window above the least, so that a
+                // plan within the bound turns up without expanding every state below it first.
+                // Between dives the queue's order raises the least key, which moves the next
+                // dive's window up; the dives take at most a quarter of the expansions.
+                diveLeft_ = std::max<std::uint64_t>(kMinDive, expansions / 4);
+                nextDive_ = expansions + 3 * diveLeft_;
+                useFocalOrder();
+            }
+            if (focal_)
+            {
+                // The least key of the open entries bounds every plan not found yet.
+                while (!open_.empty() && stale(open_.front().id))
+                {
+                    std::pop_heap(open_.begin(), open_.end(), std::less<QueueItem>());
+                    open_.pop_back();
+                }
+                if (open_.empty())
+                    break;
+                const double least = open_.front().f;
+                const double tolerance = std::max(options_.arrivalTolerance, relative * (least - q.startTime));
+                if (incumbent_ >= 0 && nodes_[incumbent_].cost <= least + tolerance + kTimeEps)
+                    return solved(incumbent_);
+                raiseFocalBound(least + std::min(options_.diveWindow, tolerance));
+                while (!focalQueue_.empty() && stale(focalQueue_.front().id))
+                {
+                    std::pop_heap(focalQueue_.begin(), focalQueue_.end(), NearerGoal());
+                    focalQueue_.pop_back();
+                }
+                // The least open entry lies within the bound, so the focal queue holds it at least.
+                id = focalQueue_.empty() ? open_.front().id : focalQueue_.front().id;
+                if (id >= 0 && --diveLeft_ == 0)
+                    endFocalOrder();
+            }
+            else
+            {
+                std::pop_heap(open_.begin(), open_.end(), std::less<QueueItem>());
+                const QueueItem top = open_.back();
+                open_.pop_back();
+                // Every plan not found yet arrives no earlier than the least key, top.f: a plan
+                // already found within the tolerance of it is returned now.
+                const double tolerance = std::max(options_.arrivalTolerance, relative * (top.f - q.startTime));
+                id = top.id;
+                if (incumbent_ >= 0 && nodes_[incumbent_].cost <= top.f + tolerance + kTimeEps)
+                    id = incumbent_;
+                else if (id < 0 && candidates_[static_cast<std::size_t>(-id - 1)].done)
+                    continue;  // evaluated in a dive
+            }
+            if (id < 0)
+            {
+                evaluate(candidates_[static_cast<std::size_t>(-id - 1)]);
                 continue;
             }
-            Node &n = nodes_[top.id];
+            Node &n = nodes_[id];
             if (n.terminal)
-            {
-                result.outcome = SearchOutcome::Solved;
-                result.plan = extract(top.id);
-                result.expansions = expansions;
-                result.generated = generated_;
-                result.evaluatedMoves = evaluated_;
-                return result;
-            }
+                return solved(id);
             if (!n.open)
                 continue;
             n.open = false;
@@ -285,7 +391,7 @@ namespace ompl_aatsipp::detail
                 if (!moveClear(cur.cell, m))
                     continue;
                 const Cell to{p.col + moves_[m].first, p.row + moves_[m].second};
-                generate(top.id, to);
+                generate(id, to);
                 if (options_.anyAngle && parent >= 0)
                 {
                     const std::uint32_t pc = nodes_[parent].cell;
@@ -295,7 +401,7 @@ namespace ompl_aatsipp::detail
                 }
             }
             if (options_.anyAngle)
-                shootAtGoal(top.id, p);
+                shootAtGoal(id, p);
         }
         result.expansions = expansions;
         return fail(SearchOutcome::NoPath, "no path: the search space was exhausted after " + std::to_string(expansions) +
@@ -362,8 +468,9 @@ namespace ompl_aatsipp::detail
         }
     }
 
-    void SippSearch::evaluate(const Candidate &c)
+    void SippSearch::evaluate(Candidate &c)
     {
+        c.done = true;
         // The same values generate() computed, from the same inputs.
         const Node &from = nodes_[c.from];
         const Cell fc = grid_.cellOf(from.cell), tc = grid_.cellOf(c.cell);

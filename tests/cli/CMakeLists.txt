@@ -47,6 +47,20 @@ if(TARGET aatsipp)
         PASS_REGULAR_EXPRESSION "--time-limit: ${limit} is not a positive number of seconds \\(inf for no limit\\)")
     endforeach()
   endforeach()
+  # --dive-window: 0 and inf hold (no dives, the whole bound); negative, NaN and text are refused.
+  foreach(window 0 inf)
+    add_test(NAME cli_plan_solves_with_dive_window_${window}
+      COMMAND aatsipp plan ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --dive-window ${window})
+    set_tests_properties(cli_plan_solves_with_dive_window_${window} PROPERTIES LABELS cli
+      PASS_REGULAR_EXPRESSION "status: +Exact solution")
+  endforeach()
+  foreach(window -1 nan abc)
+    string(MAKE_C_IDENTIFIER "${window}" name)
+    add_test(NAME cli_plan_refuses_dive_window_${name}
+      COMMAND aatsipp plan ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --dive-window ${window})
+    set_tests_properties(cli_plan_refuses_dive_window_${name} PROPERTIES LABELS cli
+      PASS_REGULAR_EXPRESSION "--dive-window: ${window} is not a number of seconds >= 0 \\(inf for the whole arrival bound\\)")
+  endforeach()
   # A ROS map_server map as the split instance's --map: the warehouse at 0.5 m per pixel plans
   # agent 0 as the AA-SIPP-m map does; a rotated map is refused with its file, line and key.
   set(rosmap ${PROJECT_SOURCE_DIR}/tests/io/rosmap/warehouse.yaml)
@@ -216,10 +230,11 @@ if(TARGET aatsipp)
 
   # `run --online` on a bundled scenario under a disturbance: the replans the regex names, and
   # the run collision-free with the true motion and arrived.
+  # Further arguments go to `aatsipp run` as they are.
   function(aatsipp_online_test name scenario disturbance seed amax replans)
     aatsipp_exit_test(${name} 0 "${replans}.*collisions: +0 with the true motion.*success: +yes"
       run ${plans}/${scenario}.scenario.json --online --disturbance ${disturbance} --seed ${seed} --a-max ${amax}
-      --output ${out}/${scenario})
+      ${ARGN} --output ${out}/${scenario})
   endfunction()
 
   # Task 13 of the paper's set (aatsipp generate --map data/warehouse-70x46.xml --obstacles 128,
@@ -247,9 +262,10 @@ if(TARGET aatsipp)
   # wait at (57.5, 13.5) (its controller lags), within the prediction's position tolerance, while
   # the robot's plan keeps 0.071 m and passes just behind where it should be. The readings show it
   # still there at 40.2 s and the robot brakes; checked against the prediction alone, the conflict
-  # is seen at 40.4 s, after the contact at 40.37 s.
+  # is seen at 40.4 s, after the contact at 40.37 s. Searched without focal dives, as the case was
+  # found: with them the robot's earlier plans differ and it passes there another way.
   aatsipp_online_test(cli_run_online_brakes_for_what_the_readings_show behind_its_schedule_when_the_robot_passes executed 28 5
-    "braking_off_grid at 40.2 s")
+    "braking_off_grid at 40.2 s" --dive-window 0)
 
   # Set task 46 under speed:0.2 (seed 47, a_max 5): waiting at a cell at 28.1 s, the robot finds no
   # plan from the wait's end, where a faster obstacle closes its way out, and leaves now instead.

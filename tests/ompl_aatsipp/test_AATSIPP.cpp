@@ -129,6 +129,14 @@ TEST(AATSIPP, ParametersAreDeclaredAndRefuseBadValues)
     }
     EXPECT_EQ(q.planner->getRelativeArrivalTolerance(), 0.0);  // a refused value is not kept
     EXPECT_EQ(q.planner->getTuning().relativeToleranceAfter, 1000u);
+    EXPECT_EQ(q.planner->getTuning().diveWindow, 1.0);
+    for (double bad : {std::nan(""), -1.0})
+    {
+        SearchTuning refused = q.planner->getTuning();
+        refused.diveWindow = bad;
+        EXPECT_THROW(q.planner->setTuning(refused), ompl::Exception) << bad;
+    }
+    EXPECT_EQ(q.planner->getTuning().diveWindow, 1.0);
     Scenario fast = open(5, 5, {0, 0}, {4, 0});  // the scenario's speed times the plan
     fast.robot.moveSpeed = 2.0;
     EXPECT_NEAR(solve(fast).plan.cost(), 2.0, 1e-9);

@@ -738,6 +738,7 @@ TEST(SearchShortcuts, RelativeArrivalToleranceBoundsThePlansDurationAfterItsExpa
         o.anyAngle = sc % 2 == 1;
         o.connectedness = 3;
         o.arrivalTolerance = 0.0;
+        o.diveWindow = 0.0;  // the queue's order throughout: the run is a prefix of the exact one
         const double start = 3.0;
         const SearchResult exact = plan(s, o, table, start);
         if (exact.outcome != SearchOutcome::Solved)
@@ -771,6 +772,61 @@ TEST(SearchShortcuts, RelativeArrivalToleranceBoundsThePlansDurationAfterItsExpa
     EXPECT_GT(later, 2u);    // the bound is really used: some plans arrive later
     EXPECT_GT(shorter, 10u);  // and searches end sooner
     EXPECT_GT(exactBeforeCount, 10u);
+}
+
+TEST(SearchShortcuts, FocalDivesFindAPlanAboveTheGoalsFreeTimeWithinTheBoundSooner)
+{
+    // The goal is the dead end of a corridor one cell wide, and an obstacle rests on it until
+    // t = 40 s, then drives out along the corridor and across the room. The goal is free for good
+    // a moment after 40 s, but the robot can enter the corridor only once the obstacle has left
+    // it, so every plan arrives some 12 s after that. In the queue's order every state the
+    // robot reaches before the goal frees ties (the whole room) and comes first; a dive, once the
+    // relative bound applies, takes the states nearest the goal within the bound and finds the
+    // plan. Both plans keep the bound; with grid moves (SIPP exact) neither beats the optimum.
+    Scenario s = test::openRoom(30, 21, 0.4);
+    for (int col = 23; col < 30; ++col)
+    {
+        s.grid.setBlocked({col, 9}, true);
+        s.grid.setBlocked({col, 11}, true);
+    }
+    s.robot.start = {0, 10};
+    s.robot.goal = {29, 10};
+    const Point2 g = s.grid.center(s.robot.goal);
+    s.obstacles.push_back(test::obstacle("parked", 0.4, {{0.0, g.x, g.y, 0.0}, {40.0, g.x, g.y, 0.0},
+                                                         {59.0, g.x - 19.0, g.y, 0.0}, {69.0, g.x - 19.0, g.y + 10.0, 0.0}}));
+    SafeIntervalTable table(s, 0.4, 1.0, 0.0);
+    const double goalFree = table.cellIntervals(s.robot.goal).back().begin;
+    ASSERT_GT(goalFree, 40.0);
+    ASSERT_LT(goalFree, 41.0);
+    for (bool anyAngle : {false, true})
+    {
+        SearchOptions o;
+        o.anyAngle = anyAngle;
+        o.arrivalTolerance = 0.0;
+        const SearchResult exact = plan(s, o, table);
+        ASSERT_EQ(exact.outcome, SearchOutcome::Solved) << exact.message;
+        EXPECT_GT(exact.plan.cost(), goalFree + 10.0);  // the corridor's wait
+        o.relativeArrivalTolerance = 0.5;
+        o.relativeToleranceAfter = 0;
+        o.diveWindow = 0.0;
+        const SearchResult queue = plan(s, o, table);
+        o.diveWindow = std::numeric_limits<double>::infinity();
+        const SearchResult dives = plan(s, o, table);
+        o.diveWindow = 1.0;  // narrower than the wait: the dives cannot reach the plan
+        const SearchResult narrow = plan(s, o, table);
+        for (const SearchResult *r : {&queue, &dives, &narrow})
+        {
+            ASSERT_EQ(r->outcome, SearchOutcome::Solved) << r->message;
+            EXPECT_LE(r->plan.cost(), 1.5 * exact.plan.cost() + 1e-9) << "any-angle " << anyAngle;
+            if (!anyAngle)
+            {
+                EXPECT_GE(r->plan.cost(), exact.plan.cost() - 1e-9);
+            }
+        }
+        EXPECT_LT(2 * dives.expansions, queue.expansions) << "any-angle " << anyAngle << ": " << dives.expansions
+                                                          << " expansions with dives, " << queue.expansions << " without";
+        EXPECT_GT(2 * narrow.expansions, queue.expansions) << "any-angle " << anyAngle << ": " << narrow.expansions;
+    }
 }
 
 TEST(SearchShortcuts, GreedyOrderFindsTheArrivalAtTheGoalsFreeTimeSooner)
