@@ -62,8 +62,9 @@ namespace ompl_aatsipp
         /// expansions (a quarter of those so far, at least 128; then three times as many in the
         /// queue's order) it expands, among the queued states whose key lies within this many
         /// seconds of the least key (and within the arrival bound), the one nearest the goal (a
-        /// focal search). A plan that arrives within the bound but later than the least key then
-        /// turns up without expanding every state below it first. The bound on the plan is the
+        /// focal search); a dive ends early once 32 expansions bring it no nearer the goal. A plan
+        /// that arrives within the bound but later than the least key then turns up without
+        /// expanding every state below it first. The bound on the plan is the
         /// same; a window narrower than the bound keeps the plans found nearer the least key
         /// (on long queries 3 % is several seconds). 0 = the queue's order throughout.
         double diveWindow = 1.0;

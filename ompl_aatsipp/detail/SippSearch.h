@@ -139,11 +139,10 @@ namespace ompl_aatsipp::detail
          */
         struct Candidate
         {
-            int from;
+            int from;  // the node it leaves; -1 once evaluated (a dive queues it twice)
             std::uint32_t cell, interval;
             double lo;  // earliest departure; the rest (heading, duration, latest departure) is
-                        // recomputed from the cells when the candidate is evaluated
-            bool done = false;  // evaluated (in the focal phase it is queued twice)
+                        // recomputed from the cells when the candidate is evaluated: 24 bytes each
         };
         /**
          * Queue order: f, the lower bound on the arrival, max(g + h, goalFree_); among equal f
@@ -172,12 +171,7 @@ namespace ompl_aatsipp::detail
             }
         };
 
-        /**
-         * An entry of the focal phase's queues: the key f and the heuristic h of a queued state.
-         * The phase keeps every open entry in open_ (for the least key, the bound's base), the
-         * entries within the bound in focal_ (least h first) and the others in beyond_ (least f
-         * first), moved to focal_ as the bound rises.
-         */
+        /** An entry of a focal dive's queue: the key f and the heuristic h of a queued state. */
         struct FocalItem
         {
             double h;
@@ -188,18 +182,13 @@ namespace ompl_aatsipp::detail
         {
             bool operator()(const FocalItem &a, const FocalItem &b) const { return a.h != b.h ? a.h > b.h : a.f > b.f; }
         };
-        struct LowerKey
-        {
-            bool operator()(const FocalItem &a, const FocalItem &b) const { return a.f > b.f; }
-        };
         /** True when the entry no longer stands for an open state or an unevaluated candidate. */
         bool stale(int id) const;
-        /** Starts a focal dive: the open entries go to beyond_, to be moved as the bound is set. */
-        void useFocalOrder();
+        /** Starts a dive's queue: the open entries whose key is at most `bound`. */
+        void useFocalOrder(double bound);
         /** Ends a dive: back to the order of open_ (its entries evaluated in the dive are skipped). */
         void endFocalOrder();
-        /** Moves the entries of beyond_ within the bound to focal_. */
-        void raiseFocalBound(double bound);
+        /** Queues an entry in the dive when its key lies within the dive's bound. */
         void pushFocal(const FocalItem &item);
 
         double turnTime(double from, double to) const;
@@ -215,7 +204,7 @@ namespace ompl_aatsipp::detail
         void generate(int fromId, Cell to);
         /** The any-angle move from node `id` at cell `from` straight into the goal, when within kGoalShotReach and in sight. */
         void shootAtGoal(int id, Cell from);
-        void evaluate(Candidate &c);
+        void evaluate(Candidate &candidate);
         void addSuccessor(std::uint32_t cell, std::uint32_t interval, double heading, double g, double depart, int parent,
                           bool lastInterval);
         bool dominated(std::uint32_t cell, std::uint32_t interval, double heading, double g) const;
@@ -251,10 +240,13 @@ namespace ompl_aatsipp::detail
         std::vector<QueueItem> open_;  // a binary heap (std::push_heap), re-ordered once by useAStarOrder
         bool focal_ = false;           // in a focal dive (useFocalOrder)
         std::uint64_t diveLeft_ = 0;   // expansions left in the dive
+        double diveLeast_ = 0.0;       // the least heuristic the dive has expanded
+        unsigned int diveStall_ = 0;   // expansions of the dive since it last came nearer the goal
         std::uint64_t nextDive_ = 0;   // expansions before the next dive starts
         static constexpr std::uint64_t kMinDive = 128;
-        double focalBound_ = 0.0;      // the phase's bound on the keys of focalQueue_
-        std::vector<FocalItem> focalQueue_, beyond_;  // heaps of the focal phase
+        static constexpr unsigned int kDiveStall = 32;  // expansions a dive may take without coming nearer the goal
+        double focalBound_ = 0.0;      // the dive's bound on the keys of focalQueue_ (inf until it is made)
+        std::vector<FocalItem> focalQueue_;  // the dive's entries, a heap nearest the goal first
         int incumbent_ = -1;           // the terminal node of least cost generated so far, -1 if none
         bool greedy_ = true;
         std::uint64_t greedyBudget_ = 0;  // expansions of the greedy phase in this query

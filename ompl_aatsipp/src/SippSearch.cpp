@@ -96,7 +96,7 @@ namespace ompl_aatsipp::detail
     bool SippSearch::stale(int id) const
     {
         // Terminal nodes are never open: the incumbent stands for them.
-        return id >= 0 ? !nodes_[static_cast<std::size_t>(id)].open : candidates_[static_cast<std::size_t>(-id - 1)].done;
+        return id >= 0 ? !nodes_[static_cast<std::size_t>(id)].open : candidates_[static_cast<std::size_t>(-id - 1)].from < 0;
     }
 
     void SippSearch::pushFocal(const FocalItem &item)
@@ -106,48 +106,26 @@ namespace ompl_aatsipp::detail
             focalQueue_.push_back(item);
             std::push_heap(focalQueue_.begin(), focalQueue_.end(), NearerGoal());
         }
-        else
-        {
-            beyond_.push_back(item);
-            std::push_heap(beyond_.begin(), beyond_.end(), LowerKey());
-        }
     }
 
-    void SippSearch::useFocalOrder()
+    void SippSearch::useFocalOrder(double bound)
     {
-        // Every open entry waits beyond the bound until the first step of the dive sets it.
+        // The open entries within the window at the dive's start, in one pass; later ones join
+        // as they are queued. Entries the window reaches only as the least key rises are left to
+        // the queue's order: the dive is a look ahead, the bound does not rest on it.
         focal_ = true;
-        focalBound_ = -kInf;
+        focalBound_ = bound;
         focalQueue_.clear();
-        beyond_.clear();
         for (const QueueItem &item : open_)
-            if (!stale(item.id))  // the heuristic is the order (greedy, at the goal) or the second key (A*)
-                beyond_.push_back({greedy_ && item.order != -kInf ? item.order : item.second, item.f, item.id});
-        std::make_heap(beyond_.begin(), beyond_.end(), LowerKey());
+            if (item.f <= bound && !stale(item.id))  // the heuristic: the order (greedy, at the goal) or the second key (A*)
+                focalQueue_.push_back({greedy_ && item.order != -kInf ? item.order : item.second, item.f, item.id});
+        std::make_heap(focalQueue_.begin(), focalQueue_.end(), NearerGoal());
     }
 
     void SippSearch::endFocalOrder()
     {
         focal_ = false;
         focalQueue_.clear();
-        beyond_.clear();
-    }
-
-    void SippSearch::raiseFocalBound(double bound)
-    {
-        // The least key may fall a little (a shortcut from an early parent): the bound stays.
-        focalBound_ = std::max(focalBound_, bound);
-        while (!beyond_.empty() && beyond_.front().f <= focalBound_)
-        {
-            std::pop_heap(beyond_.begin(), beyond_.end(), LowerKey());
-            const FocalItem item = beyond_.back();
-            beyond_.pop_back();
-            if (!stale(item.id))
-            {
-                focalQueue_.push_back(item);
-                std::push_heap(focalQueue_.begin(), focalQueue_.end(), NearerGoal());
-            }
-        }
     }
 
     void SippSearch::useAStarOrder()
@@ -329,7 +307,10 @@ namespace ompl_aatsipp::detail
                 // dive's window up; the dives take at most a quarter of the expansions.
                 diveLeft_ = std::max<std::uint64_t>(kMinDive, expansions / 4);
                 nextDive_ = expansions + 3 * diveLeft_;
-                useFocalOrder();
+                diveLeast_ = kInf;
+                diveStall_ = 0;
+                focal_ = true;  // the focal queue is made once the least key is known, below
+                focalBound_ = kInf;
             }
             if (focal_)
             {
@@ -345,7 +326,11 @@ namespace ompl_aatsipp::detail
                 const double tolerance = std::max(options_.arrivalTolerance, relative * (least - q.startTime));
                 if (incumbent_ >= 0 && nodes_[incumbent_].cost <= least + tolerance + kTimeEps)
                     return solved(incumbent_);
-                raiseFocalBound(least + std::min(options_.diveWindow, tolerance));
+                const double bound = least + std::min(options_.diveWindow, tolerance);
+                if (focalBound_ == kInf)
+                    useFocalOrder(bound);
+                else
+                    focalBound_ = std::max(focalBound_, bound);
                 while (!focalQueue_.empty() && stale(focalQueue_.front().id))
                 {
                     std::pop_heap(focalQueue_.begin(), focalQueue_.end(), NearerGoal());
@@ -353,8 +338,19 @@ namespace ompl_aatsipp::detail
                 }
                 // The least open entry lies within the bound, so the focal queue holds it at least.
                 id = focalQueue_.empty() ? open_.front().id : focalQueue_.front().id;
-                if (id >= 0 && --diveLeft_ == 0)
-                    endFocalOrder();
+                if (id >= 0)
+                {
+                    const double h = focalQueue_.empty() ? 0.0 : focalQueue_.front().h;
+                    if (h < diveLeast_)
+                    {
+                        diveLeast_ = h;
+                        diveStall_ = 0;
+                    }
+                    // A dive that comes no nearer the goal for a while is among the states that
+                    // wait for the goal to free: the queue's order goes on from there.
+                    if (--diveLeft_ == 0 || ++diveStall_ > kDiveStall)
+                        endFocalOrder();
+                }
             }
             else
             {
@@ -367,7 +363,7 @@ namespace ompl_aatsipp::detail
                 id = top.id;
                 if (incumbent_ >= 0 && nodes_[incumbent_].cost <= top.f + tolerance + kTimeEps)
                     id = incumbent_;
-                else if (id < 0 && candidates_[static_cast<std::size_t>(-id - 1)].done)
+                else if (id < 0 && candidates_[static_cast<std::size_t>(-id - 1)].from < 0)
                     continue;  // evaluated in a dive
             }
             if (id < 0)
@@ -468,9 +464,10 @@ namespace ompl_aatsipp::detail
         }
     }
 
-    void SippSearch::evaluate(Candidate &c)
+    void SippSearch::evaluate(Candidate &candidate)
     {
-        c.done = true;
+        const Candidate c = candidate;
+        candidate.from = -1;
         // The same values generate() computed, from the same inputs.
         const Node &from = nodes_[c.from];
         const Cell fc = grid_.cellOf(from.cell), tc = grid_.cellOf(c.cell);
