@@ -47,20 +47,6 @@ if(TARGET aatsipp)
         PASS_REGULAR_EXPRESSION "--time-limit: ${limit} is not a positive number of seconds \\(inf for no limit\\)")
     endforeach()
   endforeach()
-  # --dive-window: 0 and inf hold (no dives, the whole bound); negative, NaN and text are refused.
-  foreach(window 0 inf)
-    add_test(NAME cli_plan_solves_with_dive_window_${window}
-      COMMAND aatsipp plan ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --dive-window ${window})
-    set_tests_properties(cli_plan_solves_with_dive_window_${window} PROPERTIES LABELS cli
-      PASS_REGULAR_EXPRESSION "status: +Exact solution")
-  endforeach()
-  foreach(window -1 nan abc)
-    string(MAKE_C_IDENTIFIER "${window}" name)
-    add_test(NAME cli_plan_refuses_dive_window_${name}
-      COMMAND aatsipp plan ${OMPL_AATSIPP_DATA_DIR}/warehouse-demo.json --dive-window ${window})
-    set_tests_properties(cli_plan_refuses_dive_window_${name} PROPERTIES LABELS cli
-      PASS_REGULAR_EXPRESSION "--dive-window: ${window} is not a number of seconds >= 0 \\(inf for the whole arrival bound\\)")
-  endforeach()
   # A ROS map_server map as the split instance's --map: the warehouse at 0.5 m per pixel plans
   # agent 0 as the AA-SIPP-m map does; a rotated map is refused with its file, line and key.
   set(rosmap ${PROJECT_SOURCE_DIR}/tests/io/rosmap/warehouse.yaml)
@@ -190,6 +176,17 @@ if(TARGET aatsipp)
   set(plans ${CMAKE_CURRENT_SOURCE_DIR}/plans)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/exit_codes)
   file(MAKE_DIRECTORY ${out})
+
+  # --dive-window: 0 and inf hold (no dives, the whole bound); negative, NaN and text are refused.
+  foreach(window 0 inf)
+    aatsipp_exit_test(cli_plan_solves_with_dive_window_${window} 0 "status: +Exact solution" plan ${demo} --dive-window ${window})
+  endforeach()
+  foreach(window -1 nan abc)
+    string(MAKE_C_IDENTIFIER "${window}" name)
+    aatsipp_exit_test(cli_plan_refuses_dive_window_${name} 2
+      "--dive-window: ${window} is not a number of seconds >= 0 \\(inf for the whole arrival bound\\)" plan ${demo}
+      --dive-window ${window})
+  endforeach()
 
   # execute and render check the plan against the scenario first: a rejected plan is refused
   # with the verifier's message and code 4, never executed or drawn.
