@@ -399,6 +399,10 @@ namespace ompl_aatsipp::detail
             if (options_.anyAngle)
                 shootAtGoal(id, p);
         }
+        // A dive drops the entries of terminal nodes from the queue (the incumbent stands for them):
+        // with nothing else left the incumbent is the best plan.
+        if (incumbent_ >= 0)
+            return solved(incumbent_);
         result.expansions = expansions;
         return fail(SearchOutcome::NoPath, "no path: the search space was exhausted after " + std::to_string(expansions) +
                                                " expansions");

@@ -829,6 +829,28 @@ TEST(SearchShortcuts, FocalDivesFindAPlanAboveTheGoalsFreeTimeWithinTheBoundSoon
     }
 }
 
+TEST(SearchShortcuts, ADiveThatEmptiesTheQueueReturnsThePlanItFound)
+{
+    // Along an empty corridor the last open entry is the goal's: a dive drops the entries of
+    // terminal nodes (the incumbent stands for them), so the queue runs empty with the plan found.
+    Scenario s = test::openRoom(10, 1, 0.4);
+    s.robot.start = {0, 0};
+    s.robot.goal = {9, 0};
+    SafeIntervalTable table(s, 0.4, 1.0, 0.0);
+    SearchOptions o;
+    o.relativeArrivalTolerance = 0.5;
+    o.relativeToleranceAfter = 0;
+    for (bool anyAngle : {false, true})
+        for (double window : {0.0, 1.0, std::numeric_limits<double>::infinity()})
+        {
+            o.anyAngle = anyAngle;
+            o.diveWindow = window;
+            const SearchResult r = plan(s, o, table);
+            ASSERT_EQ(r.outcome, SearchOutcome::Solved) << "any-angle " << anyAngle << " window " << window << ": " << r.message;
+            EXPECT_NEAR(r.plan.cost(), 9.0, 1e-9) << "any-angle " << anyAngle << " window " << window;
+        }
+}
+
 TEST(SearchShortcuts, GreedyOrderFindsTheArrivalAtTheGoalsFreeTimeSooner)
 {
     // A large obstacle (radius 2 m) rests on the goal until t = 60 s, then leaves east at 1 m/s:
