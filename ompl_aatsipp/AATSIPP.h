@@ -64,9 +64,9 @@ namespace ompl_aatsipp
         /// seconds of the least key (and within the arrival bound), the one nearest the goal (a
         /// focal search); a dive ends early once 32 expansions bring it no nearer the goal. A plan
         /// that arrives within the bound but later than the least key then turns up without
-        /// expanding every state below it first. The bound on the plan is the
-        /// same; a window narrower than the bound keeps the plans found nearer the least key
-        /// (on long queries 3 % is several seconds). 0 = the queue's order throughout.
+        /// expanding every state below it first. The bound on the plan is the same; a window
+        /// narrower than the bound keeps the plans found nearer the least key (on long queries
+        /// 3 % is several seconds). 0 = the queue's order throughout.
         double diveWindow = 1.0;
     };
 

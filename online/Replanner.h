@@ -1,8 +1,8 @@
 #ifndef OMPL_AATSIPP_ONLINE_REPLANNER_H
 #define OMPL_AATSIPP_ONLINE_REPLANNER_H
 
-#include <memory>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,8 +55,8 @@ namespace ompl_aatsipp::online
 
         /**
          * @brief SearchTuning's defaults, relativeToleranceAfter 200 and dives over the whole
-         * arrival bound (diveWindow infinite): on the online study both replan faster and arrive
-         * earlier than with the 1 s window (docs/online.md).
+         * arrival bound (diveWindow infinite): on the online study the robot arrives earlier
+         * than with the 1 s window (docs/online.md).
          */
         static SearchTuning onlineTuning()
         {

@@ -50,7 +50,8 @@ namespace ompl_aatsipp::detail
         // take among the queued states whose key lies within this many seconds of the least key
         // (and within the arrival bound) the one nearest the goal (a focal search), rather than
         // the least key, so that a plan within the bound turns up without expanding every state
-        // below it first. The bound on the plan is the same; 0 = the queue's order throughout.
+        // below it first (SearchTuning::diveWindow gives the stretches). The bound on the plan
+        // is the same; 0 = the queue's order throughout.
         double diveWindow = 1.0;
 
         MotionTiming timing() const { return {moveSpeed, rotationSpeed, acceleration}; }
