@@ -59,14 +59,15 @@ namespace ompl_aatsipp
         /// the relative bound. The bound on the plan holds either way.
         unsigned int relativeToleranceAfter = 1000;
         /// Once relativeArrivalTolerance applies, the search dives now and then: for a stretch of
-        /// expansions (a quarter of those so far, at least 128; then three times as many in the
-        /// queue's order) it expands, among the queued states whose key lies within this many
-        /// seconds of the least key (and within the arrival bound), the one nearest the goal (a
-        /// focal search); a dive ends early once 32 expansions bring it no nearer the goal. A plan
-        /// that arrives within the bound but later than the least key then turns up without
-        /// expanding every state below it first. The bound on the plan is the same; a window
-        /// narrower than the bound keeps the plans found nearer the least key (on long queries
-        /// 3 % is several seconds). 0 = the queue's order throughout.
+        /// expansions (a quarter of those so far, at least 128; the next dive starts three times as
+        /// many expansions after this one, so dives take at most a third) it expands, among the
+        /// queued states whose key lies within this many seconds of the least key (and within the
+        /// arrival bound), the one nearest the goal (a focal search); a dive ends early once 32
+        /// expansions bring it no nearer the goal. A plan that arrives within the bound but later
+        /// than the least key then turns up without expanding every state below it first. The bound
+        /// on the plan is the same; a window narrower than the bound keeps the plans found nearer
+        /// the least key (on long queries 3 % is several seconds). 0 = the queue's order
+        /// throughout.
         double diveWindow = 1.0;
     };
 

@@ -3,6 +3,7 @@
 // task, executed by the online executor; the nominal tracking-aware plan of each task is the
 // reference for the arrival time. Writes runs.csv, replans.csv (every planner call) and tables.md (docs/online.md).
 #include <algorithm>
+#include <cstdlib>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -225,7 +226,15 @@ int main(int argc, char **argv)
     app.add_option("--relative-tolerance-after", tuning.relativeToleranceAfter,
                    "SearchTuning::relativeToleranceAfter of the robot's planner, expansions")->capture_default_str();
     app.add_option("--dive-window", tuning.diveWindow, "SearchTuning::diveWindow of the robot's planner, s (inf = the whole arrival bound, 0 = no dives)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(CLI::Validator(
+            [](std::string &text) -> std::string {
+                char *end = nullptr;
+                const double v = std::strtod(text.c_str(), &end);
+                return !text.empty() && end == text.c_str() + text.size() && v >= 0.0
+                           ? ""
+                           : text + " is not a number of seconds >= 0 (inf for the whole arrival bound)";
+            },
+            "SECONDS >= 0"))
         ->capture_default_str();
     app.add_option("--relative-arrival-tolerance", tuning.relativeArrivalTolerance,
                    "SearchTuning::relativeArrivalTolerance of the robot's planner, 0 to 1")->capture_default_str();
@@ -261,7 +270,8 @@ int main(int argc, char **argv)
             << " seeds=" << seeds << " max-duration=" << bench::exact(maxDuration) << " rate-uncertainty="
             << bench::exact(predictorDefaults.rateUncertainty) << " horizon=" << bench::exact(predictorDefaults.horizon)
             << " hysteresis=" << bench::exact(hysteresis) << " hold-time=" << bench::exact(predictorDefaults.holdTime)
-            << " relative-tolerance-after=" << tuning.relativeToleranceAfter << " dive-window=" << bench::exact(tuning.diveWindow) << " relative-arrival-tolerance="
+            << " relative-tolerance-after=" << tuning.relativeToleranceAfter
+            << " dive-window=" << bench::exact(tuning.diveWindow) << " relative-arrival-tolerance="
             << bench::exact(tuning.relativeArrivalTolerance) << " off-grid-stop=" << !noOffGrid << " off-grid-earliest=" << offGridEarliest << " incremental=" << incremental << " a-max=";
         for (double a : aMaxes)
             key << bench::exact(a) << ';';

@@ -304,7 +304,8 @@ namespace ompl_aatsipp::detail
                 // among those whose key lies within the dive's window above the least, so that a
                 // plan within the bound turns up without expanding every state below it first.
                 // Between dives the queue's order raises the least key, which moves the next
-                // dive's window up; the dives take at most a quarter of the expansions.
+                // dive's window up. The next dive starts three dive lengths after this one's start,
+                // so the dives take at most a third of the expansions.
                 diveLeft_ = std::max<std::uint64_t>(kMinDive, expansions / 4);
                 nextDive_ = expansions + 3 * diveLeft_;
                 diveLeast_ = kInf;

@@ -107,6 +107,24 @@ if(OMPL_AATSIPP_BUILD_BENCHMARKS)
   set_tests_properties(paper_peer_plans PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS benchmarks)
 endif()
 
+# The online study's --dive-window: inf (its default, the whole bound) runs; a negative or NaN
+# window is refused with exit 2.
+if(OMPL_AATSIPP_BUILD_BENCHMARKS)
+  add_test(NAME online_study_takes_an_infinite_dive_window
+    COMMAND ompl_aatsipp_online_study --dive-window inf --tasks 1 --seeds 1 --a-max 15 --disturbance noise:0.05
+      --output ${CMAKE_CURRENT_BINARY_DIR}/online_dive_window)
+  set_tests_properties(online_study_takes_an_infinite_dive_window PROPERTIES LABELS benchmarks
+    PASS_REGULAR_EXPRESSION "1 tasks x 1 seeds")
+  foreach(window -1 nan)
+    string(MAKE_C_IDENTIFIER "${window}" name)
+    add_test(NAME online_study_refuses_dive_window_${name}
+      COMMAND sh -c "\"$0\" \"$@\"; echo \"exit code $?\"" $<TARGET_FILE:ompl_aatsipp_online_study> --dive-window ${window}
+        --output ${CMAKE_CURRENT_BINARY_DIR}/online_dive_window_refused)
+    set_tests_properties(online_study_refuses_dive_window_${name} PROPERTIES LABELS benchmarks
+      PASS_REGULAR_EXPRESSION "--dive-window: ${window} is not a number of seconds >= 0.*exit code 2")
+  endforeach()
+endif()
+
 # --shard I/N and --merge of every runner that sweeps a grid, on one machine: the merged results
 # equal one run except their timings (benchmarks/compare_results.py), bad shards and merges are
 # refused with exit 2. The peer comparison's shards run when OMPL_AATSIPP_PEER_AASIPPM is set.
