@@ -297,6 +297,12 @@ namespace ompl_aatsipp::detail
             if (greedy_ && expansions >= greedyBudget_)
                 useAStarOrder();
             const double relative = expansions >= options_.relativeToleranceAfter ? options_.relativeArrivalTolerance : 0.0;
+            // Every plan not found yet arrives no earlier than the least key: a plan already
+            // found within the tolerance of it is returned now.
+            const auto tolerance = [&](double least) { return std::max(options_.arrivalTolerance, relative * (least - q.startTime)); };
+            const auto incumbentWithin = [&](double least) {
+                return incumbent_ >= 0 && nodes_[incumbent_].cost <= least + tolerance(least) + kTimeEps;
+            };
             int id;
             if (!focal_ && options_.diveWindow > 0.0 && relative > 0.0 && expansions >= nextDive_)
             {
@@ -324,10 +330,9 @@ namespace ompl_aatsipp::detail
                 if (open_.empty())
                     break;
                 const double least = open_.front().f;
-                const double tolerance = std::max(options_.arrivalTolerance, relative * (least - q.startTime));
-                if (incumbent_ >= 0 && nodes_[incumbent_].cost <= least + tolerance + kTimeEps)
+                if (incumbentWithin(least))
                     return solved(incumbent_);
-                const double bound = least + std::min(options_.diveWindow, tolerance);
+                const double bound = least + std::min(options_.diveWindow, tolerance(least));
                 if (focalBound_ == kInf)
                     useFocalOrder(bound);
                 else
@@ -358,13 +363,10 @@ namespace ompl_aatsipp::detail
                 std::pop_heap(open_.begin(), open_.end(), std::less<QueueItem>());
                 const QueueItem top = open_.back();
                 open_.pop_back();
-                // Every plan not found yet arrives no earlier than the least key, top.f: a plan
-                // already found within the tolerance of it is returned now.
-                const double tolerance = std::max(options_.arrivalTolerance, relative * (top.f - q.startTime));
                 id = top.id;
-                if (incumbent_ >= 0 && nodes_[incumbent_].cost <= top.f + tolerance + kTimeEps)
+                if (incumbentWithin(top.f))
                     id = incumbent_;
-                else if (id < 0 && candidates_[static_cast<std::size_t>(-id - 1)].from < 0)
+                else if (id < 0 && stale(id))
                     continue;  // evaluated in a dive
             }
             if (id < 0)
